@@ -1,0 +1,30 @@
+# The `fleet` command and what its sub-commands share (report writers, benchmark drivers).
+configure_file(${PROJECT_SOURCE_DIR}/cmake/Version.h.in ${PROJECT_BINARY_DIR}/generated/fleet/Version.h @ONLY)
+
+set(bench_deps core)
+foreach(lib estimation planners allocation)
+    if(TARGET ${lib})
+        list(APPEND bench_deps ${lib})
+    endif()
+endforeach()
+
+# Report writers and drivers: a library so tests can check what they write.
+fleet_add_library(bench DIRS cli report DEPS ${bench_deps} nlohmann_json::nlohmann_json CLI11::CLI11 PkgConfig::CAIRO
+    ompl::ompl)
+
+# One .cpp per sub-command in commands/, each registering itself with the command table.
+file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+add_executable(fleet main.cpp ${command_sources})
+target_compile_options(fleet PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(fleet PRIVATE bench)
+set_target_properties(fleet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+    ENABLE_EXPORTS ON)
+
+if(FLEET_BUILD_BENCHMARKS)
+    file(GLOB micro_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro/*.cpp)
+    add_executable(fleet_microbench ${micro_sources})
+    target_compile_options(fleet_microbench PRIVATE -Wall -Wextra)
+    target_link_libraries(fleet_microbench PRIVATE bench benchmark::benchmark benchmark::benchmark_main)
+    target_compile_definitions(fleet_microbench PRIVATE FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    set_target_properties(fleet_microbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()

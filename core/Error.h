@@ -1,0 +1,31 @@
+#ifndef FLEET_CORE_ERROR_
+#define FLEET_CORE_ERROR_
+
+#include <stdexcept>
+#include <string>
+
+namespace fleet
+{
+    /** \brief Bad input from a file, a scenario field or the command line. The message names where the
+        problem is (file and line, or the field path) and what is wrong; the `fleet` command prints it on
+        one line and exits with code 2. */
+    class InputError : public std::runtime_error
+    {
+    public:
+        /** \brief \e where is "file:line", "file: field" or "--option"; \e what says what is wrong. */
+        InputError(const std::string &where, const std::string &what)
+          : std::runtime_error(where.empty() ? what : where + ": " + what)
+        {
+        }
+    };
+
+    /** \brief A computation that could not produce a valid result (a filter that went non-finite, a planner
+        invariant violated). Reported, never propagated into metrics. */
+    class RuntimeFailure : public std::runtime_error
+    {
+    public:
+        using std::runtime_error::runtime_error;
+    };
+}  // namespace fleet
+
+#endif

@@ -1,0 +1,13 @@
+# One GoogleTest executable per library folder; tests read data from the repository (FLEET_SOURCE_DIR) and
+# from the shared benchmark files beside it (../shared).
+add_library(fleet_test_support STATIC support/TestData.cpp)
+target_include_directories(fleet_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(fleet_test_support PRIVATE FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(fleet_test_support PUBLIC GTest::gtest)
+
+fleet_add_test_suite(test_core DEPS core)
+foreach(lib estimation planners allocation bench)
+    if(TARGET ${lib} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib})
+        fleet_add_test_suite(test_${lib} DEPS ${lib})
+    endif()
+endforeach()
