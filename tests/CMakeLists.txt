@@ -11,3 +11,8 @@ foreach(lib estimation planners allocation bench)
         fleet_add_test_suite(test_${lib} DEPS ${lib})
     endif()
 endforeach()
+
+# Out-of-tree plugin test: installs fleet into a temporary prefix and builds examples/plugin against it.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/CMakeLists.txt)
+    add_subdirectory(plugin)
+endif()
