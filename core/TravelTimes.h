@@ -72,7 +72,7 @@ namespace fleet
         }
 
     private:
-        const OccupancyGrid &grid_;
+        OccupancyGrid grid_;  // a copy: TravelTimes stays valid when the caller's grid moves
         double speed_;
         mutable std::unordered_map<int, std::unique_ptr<DistanceField>> cache_;
     };

@@ -1,0 +1,439 @@
+#include "core/Episode.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/CollisionWorld.h"
+#include "core/Error.h"
+#include "core/Random.h"
+#include "core/Unicycle.h"
+
+namespace fleet
+{
+    const char *toString(TaskStatus s)
+    {
+        switch (s)
+        {
+            case TaskStatus::Hidden: return "hidden";
+            case TaskStatus::Open: return "open";
+            case TaskStatus::Held: return "held";
+            case TaskStatus::InService: return "in_service";
+            case TaskStatus::Succeeded: return "succeeded";
+            case TaskStatus::Failed: return "failed";
+            case TaskStatus::Expired: return "expired";
+        }
+        return "?";
+    }
+
+    const char *toString(RobotActivity a)
+    {
+        switch (a)
+        {
+            case RobotActivity::Idle: return "idle";
+            case RobotActivity::Moving: return "moving";
+            case RobotActivity::Waiting: return "waiting";
+            case RobotActivity::Serving: return "serving";
+        }
+        return "?";
+    }
+
+    namespace
+    {
+        double distanceToSegment(const Vec2 &p, const Vec2 &a, const Vec2 &b)
+        {
+            const double dx = b.x - a.x, dy = b.y - a.y;
+            const double len2 = dx * dx + dy * dy;
+            const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+            return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+        }
+
+        struct RobotState
+        {
+            Pose truth;
+            std::unique_ptr<Localizer> localizer;
+            RobotView view;
+            RobotPlan plan;
+            Vec2 segmentStart;   // where the robot was when it turned towards the current waypoint
+            double gateWait{0.0};
+            bool gateReported{false};
+            bool deviationReported{false};
+        };
+
+        /** The state of one episode and the rules of §III-F/J that advance it. */
+        class EpisodeRun
+        {
+        public:
+            EpisodeRun(const World &world, Coordinator &coordinator, const EpisodeOptions &options)
+              : world_(world)
+              , sc_(world.scenario)
+              , coordinator_(coordinator)
+              , options_(options)
+              , collisions_(world.grid, world.scenario.limits)
+              , actuationRng_(makeRng(world.seed, RandomStream::Actuation))
+              , sensorRng_(makeRng(world.seed, RandomStream::Sensors))
+              , outcomeRng_(makeRng(world.seed, RandomStream::Outcomes))
+            {
+                const int n = world.robotCount();
+                robots_.resize(static_cast<std::size_t>(n));
+                for (int i = 0; i < n; ++i)
+                {
+                    RobotState &r = robots_[static_cast<std::size_t>(i)];
+                    r.truth = world.starts[static_cast<std::size_t>(i)];
+                    r.localizer = options.localizer ? options.localizer(i, r.truth)
+                                                    : std::make_unique<TruthLocalizer>(r.truth);
+                    r.view.belief = r.localizer->belief();
+                }
+                tasks_.assign(world.tasks.size(), sc_.revealAtRelease ? TaskStatus::Hidden : TaskStatus::Open);
+                holder_.assign(world.tasks.size(), -1);
+                released_.assign(world.tasks.size(), false);
+                result_.servedBy.assign(world.tasks.size(), -1);
+                inContact_.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), false);
+                if (options.record)
+                {
+                    result_.trajectories.resize(static_cast<std::size_t>(n));
+                    result_.plans.resize(static_cast<std::size_t>(n));
+                }
+            }
+
+            EpisodeResult run()
+            {
+                coordinator_.reset(world_);
+                requestReplan(ReplanReason::Start);
+                int step = 0;
+                for (; step < sc_.maxSteps && !allResolved(); ++step)
+                {
+                    const double t = step * sc_.dt;
+                    updateTasks(step, t);
+                    if (pending_)
+                        replan(step, t);
+                    for (std::size_t i = 0; i < robots_.size(); ++i)
+                        advanceRobot(static_cast<int>(i), step, t);
+                    countSeparations();
+                    if (allResolved() && result_.metrics.finishStep < 0)
+                        result_.metrics.finishStep = step + 1;
+                }
+                finish(step);
+                return std::move(result_);
+            }
+
+        private:
+            bool allResolved() const
+            {
+                return std::all_of(tasks_.begin(), tasks_.end(), [](TaskStatus s) { return resolved(s); });
+            }
+
+            void requestReplan(ReplanReason reason)
+            {
+                if (!pending_ || static_cast<int>(reason) < static_cast<int>(reason_))
+                    reason_ = reason;
+                pending_ = true;
+            }
+
+            void resolveTask(int j, TaskStatus status)
+            {
+                const auto ju = static_cast<std::size_t>(j);
+                tasks_[ju] = status;
+                if (status == TaskStatus::Expired)
+                    ++result_.metrics.deadlineMisses;
+                const int r = holder_[ju];
+                if (r >= 0)
+                {
+                    RobotState &rs = robots_[static_cast<std::size_t>(r)];
+                    rs.view.task = -1;
+                    rs.view.activity = RobotActivity::Idle;
+                    rs.plan = RobotPlan{};
+                }
+                holder_[ju] = -1;
+                requestReplan(ReplanReason::TaskResolved);
+            }
+
+            /** Releases, reveals and expiries at time t. */
+            void updateTasks(int step, double t)
+            {
+                for (std::size_t j = 0; j < tasks_.size(); ++j)
+                {
+                    const Task &task = world_.tasks[j];
+                    if (!released_[j] && t >= task.release)
+                    {
+                        released_[j] = true;
+                        if (tasks_[j] == TaskStatus::Hidden)
+                            tasks_[j] = TaskStatus::Open;
+                        if (step > 0)
+                            requestReplan(ReplanReason::TaskReleased);
+                    }
+                    const bool pending = tasks_[j] == TaskStatus::Hidden || tasks_[j] == TaskStatus::Open ||
+                                         tasks_[j] == TaskStatus::Held;
+                    if (pending && t + task.duration > task.deadline + 1e-9)
+                        resolveTask(static_cast<int>(j), TaskStatus::Expired);
+                }
+            }
+
+            Snapshot snapshot(int step, double t, ReplanReason reason) const
+            {
+                Snapshot s;
+                s.step = step;
+                s.time = t;
+                s.reason = reason;
+                for (const RobotState &r : robots_)
+                    s.robots.push_back(r.view);
+                s.tasks = tasks_;
+                s.holder = holder_;
+                return s;
+            }
+
+            void replan(int step, double t)
+            {
+                pending_ = false;
+                const Snapshot snap = snapshot(step, t, reason_);
+                const auto begin = std::chrono::steady_clock::now();
+                auto plans = coordinator_.plan(snap);
+                result_.metrics.planningTime +=
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+                ++result_.metrics.replans;
+                if (plans.size() != robots_.size())
+                    throw std::logic_error(coordinator_.name() + ": plan() must return one entry per robot");
+                for (std::size_t i = 0; i < plans.size(); ++i)
+                    if (plans[i])
+                        applyPlan(static_cast<int>(i), std::move(*plans[i]));
+            }
+
+            void applyPlan(int i, RobotPlan plan)
+            {
+                RobotState &r = robots_[static_cast<std::size_t>(i)];
+                if (r.view.activity == RobotActivity::Serving)
+                    return;  // a robot in service finishes it first
+                const int old = r.view.task;
+                if (plan.task != old)
+                {
+                    if (plan.task >= 0)
+                    {
+                        const auto ju = static_cast<std::size_t>(plan.task);
+                        if (ju >= tasks_.size() || tasks_[ju] != TaskStatus::Open)
+                            throw std::logic_error(coordinator_.name() + ": robot " + std::to_string(i) +
+                                                   " claimed task " + std::to_string(plan.task) +
+                                                   " that is not open");
+                        tasks_[ju] = TaskStatus::Held;
+                        holder_[ju] = i;
+                    }
+                    if (old >= 0)
+                    {
+                        tasks_[static_cast<std::size_t>(old)] = TaskStatus::Open;
+                        holder_[static_cast<std::size_t>(old)] = -1;
+                    }
+                    r.view.task = plan.task;
+                }
+                r.plan = std::move(plan);
+                r.view.waypoint = 0;
+                r.view.activity = r.plan.waypoints.empty() && r.view.task < 0 ? RobotActivity::Idle
+                                                                              : RobotActivity::Moving;
+                r.segmentStart = {r.view.belief.mean.x(), r.view.belief.mean.y()};
+                r.deviationReported = false;
+                r.gateReported = false;
+                r.gateWait = 0.0;
+                if (options_.record)
+                    result_.plans[static_cast<std::size_t>(i)].push_back(r.plan);
+            }
+
+            /** The robot's control for this step, and the task logic that goes with it. */
+            Control decide(int i, int step, double t)
+            {
+                RobotState &r = robots_[static_cast<std::size_t>(i)];
+                const Pose belief = r.view.belief.pose();
+                if (r.view.activity == RobotActivity::Serving)
+                {
+                    if (t + 1e-9 >= r.view.busyUntil)
+                        completeService(i);
+                    return {};
+                }
+                if (r.view.activity == RobotActivity::Idle)
+                    return {};
+                auto &wps = r.plan.waypoints;
+                // Skip waypoints already reached (all but the last), keeping the execution gates.
+                while (r.view.waypoint + 1 < wps.size() &&
+                       std::hypot(wps[r.view.waypoint].x - belief.x, wps[r.view.waypoint].y - belief.y) <
+                           sc_.controller.waypointTolerance)
+                {
+                    if (!gateOpen(i, r.view.waypoint + 1, step, t))
+                        return {};
+                    r.segmentStart = wps[r.view.waypoint];
+                    ++r.view.waypoint;
+                }
+                if (wps.empty() || atEnd(r, belief))
+                    return arrive(i, t);
+                if (r.view.waypoint == 0 && !gateOpen(i, 0, step, t))
+                    return {};
+                r.view.activity = RobotActivity::Moving;
+                checkDeviation(r, belief);
+                return steerTowards(belief, wps[r.view.waypoint], sc_.controller, sc_.limits);
+            }
+
+            bool atEnd(const RobotState &r, const Pose &belief) const
+            {
+                const auto &wps = r.plan.waypoints;
+                return r.view.waypoint + 1 == wps.size() &&
+                       std::hypot(wps.back().x - belief.x, wps.back().y - belief.y) < sc_.controller.arrivalTolerance;
+            }
+
+            bool gateOpen(int i, std::size_t index, int step, double t)
+            {
+                RobotState &r = robots_[static_cast<std::size_t>(i)];
+                if (coordinator_.mayProceed(i, index, snapshot(step, t, ReplanReason::Blocked)))
+                {
+                    r.gateWait = 0.0;
+                    r.gateReported = false;
+                    return true;
+                }
+                r.view.activity = RobotActivity::Waiting;
+                r.gateWait += sc_.dt;
+                if (r.gateWait > options_.gateTimeout && !r.gateReported)
+                {
+                    r.gateReported = true;
+                    requestReplan(ReplanReason::Blocked);
+                }
+                return false;
+            }
+
+            void checkDeviation(RobotState &r, const Pose &belief)
+            {
+                const Vec2 p{belief.x, belief.y};
+                if (!r.deviationReported &&
+                    distanceToSegment(p, r.segmentStart, r.plan.waypoints[r.view.waypoint]) > options_.deviationTolerance)
+                {
+                    r.deviationReported = true;
+                    requestReplan(ReplanReason::Deviation);
+                }
+            }
+
+            /** At the end of the plan: serve the held task if its window allows, or stop. */
+            Control arrive(int i, double t)
+            {
+                RobotState &r = robots_[static_cast<std::size_t>(i)];
+                const int j = r.view.task;
+                if (j < 0)
+                {
+                    r.view.activity = RobotActivity::Idle;
+                    return {};
+                }
+                const Task &task = world_.tasks[static_cast<std::size_t>(j)];
+                if (t < task.release)
+                {
+                    r.view.activity = RobotActivity::Waiting;
+                    return {};
+                }
+                if (t + task.duration > task.deadline + 1e-9)
+                {
+                    resolveTask(j, TaskStatus::Expired);
+                    return {};
+                }
+                r.view.activity = RobotActivity::Serving;
+                r.view.busyUntil = t + task.duration;
+                tasks_[static_cast<std::size_t>(j)] = TaskStatus::InService;
+                result_.servedBy[static_cast<std::size_t>(j)] = i;
+                return {};
+            }
+
+            void completeService(int i)
+            {
+                RobotState &r = robots_[static_cast<std::size_t>(i)];
+                const int j = r.view.task;
+                const Task &task = world_.tasks[static_cast<std::size_t>(j)];
+                const bool success = uniform(outcomeRng_, 0.0, 1.0) < task.success;
+                if (success)
+                {
+                    ++result_.metrics.tasksCompleted;
+                    result_.metrics.totalUtility += task.utility;
+                }
+                else
+                    ++result_.metrics.tasksFailed;
+                r.view.activity = RobotActivity::Idle;  // resolveTask() also clears the plan
+                resolveTask(j, success ? TaskStatus::Succeeded : TaskStatus::Failed);
+            }
+
+            void advanceRobot(int i, int step, double t)
+            {
+                RobotState &r = robots_[static_cast<std::size_t>(i)];
+                const Control command = decide(i, step, t);
+                Control executed = command;
+                if (command.v != 0.0 || command.omega != 0.0)
+                {
+                    executed.v += gaussian(actuationRng_, sc_.noise.sigmaV);
+                    executed.omega += gaussian(actuationRng_, sc_.noise.sigmaOmega);
+                }
+                const Pose next = integrate(r.truth, executed, sc_.dt);
+                if (collisions_.collides(next))
+                    ++result_.metrics.obstacleHits;  // §III-F: revert to the previous pose
+                else
+                {
+                    result_.metrics.distance += std::abs(executed.v) * sc_.dt;
+                    r.truth = next;
+                }
+                r.localizer->step(step, r.truth, command, sc_.dt, sensorRng_);
+                r.view.belief = r.localizer->belief();
+                if (!r.view.belief.mean.allFinite() || !r.view.belief.covariance.allFinite())
+                    throw RuntimeFailure("robot " + std::to_string(i) + ": belief became non-finite at step " +
+                                         std::to_string(step));
+                if (options_.record)
+                    result_.trajectories[static_cast<std::size_t>(i)].push_back(r.truth);
+                if (options_.trace)
+                    options_.trace({step, (step + 1) * sc_.dt, i, r.truth, command, r.view.belief, r.view.activity,
+                                    r.view.task});
+            }
+
+            /** Eq. (19) on the true positions: the per-step count, and contact events per pair. */
+            void countSeparations()
+            {
+                const std::size_t n = robots_.size();
+                for (std::size_t a = 0; a < n; ++a)
+                    for (std::size_t b = a + 1; b < n; ++b)
+                    {
+                        const bool close = std::hypot(robots_[a].truth.x - robots_[b].truth.x,
+                                                      robots_[a].truth.y - robots_[b].truth.y) < sc_.limits.deltaMin;
+                        const std::size_t key = a * n + b;
+                        if (close)
+                        {
+                            ++result_.metrics.collisionSteps;
+                            if (!inContact_[key])
+                                ++result_.metrics.collisionEvents;
+                        }
+                        inContact_[key] = close;
+                    }
+            }
+
+            void finish(int steps)
+            {
+                EpisodeMetrics &m = result_.metrics;
+                m.steps = steps;
+                m.utilityPerDistance = m.distance > 0 ? m.totalUtility / m.distance : 0.0;
+                m.utilityPerStep = steps > 0 ? m.totalUtility / steps : 0.0;
+                result_.taskStatus = tasks_;
+                for (const RobotState &r : robots_)
+                {
+                    result_.finalBeliefs.push_back(r.view.belief);
+                    result_.finalScans.push_back(r.localizer->lastScanEndpoints());
+                }
+            }
+
+            const World &world_;
+            const Scenario &sc_;
+            Coordinator &coordinator_;
+            const EpisodeOptions &options_;
+            CollisionWorld collisions_;
+            std::mt19937_64 actuationRng_, sensorRng_, outcomeRng_;
+            std::vector<RobotState> robots_;
+            std::vector<TaskStatus> tasks_;
+            std::vector<int> holder_;
+            std::vector<bool> released_;
+            std::vector<bool> inContact_;
+            bool pending_{false};
+            ReplanReason reason_{ReplanReason::Start};
+            EpisodeResult result_;
+        };
+    }  // namespace
+
+    EpisodeResult runEpisode(const World &world, Coordinator &coordinator, const EpisodeOptions &options)
+    {
+        return EpisodeRun(world, coordinator, options).run();
+    }
+}  // namespace fleet

@@ -1,0 +1,106 @@
+#ifndef FLEET_CORE_SCENARIO_
+#define FLEET_CORE_SCENARIO_
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/Pose.h"
+#include "core/Task.h"
+#include "core/WarehouseGenerator.h"
+
+namespace fleet
+{
+    enum class FootprintShape
+    {
+        Disc,
+        Box
+    };
+
+    /** \brief Robot limits of eq. (7) and the robot's size. Lengths in cells, times in seconds. */
+    struct RobotLimits
+    {
+        double vMax{1.0};          ///< |v| <= v_max (cells/s)
+        double omegaMax{2.0};      ///< |omega| <= omega_max (rad/s)
+        double radius{0.4};        ///< r_rob: inflation radius of eq. (2) and the disc footprint's radius
+        double deltaMin{0.8};      ///< minimum robot-robot separation of eq. (19)
+        double nominalSpeed{0.8};  ///< speed the travel times tau assume (cells/s)
+        FootprintShape footprint{FootprintShape::Disc};
+        double boxLength{0.8};  ///< box footprint along the heading
+        double boxWidth{0.6};   ///< box footprint across the heading
+    };
+
+    /** \brief The proportional waypoint controller of §III-F. */
+    struct ControllerGains
+    {
+        double kV{1.0};                 ///< v = k_v |w - x|
+        double kOmega{2.5};             ///< omega = k_omega alpha
+        double waypointTolerance{0.3};  ///< switch to the next waypoint within this distance (cells)
+        double arrivalTolerance{0.25};  ///< service may start within this distance of the task cell centre
+        bool headingScaling{true};      ///< v *= max(0, cos alpha): no driving away while turning (false = paper)
+    };
+
+    /** \brief Actuation noise: the executed control is (v + N(0, sigma_v^2), omega + N(0, sigma_omega^2)). */
+    struct ActuationNoise
+    {
+        double sigmaV{0.03};
+        double sigmaOmega{0.03};
+    };
+
+    /** \brief Generator of tasks: locations uniform over reachable free cells of the planning grid, values
+        uniform over the given [min, max] ranges. The deadline is the earliest finish some robot can achieve
+        (from its start, at the nominal speed) plus a slack, so that at least one robot can meet every window. */
+    struct TaskGeneratorParams
+    {
+        int count{6};
+        double releaseMin{0.0}, releaseMax{30.0};
+        double durationMin{2.0}, durationMax{5.0};
+        double utilityMin{10.0}, utilityMax{70.0};
+        double successMin{0.7}, successMax{1.0};
+        double slackMin{10.0}, slackMax{50.0};
+        bool avoidSpawnZone{true};
+    };
+
+    /** \brief Where the map comes from: a file (MovingAI, ROS YAML, ASCII) or the warehouse generator. */
+    struct MapSource
+    {
+        std::string file;  ///< empty: generate
+        WarehouseParams generator;
+    };
+
+    /** \brief Everything an episode needs, as read from a scenario YAML (see docs/scenario.md). */
+    struct Scenario
+    {
+        std::string name{"unnamed"};
+        std::string source;  ///< file it was read from ("<embedded default>" for the built-in one)
+        MapSource map;
+        int robotCount{4};
+        std::vector<Pose> robotStarts;  ///< given starts (then robotCount = size), else drawn per seed
+        std::vector<Task> tasks;        ///< given tasks, else generated per seed
+        TaskGeneratorParams taskGenerator;
+        bool revealAtRelease{false};  ///< tasks become known to the policy only at their release time
+        RobotLimits limits;
+        ControllerGains controller;
+        ActuationNoise noise;
+        double dt{0.1};
+        int maxSteps{1000};
+        std::uint64_t seed{1};
+        YAML::Node estimation;  ///< the `estimation:` section, read by the estimation library
+        YAML::Node policy;      ///< the `policy:` section, options read by the policies
+    };
+
+    /** \brief Reads a scenario file; relative map paths are resolved against the file's folder. Throws
+        InputError naming the file, line and field. */
+    Scenario loadScenario(const std::string &path);
+    /** \brief Parses scenario YAML text; \e name is used in error messages, \e baseDir for relative paths. */
+    Scenario parseScenario(const std::string &yamlText, const std::string &name, const std::string &baseDir);
+    /** \brief The default scenario compiled into fleet (data/default.yaml). */
+    Scenario defaultScenario();
+    /** \brief The text of data/default.yaml as compiled in. */
+    const std::string &defaultScenarioText();
+}  // namespace fleet
+
+#endif

@@ -1,0 +1,22 @@
+#ifndef FLEET_CORE_UNICYCLE_
+#define FLEET_CORE_UNICYCLE_
+
+#include "core/Grid.h"
+#include "core/Pose.h"
+#include "core/Scenario.h"
+
+namespace fleet
+{
+    /** \brief Clamps a control to the limits of eq. (7). */
+    Control saturate(const Control &u, const RobotLimits &limits);
+
+    /** \brief One explicit Euler step of the unicycle, eqs. (22)-(24); the heading is wrapped to [-pi, pi]. */
+    Pose integrate(const Pose &pose, const Control &u, double dt);
+
+    /** \brief The proportional waypoint controller of §III-F: alpha = atan2(dy, dx) - theta (wrapped),
+        v = k_v |w - x| (times max(0, cos alpha) with heading scaling), omega = k_omega alpha, then saturated. */
+    Control steerTowards(const Pose &pose, const Vec2 &waypoint, const ControllerGains &gains,
+                         const RobotLimits &limits);
+}  // namespace fleet
+
+#endif
