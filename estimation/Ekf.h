@@ -1,0 +1,71 @@
+#ifndef FLEET_ESTIMATION_EKF_
+#define FLEET_ESTIMATION_EKF_
+
+#include <Eigen/Core>
+
+#include "core/Localizer.h"
+#include "core/Pose.h"
+
+namespace fleet
+{
+    namespace estimation
+    {
+        /** \brief Standard deviations of the noise the simulator adds to the executed controls:
+            v' = v + N(0, sigma_v^2), omega' = omega + N(0, sigma_omega^2). The filter's process noise must be
+            this same model for its covariance to be consistent. */
+        struct ActuationNoise
+        {
+            double sigmaV{0.0};
+            double sigmaOmega{0.0};
+        };
+
+        /** \brief Extended Kalman filter over the pose (x, y, theta) of paper §III-H. Predict uses the
+            unicycle model of eqs. (22)-(24) with F = df/dx and Q = V M V^T (noise on the controls, M =
+            diag(sigma_v^2, sigma_omega^2)); every update uses the Joseph form, solves S by LDLT, symmetrises
+            P and wraps the heading to [-pi, pi]. A state that would go non-finite throws RuntimeFailure. */
+        class Ekf
+        {
+        public:
+            Ekf(const Eigen::Vector3d &mean, const Eigen::Matrix3d &covariance);
+
+            const Eigen::Vector3d &mean() const
+            {
+                return mean_;
+            }
+            const Eigen::Matrix3d &covariance() const
+            {
+                return covariance_;
+            }
+            Belief belief() const;
+            Pose pose() const
+            {
+                return {mean_.x(), mean_.y(), mean_.z()};
+            }
+
+            /** \brief mu- = f(mu, u), P- = F P F^T + V M V^T, both Jacobians at the prior mean. */
+            void predict(const Control &u, double dt, const ActuationNoise &noise);
+
+            /** \brief GPS fix z = (x, y) + N(0, sigma^2 I), H = [I2 0]; returns the NIS y^T S^-1 y. */
+            double updatePosition(const Eigen::Vector2d &z, double sigma);
+
+            /** \brief Generic update with innovation \e y (m rows), Jacobian \e H (m x 3), noise \e R (m x m)
+                and gain K = eta P H^T S^-1 (eta = 1 is the Kalman gain; eta < 1 the paper's damped gain, for
+                which only the Joseph form gives the true covariance). Returns the NIS y^T S^-1 y. */
+            double update(const Eigen::VectorXd &y, const Eigen::MatrixXd &H, const Eigen::MatrixXd &R,
+                          double eta = 1.0);
+
+        private:
+            void requireFinite(const char *stage) const;
+
+            Eigen::Vector3d mean_;
+            Eigen::Matrix3d covariance_;
+        };
+
+        /** \brief Normalised estimation error e^T P^-1 e with e = truth - mean and the heading error wrapped
+            (Bar-Shalom et al. 2001, §5.4). Throws RuntimeFailure when P is not positive definite (for
+            example the zero covariance of the truth localizer). */
+        double nees(const Belief &belief, const Pose &truth);
+    }  // namespace estimation
+}  // namespace fleet
+
+#endif

@@ -1,0 +1,86 @@
+#ifndef FLEET_ESTIMATION_ESTIMATIONCONFIG_
+#define FLEET_ESTIMATION_ESTIMATIONCONFIG_
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "estimation/BeamModel.h"
+
+namespace fleet
+{
+    namespace estimation
+    {
+        /** \brief What each robot localizes with (issue 3; paper §III-H). */
+        enum class EstimationMode
+        {
+            Off,            ///< no filter: the controller sees the true pose
+            DeadReckoning,  ///< EKF prediction only (odometry), no measurement
+            Gps,            ///< EKF with GPS fixes only
+            Paper,          ///< GPS plus LiDAR fused as in paper §III-H
+            Gated           ///< GPS plus chi^2-gated LiDAR fusion (the default)
+        };
+
+        /** \brief "off", "dead-reckoning", "gps", "paper", "gated". */
+        std::string modeName(EstimationMode mode);
+        /** \brief Inverse of modeName(); InputError naming \e where for anything else. */
+        EstimationMode parseMode(const std::string &name, const std::string &where);
+
+        /** \brief Settings of the sensors and the filter, the `estimation:` section of a scenario. Lengths in
+            cells, variances in cells^2 (rad^2 for the heading), intervals in simulation steps. The actuation
+            noise is not here: it belongs to the scenario's motion model and is passed to the factory, so
+            the filter's Q always equals the simulator's noise. */
+        struct EstimationConfig
+        {
+            EstimationMode mode{EstimationMode::Gated};
+
+            int gpsInterval{10};   ///< a GPS fix at every step with stepIndex % gpsInterval == 0
+            double gpsSigma{0.5};  ///< std dev of each GPS coordinate (cells)
+
+            int beams{36};            ///< K beams over 360 degrees
+            BeamModelParams beam;     ///< z_max, sigma_hit, lambda_short, mixture weights
+            double minRange{0.3};     ///< readings or predictions closer than this are dropped ("too close")
+
+            int paperInterval{4};     ///< LiDAR update every 4th step (paper)
+            int paperBeams{3};        ///< the 3 largest innovations (paper)
+            double paperRLidar{1.0};  ///< large R_lidar (cells^2), 25 sigma_hit^2
+            double paperEta{0.5};     ///< damped gain factor eta in (0, 1]
+
+            int gatedInterval{2};        ///< LiDAR update every 2nd step
+            int gatedBeams{4};           ///< at most this many surviving beams per update
+            double gatedRLidar{0.04};    ///< R_lidar (cells^2); sigma_hit^2 unless set
+            double gatedGate{6.635};     ///< chi^2(1) gate on nu^2/S (6.635 = 99 %)
+            double cornerMargin{0.05};   ///< extra distance to a face-changing corner (cells)
+            double minIncidence{0.2};    ///< smallest |cos| between beam and face normal
+
+            /** \brief Initial covariance P0 around the known start pose (eq. 11). */
+            Eigen::Matrix3d initialCovariance{Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal()};
+
+            bool usesFilter() const
+            {
+                return mode != EstimationMode::Off;
+            }
+            bool usesGps() const
+            {
+                return mode == EstimationMode::Gps || mode == EstimationMode::Paper || mode == EstimationMode::Gated;
+            }
+            bool usesLidar() const
+            {
+                return mode == EstimationMode::Paper || mode == EstimationMode::Gated;
+            }
+        };
+
+        /** \brief Checks every field; InputError naming \e where and the field (non-positive beam counts,
+            ranges or intervals, negative variances, eta outside (0, 1], a P0 that is not symmetric positive
+            definite). */
+        void validate(const EstimationConfig &config, const std::string &where);
+
+        /** \brief Reads a scenario's `estimation:` mapping (keys in docs/estimation.md; omitted keys keep the
+            defaults above; unknown keys are errors) and validates it. \e where prefixes every error, e.g.
+            "scenario.yaml: estimation". */
+        EstimationConfig fromYaml(const YAML::Node &node, const std::string &where);
+    }  // namespace estimation
+}  // namespace fleet
+
+#endif
