@@ -1,0 +1,156 @@
+// Region-graph invariants (tests/planners/support/RegionChecks) on generated grids and on every MovingAI map.
+#include <gtest/gtest.h>
+
+#include <dirent.h>
+
+#include <random>
+
+#include "core/io/MapIO.h"
+#include "planners/regions/RegionGraph.h"
+#include "tests/planners/support/RegionChecks.h"
+#include "tests/support/TestData.h"
+
+using fleet::OccupancyGrid;
+using fleet::planners::RegionGraph;
+using fleet::planners::RegionGraphOptions;
+using fleet::planners::RegionKind;
+
+namespace
+{
+    OccupancyGrid fromRows(const std::vector<std::string> &rows)
+    {
+        OccupancyGrid g(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()));
+        for (int y = 0; y < g.height(); ++y)
+            for (int x = 0; x < g.width(); ++x)
+                g.setBlocked(x, y, rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] == '@');
+        return g;
+    }
+
+    void expectValid(const OccupancyGrid &grid, const RegionGraph &graph, const std::string &what)
+    {
+        const auto bad = fleet::test::checkRegionGraph(grid, graph);
+        EXPECT_TRUE(bad.empty()) << what << ": " << bad.size() << " violations, first: " << (bad.empty() ? "" : bad[0]);
+    }
+}  // namespace
+
+TEST(RegionGraph, CorridorBetweenTwoRoomsIsAnAisleOfCapacityOne)
+{
+    // Two 3x3 rooms joined by a 5-cell corridor: the corridor is one aisle region, the rooms are open.
+    const auto grid = fromRows({"@@@@@@@@@@@@@",
+                                "@...@@@@@...@",
+                                "@...........@",
+                                "@...@@@@@...@",
+                                "@@@@@@@@@@@@@"});
+    RegionGraphOptions opt;
+    opt.tileSize = 3;
+    const RegionGraph graph(grid, opt);
+    expectValid(grid, graph, "rooms");
+    const int aisle = graph.regionOf({6, 2});
+    ASSERT_GE(aisle, 0);
+    EXPECT_EQ(graph.region(aisle).kind, RegionKind::Aisle);
+    EXPECT_EQ(graph.region(aisle).capacity, 1);
+    EXPECT_EQ(graph.region(aisle).cells.size(), 5u);  // x = 4..8 on row 2
+    EXPECT_EQ(graph.region(aisle).span, 4);
+    EXPECT_EQ(graph.neighbours(aisle).size(), 2u);
+    EXPECT_NE(graph.regionOf({1, 1}), graph.regionOf({10, 1}));
+    // The paper's flood fill would give one region here: the segmentation separates the rooms.
+    EXPECT_GE(graph.regionCount(), 3);
+}
+
+TEST(RegionGraph, LongCorridorIsCutIntoBoundedPieces)
+{
+    OccupancyGrid grid(30, 3);
+    for (int x = 0; x < 30; ++x)
+    {
+        grid.setBlocked(x, 0, true);
+        grid.setBlocked(x, 2, true);
+    }
+    RegionGraphOptions opt;
+    opt.maxAisleCells = 8;
+    const RegionGraph graph(grid, opt);
+    expectValid(grid, graph, "corridor");
+    EXPECT_EQ(graph.regionCount(), 4);  // 8 + 8 + 8 + 6
+    EXPECT_EQ(graph.edgeCount(), 3u);
+    const auto *e = graph.edge(0, 1);
+    ASSERT_NE(e, nullptr);
+    EXPECT_EQ(e->openings, 1);
+    EXPECT_EQ(e->travel, 8);  // representatives x = 3 (or 4) and x = 11 (or 12): centroid-nearest, lowest index
+}
+
+TEST(RegionGraph, OpenFloorIsTiled)
+{
+    const OccupancyGrid grid(10, 7);
+    RegionGraphOptions opt;
+    opt.tileSize = 4;
+    const RegionGraph graph(grid, opt);
+    expectValid(grid, graph, "open");
+    EXPECT_EQ(graph.regionCount(), 6);  // 3 x 2 tiles
+    EXPECT_EQ(graph.region(graph.regionOf({0, 0})).capacity, 4);
+}
+
+TEST(RegionGraph, InvariantsOnRandomGrids)
+{
+    std::mt19937_64 rng(11);
+    std::bernoulli_distribution wall(0.3);
+    for (int trial = 0; trial < 40; ++trial)
+    {
+        OccupancyGrid grid(5 + trial % 13, 4 + trial % 11);
+        for (int y = 0; y < grid.height(); ++y)
+            for (int x = 0; x < grid.width(); ++x)
+                grid.setBlocked(x, y, wall(rng));
+        RegionGraphOptions opt;
+        opt.tileSize = 1 + trial % 5;
+        opt.maxAisleCells = 1 + trial % 7;
+        opt.junctionMaxCells = trial % 6;
+        expectValid(grid, RegionGraph(grid, opt), "random trial " + std::to_string(trial));
+    }
+}
+
+TEST(RegionGraph, InvariantsOnEveryMovingAiMap)
+{
+    const std::string dir = fleet::test::sharedPath("benchmarks/movingai/maps");
+    DIR *d = opendir(dir.c_str());
+    ASSERT_NE(d, nullptr) << dir;
+    int maps = 0;
+    while (dirent *entry = readdir(d))
+    {
+        const std::string name = entry->d_name;
+        if (name.size() < 4 || name.substr(name.size() - 4) != ".map")
+            continue;
+        const auto grid = fleet::readMovingAiMap(dir + "/" + name);
+        const RegionGraph graph(grid);
+        expectValid(grid, graph, name);
+        // Every region is bounded: far fewer cells per region than the map has.
+        std::size_t largest = 0;
+        for (const auto &r : graph.regions())
+            largest = std::max(largest, r.cells.size());
+        EXPECT_LE(largest, 16u) << name;
+        ++maps;
+    }
+    closedir(d);
+    EXPECT_EQ(maps, 12);
+}
+
+TEST(RegionGraph, WarehouseAislesHaveCapacityOne)
+{
+    const auto grid = fleet::readMovingAiMap(fleet::test::sharedPath("benchmarks/movingai/maps/warehouse-10-20-10-2-1.map"));
+    const RegionGraph graph(grid);
+    // Row 4 between two shelf columns (x = 27..35) is a one-wide aisle; x = 36 on it is a junction.
+    const int aisle = graph.regionOf({30, 4});
+    EXPECT_EQ(graph.region(aisle).kind, RegionKind::Aisle);
+    EXPECT_EQ(graph.region(aisle).capacity, 1);
+    EXPECT_EQ(graph.regionOf({27, 4}), aisle);
+    EXPECT_EQ(graph.regionOf({35, 4}), aisle);
+    EXPECT_EQ(graph.region(graph.regionOf({36, 4})).kind, RegionKind::Junction);
+    EXPECT_EQ(graph.region(graph.regionOf({5, 5})).kind, RegionKind::Open);
+}
+
+TEST(RegionGraph, DeterministicForTheSameGrid)
+{
+    const auto grid = fleet::readMovingAiMap(fleet::test::sharedPath("benchmarks/movingai/maps/room-32-32-4.map"));
+    const RegionGraph a(grid), b(grid);
+    ASSERT_EQ(a.regionCount(), b.regionCount());
+    for (int y = 0; y < grid.height(); ++y)
+        for (int x = 0; x < grid.width(); ++x)
+            EXPECT_EQ(a.regionOf({x, y}), b.regionOf({x, y}));
+}
