@@ -1,0 +1,110 @@
+#ifndef FLEET_ALLOCATION_ALLOCATOR_
+#define FLEET_ALLOCATION_ALLOCATOR_
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "allocation/AllocationProblem.h"
+#include "allocation/Params.h"
+
+namespace fleet
+{
+    namespace allocation
+    {
+        /** \brief One entry (T_j, s_j, f_j) of a robot's schedule, eq. (14), for the nominal plan (nominal travel
+            times, every attempt succeeding). \e onTime is false only for allocators that do no feasibility
+            reasoning (nearest): such an entry is attempted late and fails. */
+        struct PlannedTask
+        {
+            int task{0};  ///< task id
+            double start{0.0};
+            double finish{0.0};
+            bool onTime{true};
+        };
+
+        struct RobotAssignment
+        {
+            int robot{0};  ///< robot id
+            std::vector<PlannedTask> plan;
+            double expectedUtility{0.0};  ///< this robot's expected utility under the problem's model
+        };
+
+        /** \brief One outcome of an attempt in a SCoBA policy tree: travel outcome k and success or failure (or a
+            late arrival), with its probability given the attempt, and the decision node that follows (-1 = stop). */
+        struct PolicyBranch
+        {
+            double probability{0.0};
+            double arrival{0.0};
+            double start{0.0};
+            double freeAt{0.0};  ///< when the robot is free again
+            bool onTime{true};
+            bool success{false};
+            int next{-1};
+        };
+
+        /** \brief A decision node of a per-robot policy: attempt \e task (id) departing at \e time, or stop
+            (task = -1, no branches). \e value is the expected utility from here on. */
+        struct PolicyNode
+        {
+            int task{-1};
+            double time{0.0};
+            double value{0.0};
+            std::vector<PolicyBranch> branches;
+        };
+
+        /** \brief A robot's conditional plan (notes/scoba.md 1): node 0 is the root. */
+        struct PolicyTree
+        {
+            int robot{0};
+            double value{0.0};
+            std::vector<PolicyNode> nodes;
+            bool truncated{false};  ///< the node cap was reached while writing it out
+        };
+
+        /** \brief What every allocator returns. */
+        struct AllocationResult
+        {
+            std::string solver;
+            std::vector<RobotAssignment> assignments;  ///< one per robot, ascending robot id
+            double expectedUtility{0.0};              ///< under the problem's model, a task counted once
+            std::size_t nodesExpanded{0};             ///< solver-specific search effort (see docs/allocation.md)
+            std::size_t lowLevelStates{0};            ///< SCoBA: per-robot search states solved
+            double runtimeSeconds{0.0};
+            /** \brief True when the result is proven optimal for the solver's objective (SCoBA: the partition
+                objective of notes/scoba.md 3.3 under the model; exact: the deterministic model). */
+            bool certified{false};
+            bool budgetExhausted{false};
+            double gapBound{0.0};  ///< upper bound on (optimum - expectedUtility) when not certified, if known
+            std::string note;
+            std::vector<PolicyTree> policyTrees;  ///< SCoBA, when requested
+        };
+
+        /** \brief The common interface: build an AllocationProblem for the current epoch, call allocate(). */
+        class Allocator
+        {
+        public:
+            virtual ~Allocator() = default;
+            virtual std::string name() const = 0;
+            virtual AllocationResult allocate(const AllocationProblem &problem) = 0;
+            Params &params()
+            {
+                return params_;
+            }
+            const Params &params() const
+            {
+                return params_;
+            }
+
+        protected:
+            Params params_;
+        };
+
+        /** \brief scoba, ratio, nearest, cbba, exact. Throws InputError("--solver", ...) on another name. */
+        std::unique_ptr<Allocator> makeAllocator(const std::string &name);
+        std::vector<std::string> allocatorNames();
+    }  // namespace allocation
+}  // namespace fleet
+
+#endif

@@ -1,0 +1,42 @@
+#ifndef FLEET_ALLOCATION_CBBAALLOCATOR_
+#define FLEET_ALLOCATION_CBBAALLOCATOR_
+
+#include <cstddef>
+#include <vector>
+
+#include "allocation/Allocator.h"
+
+namespace fleet
+{
+    namespace allocation
+    {
+        /** \brief The consensus-based bundle algorithm (Choi, Brunet, How, IEEE T-RO 2009) with time windows, run
+            synchronously on a fully connected network. Phase 1: each robot greedily grows its bundle by the task
+            of largest marginal score (best insertion position in its path that keeps every task of the path inside
+            its window with nominal travel), bidding only where it outbids the current winner. Phase 2: per task
+            the highest bid wins (ties: smaller robot id); a robot outbid on a task drops it and everything it
+            added after it. Repeats until no bundle changes (or max_iterations).
+
+            Path score: sum of p_ij u_j exp(-(f_j - now) / discount_time), the time-discounted reward of the CBBA
+            paper, so that nearer robots outbid farther ones for the same task. Bids are capped by the previous bid
+            of the bundle (non-increasing bids, which keeps the marginal gains diminishing and the iteration
+            convergent). The final allocation is scored by the common objective (expected utility). */
+        class CbbaAllocator : public Allocator
+        {
+        public:
+            CbbaAllocator();
+            std::string name() const override
+            {
+                return "cbba";
+            }
+            AllocationResult allocate(const AllocationProblem &problem) override;
+
+        private:
+            double discountTime_{0.0};  ///< 0: the horizon (latest deadline - now)
+            double maxIterations_{1000};
+            double maxBundle_{0.0};  ///< 0: no limit
+        };
+    }  // namespace allocation
+}  // namespace fleet
+
+#endif

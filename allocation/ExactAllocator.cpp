@@ -1,0 +1,183 @@
+#include "allocation/ExactAllocator.h"
+
+#include <chrono>
+#include <limits>
+
+#include "allocation/RouteEvaluation.h"
+#include "core/Error.h"
+
+namespace fleet
+{
+    namespace allocation
+    {
+        namespace
+        {
+            constexpr double kInf = std::numeric_limits<double>::infinity();
+
+            /** E[S * m + j]: earliest finish serving exactly S and ending at j; pred: the task before j (-1 first). */
+            struct RouteTable
+            {
+                std::vector<double> finish;
+                std::vector<int> pred;
+            };
+
+            RouteTable earliestFinish(const AllocationProblem &p, std::size_t robot)
+            {
+                const std::size_t m = p.taskCount();
+                const std::size_t sets = std::size_t{1} << m;
+                RouteTable table{std::vector<double>(sets * m, kInf), std::vector<int>(sets * m, -1)};
+                auto serve = [&](double arrival, std::size_t j) {
+                    const Task &t = p.task(j);
+                    const double finish = std::max(t.release, arrival) + t.duration;
+                    return finish <= t.deadline ? finish : kInf;
+                };
+                const double t0 = p.robotStartTime(robot);
+                for (std::size_t j = 0; j < m; ++j)
+                    table.finish[(std::size_t{1} << j) * m + j] = serve(t0 + p.robotToTask(robot, j), j);
+                for (std::size_t s = 1; s < sets; ++s)
+                    for (std::size_t i = 0; i < m; ++i)
+                    {
+                        const double fi = table.finish[s * m + i];
+                        if (!(fi < kInf))
+                            continue;
+                        for (std::size_t j = 0; j < m; ++j)
+                        {
+                            if (s & (std::size_t{1} << j))
+                                continue;
+                            const double fj = serve(fi + p.taskToTask(i, j), j);
+                            const std::size_t idx = (s | (std::size_t{1} << j)) * m + j;
+                            if (fj < table.finish[idx])
+                            {
+                                table.finish[idx] = fj;
+                                table.pred[idx] = static_cast<int>(i);
+                            }
+                        }
+                    }
+                return table;
+            }
+        }  // namespace
+
+        ExactAllocator::ExactAllocator()
+        {
+            params_.declareParam(
+                "max_tasks",
+                [this](double v) {
+                    if (!(v >= 1.0 && v <= 20.0))
+                        throw InputError("--param max_tasks", "must be in [1, 20]");
+                    maxTasks_ = v;
+                },
+                [this] { return maxTasks_; }, "largest instance (tasks) the oracle accepts");
+        }
+
+        std::vector<double> ExactAllocator::robotSubsetValues(const AllocationProblem &problem, std::size_t robot)
+        {
+            const std::size_t m = problem.taskCount();
+            const RouteTable table = earliestFinish(problem, robot);
+            std::vector<double> value(std::size_t{1} << m, 0.0);
+            for (std::size_t s = 1; s < value.size(); ++s)
+            {
+                bool servable = false;
+                for (std::size_t j = 0; j < m && !servable; ++j)
+                    servable = table.finish[s * m + j] < kInf;
+                if (!servable)
+                    continue;
+                for (std::size_t j = 0; j < m; ++j)
+                    if (s & (std::size_t{1} << j))
+                        value[s] += problem.success(robot, j) * problem.task(j).utility;
+            }
+            return value;
+        }
+
+        std::vector<int> ExactAllocator::routeFor(const AllocationProblem &problem, std::size_t robot, unsigned subset)
+        {
+            const std::size_t m = problem.taskCount();
+            if (subset == 0)
+                return {};
+            const RouteTable table = earliestFinish(problem, robot);
+            int last = -1;
+            for (std::size_t j = 0; j < m; ++j)
+                if (table.finish[subset * m + j] < kInf &&
+                    (last < 0 || table.finish[subset * m + j] < table.finish[subset * m + static_cast<std::size_t>(last)]))
+                    last = static_cast<int>(j);
+            std::vector<int> route;
+            for (std::size_t s = subset; last >= 0;)
+            {
+                route.insert(route.begin(), last);
+                const int before = table.pred[s * m + static_cast<std::size_t>(last)];
+                s &= ~(std::size_t{1} << static_cast<std::size_t>(last));
+                last = before;
+            }
+            return route;
+        }
+
+        AllocationResult ExactAllocator::allocate(const AllocationProblem &problem)
+        {
+            const auto clockStart = std::chrono::steady_clock::now();
+            const std::size_t n = problem.robotCount();
+            const std::size_t m = problem.taskCount();
+            if (m > static_cast<std::size_t>(maxTasks_))
+                throw InputError("--solver exact", std::to_string(m) + " tasks exceed max_tasks = " +
+                                                       std::to_string(static_cast<int>(maxTasks_)));
+            const std::size_t sets = std::size_t{1} << m;
+            // best[i][S]: best servable subset of S for robot i (value and witness), by closure over subsets.
+            std::vector<std::vector<double>> best(n);
+            std::vector<std::vector<unsigned>> witness(n, std::vector<unsigned>(sets));
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                best[i] = robotSubsetValues(problem, i);
+                for (std::size_t s = 0; s < sets; ++s)
+                    witness[i][s] = best[i][s] > 0.0 ? static_cast<unsigned>(s) : 0u;
+                for (std::size_t b = 0; b < m; ++b)
+                    for (std::size_t s = 0; s < sets; ++s)
+                        if ((s >> b & 1u) && best[i][s ^ (std::size_t{1} << b)] > best[i][s])
+                        {
+                            best[i][s] = best[i][s ^ (std::size_t{1} << b)];
+                            witness[i][s] = witness[i][s ^ (std::size_t{1} << b)];
+                        }
+            }
+            // g[i][S]: best utility of robots 0..i on tasks S; choice[i][S]: the part T given to robot i.
+            std::vector<std::vector<double>> g(n, std::vector<double>(sets, 0.0));
+            std::vector<std::vector<unsigned>> choice(n, std::vector<unsigned>(sets, 0u));
+            std::size_t evaluated = 0;
+            for (std::size_t s = 0; s < sets && n > 0; ++s)
+            {
+                g[0][s] = best[0][s];
+                choice[0][s] = static_cast<unsigned>(s);
+            }
+            for (std::size_t i = 1; i < n; ++i)
+                for (std::size_t s = 0; s < sets; ++s)
+                {
+                    double bestValue = -1.0;
+                    for (std::size_t t = s;; t = (t - 1) & s)  // every T within S, including the empty set
+                    {
+                        ++evaluated;
+                        const double v = g[i - 1][s ^ t] + best[i][t];
+                        if (v > bestValue)
+                        {
+                            bestValue = v;
+                            choice[i][s] = static_cast<unsigned>(t);
+                        }
+                        if (t == 0)
+                            break;
+                    }
+                    g[i][s] = bestValue;
+                }
+            std::vector<std::vector<int>> routes(n);
+            std::size_t s = sets - 1;
+            for (std::size_t i = n; i-- > 0;)
+            {
+                const unsigned t = choice[i][s];
+                routes[i] = routeFor(problem, i, witness[i][t]);
+                s ^= t;
+            }
+            AllocationResult result = routeResult(name(), problem, routes);
+            result.nodesExpanded = evaluated;
+            result.certified = problem.deterministicLimit();
+            if (!result.certified)
+                result.note = "exact for nominal travel times only; expected utility evaluated under the model";
+            result.runtimeSeconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
+            return result;
+        }
+    }  // namespace allocation
+}  // namespace fleet

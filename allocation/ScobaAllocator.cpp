@@ -1,0 +1,208 @@
+#include "allocation/ScobaAllocator.h"
+
+#include <chrono>
+#include <queue>
+
+#include "allocation/RouteEvaluation.h"
+#include "allocation/TaskSet.h"
+#include "allocation/scoba/PolicySearch.h"
+
+namespace fleet
+{
+    namespace allocation
+    {
+        namespace
+        {
+            /** A high-level node: each robot's allowed set, optimal value and USED set within it. */
+            struct SearchNode
+            {
+                std::vector<TaskSet> allowed;
+                std::vector<double> values;
+                std::vector<TaskSet> used;
+                double total{0.0};
+                std::size_t serial{0};
+            };
+
+            struct Conflict
+            {
+                std::size_t task;
+                std::vector<std::size_t> robots;
+            };
+
+            /** The smallest task index on the USED sets of two or more robots, with those robots. */
+            bool findConflict(const SearchNode &n, std::size_t taskCount, Conflict &out)
+            {
+                TaskSet seen(taskCount);
+                std::size_t first = taskCount;
+                for (const TaskSet &u : n.used)
+                {
+                    first = std::min(first, u.firstCommon(seen));
+                    seen |= u;
+                }
+                if (first == taskCount)
+                    return false;
+                out.task = first;
+                out.robots.clear();
+                for (std::size_t i = 0; i < n.used.size(); ++i)
+                    if (n.used[i].test(first))
+                        out.robots.push_back(i);
+                return true;
+            }
+
+            void replan(SearchNode &n, std::size_t i, scoba::PolicySearch &search)
+            {
+                n.total -= n.values[i];
+                n.values[i] = search.value(i, n.allowed[i]);
+                n.used[i] = search.used(i, n.allowed[i]);
+                n.total += n.values[i];
+            }
+
+            double sum(const std::vector<double> &v)
+            {
+                double s = 0.0;
+                for (double x : v)
+                    s += x;
+                return s;
+            }
+
+            /** Budget exhausted: resolve the remaining conflicts greedily, deterministically. */
+            void repair(SearchNode &n, std::size_t taskCount, scoba::PolicySearch &search)
+            {
+                Conflict c;
+                while (findConflict(n, taskCount, c))
+                {
+                    std::size_t keeper = c.robots.front();
+                    double worstLoss = -1.0;
+                    for (std::size_t k : c.robots)
+                    {
+                        TaskSet without = n.allowed[k];
+                        without.reset(c.task);
+                        const double loss = n.values[k] - search.value(k, without);
+                        if (loss > worstLoss)
+                        {
+                            worstLoss = loss;
+                            keeper = k;
+                        }
+                    }
+                    for (std::size_t k : c.robots)
+                        if (k != keeper)
+                        {
+                            n.allowed[k].reset(c.task);
+                            replan(n, k, search);
+                        }
+                }
+                n.total = sum(n.values);
+            }
+
+            struct ByValue
+            {
+                bool operator()(const SearchNode *a, const SearchNode *b) const
+                {
+                    // max-heap on value; equal values pop in creation order
+                    if (a->total != b->total)
+                        return a->total < b->total;
+                    return a->serial > b->serial;
+                }
+            };
+        }  // namespace
+
+        ScobaAllocator::ScobaAllocator()
+        {
+            params_.declareParam(
+                "node_budget", [this](double v) { setNodeBudget(v); },
+                [this] { return static_cast<double>(nodeBudget_); },
+                "high-level nodes expanded before the deterministic repair");
+            params_.declareParam(
+                "time_budget", [this](double v) { setTimeBudget(v); }, [this] { return timeBudget_; },
+                "seconds before the repair (0 = none; not deterministic, use node_budget for reproducible runs)");
+            params_.declareParam(
+                "policy_tree", [this](double v) { setPolicyTrees(v != 0.0); },
+                [this] { return policyTrees_ ? 1.0 : 0.0; }, "1 = return each robot's policy tree");
+            params_.declareParam(
+                "tree_node_cap", [this](double v) { setTreeNodeCap(v); },
+                [this] { return static_cast<double>(treeNodeCap_); }, "most decision nodes written per tree");
+        }
+
+        AllocationResult ScobaAllocator::allocate(const AllocationProblem &problem)
+        {
+            const auto clockStart = std::chrono::steady_clock::now();
+            auto elapsed = [&] {
+                return std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
+            };
+            const std::size_t n = problem.robotCount();
+            const std::size_t m = problem.taskCount();
+            scoba::PolicySearch search(problem);  // one memo per planning epoch, fresh every call (defect 10)
+
+            std::vector<std::unique_ptr<SearchNode>> nodes;
+            std::priority_queue<const SearchNode *, std::vector<const SearchNode *>, ByValue> open;
+            auto root = std::make_unique<SearchNode>();
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                root->allowed.push_back(search.feasibleFromStart(i));
+                root->values.push_back(search.value(i, root->allowed[i]));
+                root->used.push_back(search.used(i, root->allowed[i]));
+            }
+            root->total = sum(root->values);
+            open.push(root.get());
+            nodes.push_back(std::move(root));
+
+            AllocationResult result;
+            result.solver = name();
+            SearchNode final;
+            std::size_t expanded = 0;
+            Conflict conflict;
+            while (true)
+            {
+                const SearchNode *best = open.top();
+                open.pop();
+                if (!findConflict(*best, m, conflict))
+                {
+                    final = *best;
+                    result.certified = true;
+                    break;
+                }
+                if (expanded >= nodeBudget_ || (timeBudget_ > 0.0 && elapsed() > timeBudget_))
+                {
+                    final = *best;
+                    repair(final, m, search);
+                    result.budgetExhausted = true;
+                    result.gapBound = std::max(0.0, best->total - final.total);
+                    result.note = "budget exhausted after " + std::to_string(expanded) +
+                                  " high-level nodes: conflicts repaired greedily, result not certified optimal";
+                    break;
+                }
+                ++expanded;
+                for (std::size_t keeper : conflict.robots)  // ascending robot index = ascending id
+                {
+                    auto child = std::make_unique<SearchNode>(*best);
+                    child->serial = nodes.size();
+                    for (std::size_t i : conflict.robots)
+                        if (i != keeper)
+                        {
+                            child->allowed[i].reset(conflict.task);
+                            replan(*child, i, search);
+                        }
+                    child->total = sum(child->values);
+                    open.push(child.get());
+                    nodes.push_back(std::move(child));
+                }
+            }
+
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                RobotAssignment a;
+                a.robot = problem.robot(i).id;
+                a.plan = nominalSchedule(problem, i, search.nominalRoute(i, final.allowed[i]));
+                a.expectedUtility = final.values[i];
+                result.assignments.push_back(std::move(a));
+                if (policyTrees_)
+                    result.policyTrees.push_back(search.tree(i, final.allowed[i], treeNodeCap_));
+            }
+            result.expectedUtility = final.total;
+            result.nodesExpanded = expanded;
+            result.lowLevelStates = search.statesSolved();
+            result.runtimeSeconds = elapsed();
+            return result;
+        }
+    }  // namespace allocation
+}  // namespace fleet

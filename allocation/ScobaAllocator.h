@@ -1,0 +1,65 @@
+#ifndef FLEET_ALLOCATION_SCOBAALLOCATOR_
+#define FLEET_ALLOCATION_SCOBAALLOCATOR_
+
+#include <cstddef>
+
+#include "allocation/Allocator.h"
+
+namespace fleet
+{
+    namespace allocation
+    {
+        /** \brief SCoBA (Choudhury et al., RSS 2020), as specified in notes/scoba.md 3.2-3.3 for the warehouse
+            model of paper §III-A: per robot an exact expectimax policy tree (scoba::PolicySearch), and across robots
+            a best-first conflict-based search over tasks that lie on the reachable branches of more than one
+            robot's policy. A conflict on task j among robots K branches into |K| children, child k keeping j and
+            the others losing it (only it) and replanning; the node value is the sum of the per-robot values; the
+            first conflict-free node popped is optimal for the partition objective
+            J = max over disjoint S_1..S_n of sum_i V_i*(S_i). Ties: equal values pop in creation order; children
+            are created in ascending robot id; the conflict chosen is the smallest task id.
+
+            If the node budget (deterministic) or the time budget runs out, the popped node is repaired
+            deterministically (the smallest-id conflicting task goes to the robot that loses most without it) and
+            the result says so: certified = false, budgetExhausted = true, gapBound = best open value - returned
+            value. The result never contains a task on two robots' policies.
+
+            Online use: call it at every replanning event with the robots' free cells and times and only the open
+            (uncommitted) tasks; committed tasks are held fixed simply by leaving them out of the problem. Each
+            free robot executes the first step of its policy (the first entry of its nominal plan). */
+        class ScobaAllocator : public Allocator
+        {
+        public:
+            ScobaAllocator();
+            std::string name() const override
+            {
+                return "scoba";
+            }
+            AllocationResult allocate(const AllocationProblem &problem) override;
+
+            void setNodeBudget(double n)
+            {
+                nodeBudget_ = static_cast<std::size_t>(n);
+            }
+            void setTimeBudget(double seconds)
+            {
+                timeBudget_ = seconds;
+            }
+            void setPolicyTrees(bool on)
+            {
+                policyTrees_ = on;
+            }
+            void setTreeNodeCap(double n)
+            {
+                treeNodeCap_ = static_cast<std::size_t>(n);
+            }
+
+        private:
+            std::size_t nodeBudget_{100000};
+            double timeBudget_{0.0};  ///< seconds, 0 = none
+            bool policyTrees_{false};
+            std::size_t treeNodeCap_{10000};
+        };
+    }  // namespace allocation
+}  // namespace fleet
+
+#endif

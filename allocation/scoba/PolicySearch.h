@@ -1,0 +1,104 @@
+#ifndef FLEET_ALLOCATION_SCOBA_POLICYSEARCH_
+#define FLEET_ALLOCATION_SCOBA_POLICYSEARCH_
+
+#include <cstddef>
+#include <unordered_map>
+#include <vector>
+
+#include "allocation/AllocationProblem.h"
+#include "allocation/Allocator.h"
+#include "allocation/TaskSet.h"
+
+namespace fleet
+{
+    namespace allocation
+    {
+        namespace scoba
+        {
+            /** \brief SCoBA's low layer (notes/scoba.md 3.2): the exact expected-utility-optimal policy of one
+                robot over an allowed task set, by branch-and-bound expectimax over states (l, t, R) with the
+                admissible bound UB(l, t, R) = sum of p_ij u_j over the tasks of R still feasible from (l, t)
+                with the fastest travel. Pruning happens only at max nodes, so stored values are exact and the
+                memo is shared by every high-level node of one planning epoch (and by all robots when p_ij does
+                not depend on the robot).
+
+                Actions are STOP (value 0) and "travel to j and attempt it" for j in R on time in some travel
+                outcome with p_ij u_j > 0 (zero-gain attempts are not actions, defect 9). Ties: value within a
+                tolerance, then earlier start, then smaller id. */
+            class PolicySearch
+            {
+            public:
+                explicit PolicySearch(const AllocationProblem &problem);
+
+                /** \brief V_i*(allowed): the optimal expected utility of robot \e robot limited to \e allowed. */
+                double value(std::size_t robot, const TaskSet &allowed);
+                /** \brief USED(pi): tasks attempted on the branches of positive probability of the optimal policy. */
+                TaskSet used(std::size_t robot, const TaskSet &allowed);
+                /** \brief The policy as a tree (shared sub-policies are written once), at most \e maxNodes nodes. */
+                PolicyTree tree(std::size_t robot, const TaskSet &allowed, std::size_t maxNodes);
+                /** \brief The task indices of the nominal branch: nominal travel, success where p > 0. */
+                std::vector<int> nominalRoute(std::size_t robot, const TaskSet &allowed);
+                /** \brief The tasks that can be on time for \e robot from its start (the root allowed set). */
+                TaskSet feasibleFromStart(std::size_t robot);
+                /** \brief Number of states solved (memo entries). */
+                std::size_t statesSolved() const
+                {
+                    return memo_.size();
+                }
+                /** \brief Counts the visits at which UB < V was observed (must stay 0: the bound is admissible). */
+                std::size_t boundViolations() const
+                {
+                    return boundViolations_;
+                }
+
+            private:
+                struct Key
+                {
+                    int loc;  ///< task index, or -(robot + 1) for a robot's start cell
+                    double t;
+                    int profile;  ///< success profile: the robot when p_ij depends on it, else 0
+                    TaskSet remaining;
+                    bool operator==(const Key &o) const
+                    {
+                        return loc == o.loc && t == o.t && profile == o.profile && remaining == o.remaining;
+                    }
+                };
+                struct KeyHash
+                {
+                    std::size_t operator()(const Key &k) const;
+                };
+                struct Entry
+                {
+                    double value;
+                    int action;  ///< task index, -1 = stop
+                };
+                /** One outcome of attempting a task: probability, success flag, where the robot is free. */
+                struct Outcome
+                {
+                    double probability;
+                    double arrival;
+                    double start;
+                    double freeAt;
+                    bool onTime;
+                    bool success;
+                };
+
+                Key rootKey(std::size_t robot, const TaskSet &allowed);
+                double travel(int loc, std::size_t robot, std::size_t j) const;
+                bool possiblyOnTime(int loc, std::size_t robot, double t, std::size_t j) const;
+                double earliestStart(int loc, std::size_t robot, double t, std::size_t j) const;
+                Key successor(const Key &k, std::size_t robot, std::size_t j, double t) const;
+                std::vector<Outcome> outcomes(const Key &k, std::size_t robot, std::size_t j) const;
+                double bound(const Key &k, std::size_t robot) const;
+                double actionValue(const Key &k, std::size_t robot, std::size_t j, bool useBound);
+                const Entry &solve(const Key &k, std::size_t robot);
+
+                const AllocationProblem &problem_;
+                std::unordered_map<Key, Entry, KeyHash> memo_;
+                std::size_t boundViolations_{0};
+            };
+        }  // namespace scoba
+    }  // namespace allocation
+}  // namespace fleet
+
+#endif
