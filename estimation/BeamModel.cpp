@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/Error.h"
-#include "estimation/detail/Draws.h"
+#include "core/Random.h"
 
 namespace fleet
 {
@@ -92,13 +92,13 @@ namespace fleet
         double BeamModel::sample(double zStar, std::mt19937_64 &rng) const
         {
             const double zMax = params_.maxRange;
-            const double pick = detail::uniform01(rng);
+            const double pick = uniform(rng, 0.0, 1.0);
             if (pick < wHit_)
             {
                 // Truncated normal by rejection: z* lies in [0, z_max], so at least about half the draws land.
                 for (int tries = 0; tries < 256; ++tries)
                 {
-                    const double z = zStar + detail::gaussian(rng, params_.sigmaHit);
+                    const double z = zStar + gaussian(rng, params_.sigmaHit);
                     if (z >= 0.0 && z <= zMax)
                         return z;
                 }
@@ -109,13 +109,13 @@ namespace fleet
                 if (zStar <= 0.0)
                     return 0.0;
                 const double l = params_.lambdaShort;
-                const double u = detail::uniform01(rng);
+                const double u = uniform(rng, 0.0, 1.0);
                 // Inverse CDF of the exponential truncated to [0, z*].
                 return -std::log(1.0 - u * (1.0 - std::exp(-l * zStar))) / l;
             }
             if (pick < wHit_ + wShort_ + wMax_)
                 return zMax;
-            return zMax * detail::uniform01(rng);
+            return zMax * uniform(rng, 0.0, 1.0);
         }
     }  // namespace estimation
 }  // namespace fleet

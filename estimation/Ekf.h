@@ -5,20 +5,12 @@
 
 #include "core/Localizer.h"
 #include "core/Pose.h"
+#include "core/Scenario.h"
 
 namespace fleet
 {
     namespace estimation
     {
-        /** \brief Standard deviations of the noise the simulator adds to the executed controls:
-            v' = v + N(0, sigma_v^2), omega' = omega + N(0, sigma_omega^2). The filter's process noise must be
-            this same model for its covariance to be consistent. */
-        struct ActuationNoise
-        {
-            double sigmaV{0.0};
-            double sigmaOmega{0.0};
-        };
-
         /** \brief Extended Kalman filter over the pose (x, y, theta) of paper §III-H. Predict uses the
             unicycle model of eqs. (22)-(24) with F = df/dx and Q = V M V^T (noise on the controls, M =
             diag(sigma_v^2, sigma_omega^2)); every update uses the Joseph form, solves S by LDLT, symmetrises
@@ -42,7 +34,9 @@ namespace fleet
                 return {mean_.x(), mean_.y(), mean_.z()};
             }
 
-            /** \brief mu- = f(mu, u), P- = F P F^T + V M V^T, both Jacobians at the prior mean. */
+            /** \brief mu- = f(mu, u), P- = F P F^T + V M V^T, both Jacobians at the prior mean. The noise model
+                is the simulator's (core/Episode.cpp): a robot commanded (0, 0) stands still exactly, so Q = 0
+                for that step. */
             void predict(const Control &u, double dt, const ActuationNoise &noise);
 
             /** \brief GPS fix z = (x, y) + N(0, sigma^2 I), H = [I2 0]; returns the NIS y^T S^-1 y. */

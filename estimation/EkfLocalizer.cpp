@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "estimation/detail/Draws.h"
+#include "core/Random.h"
 
 namespace fleet
 {
@@ -74,8 +74,8 @@ namespace fleet
 
         void EkfLocalizer::senseGps(const Pose &truePose, std::mt19937_64 &rng)
         {
-            const double zx = truePose.x + detail::gaussian(rng, config_.gpsSigma);
-            const double zy = truePose.y + detail::gaussian(rng, config_.gpsSigma);
+            const double zx = truePose.x + gaussian(rng, config_.gpsSigma);
+            const double zy = truePose.y + gaussian(rng, config_.gpsSigma);
             stats_.gpsNisSum += ekf_.updatePosition(Eigen::Vector2d(zx, zy), config_.gpsSigma);
             ++stats_.gpsUpdates;
         }
