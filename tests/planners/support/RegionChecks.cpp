@@ -202,7 +202,8 @@ namespace fleet
                                                      const std::vector<TimedCells> &paths, int margin)
         {
             std::vector<std::string> bad;
-            std::map<std::pair<int, int>, std::set<int>> occupants;  // (region, t) -> robots
+            // (region, t) -> robot -> whether this presence belongs to the robot's first, initial stay.
+            std::map<std::pair<int, int>, std::map<int, bool>> occupants;
             for (std::size_t i = 0; i < paths.size(); ++i)
             {
                 const auto &p = paths[i];
@@ -214,22 +215,38 @@ namespace fleet
                         bad.push_back("robot " + std::to_string(i) + " jumps at step " + std::to_string(k));
                 }
                 const int steps = static_cast<int>(p.cells.size()) + p.hold;
+                bool initial = true;
                 for (int k = 0; k < steps; ++k)
                 {
                     const Cell c = p.cells[static_cast<std::size_t>(std::min<int>(k, static_cast<int>(p.cells.size()) - 1))];
                     const int region = graph.regionOf(c);
+                    initial = initial && region == graph.regionOf(p.cells.front());
                     for (int extra = 0; extra <= margin; ++extra)
-                        occupants[{region, p.start + k + extra}].insert(static_cast<int>(i));
+                    {
+                        auto &slot = occupants[{region, p.start + k + extra}];
+                        auto it = slot.find(static_cast<int>(i));
+                        if (it == slot.end())
+                            slot[static_cast<int>(i)] = initial;
+                        else
+                            it->second = it->second || initial;
+                    }
                 }
             }
             for (const auto &entry : occupants)
-                if (static_cast<int>(entry.second.size()) > graph.region(entry.first.first).capacity && bad.size() < 20)
+            {
+                int starters = 0;
+                for (const auto &o : entry.second)
+                    starters += o.second;
+                const int capacity = graph.region(entry.first.first).capacity;
+                if (static_cast<int>(entry.second.size()) > std::max(capacity, starters) && bad.size() < 20)
                 {
                     std::ostringstream m;
-                    m << "region " << entry.first.first << " (capacity " << graph.region(entry.first.first).capacity
-                      << ") holds " << entry.second.size() << " robots at t=" << entry.first.second;
+                    m << "region " << entry.first.first << " (capacity " << capacity << ") holds "
+                      << entry.second.size() << " robots (" << starters << " still in their start stay) at t="
+                      << entry.first.second;
                     bad.push_back(m.str());
                 }
+            }
             return bad;
         }
     }  // namespace test

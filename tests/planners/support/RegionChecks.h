@@ -36,7 +36,9 @@ namespace fleet
 
         /** \brief Region-time conflicts by brute force over time steps: a robot occupies the region of its cell at
             every step t, and keeps occupying a region it left for \e margin more steps; a conflict is a
-            (region, t) with more occupants than the region's capacity. Returns one message per conflict (capped
+            (region, t) with more occupants than max(capacity, number of them still in the stay they started in):
+            robots that start together in a region are there already and may share it until they leave, but no
+            other robot may join them beyond capacity. Returns one message per conflict (capped
             at 20). Also reports paths that jump (not a 4-neighbour move or a wait) or enter blocked cells. */
         std::vector<std::string> regionTimeConflicts(const OccupancyGrid &grid, const planners::RegionGraph &graph,
                                                      const std::vector<TimedCells> &paths, int margin);

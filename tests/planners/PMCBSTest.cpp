@@ -1,0 +1,366 @@
+// PM-CBS (paper §III-D/E): region-time conflict freedom checked by an independent brute-force checker
+// (tests/planners/support/RegionChecks), constraint honouring of the low level, priorities, determinism.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/Error.h"
+#include "core/io/MapIO.h"
+#include "planners/pmcbs/PmcbsSolver.h"
+#include "planners/pmcbs/RegionSipp.h"
+#include "tests/planners/support/RegionChecks.h"
+#include "tests/support/TestData.h"
+
+using namespace fleet;
+using namespace fleet::planners;
+
+namespace
+{
+    OccupancyGrid fromRows(const std::vector<std::string> &rows)
+    {
+        OccupancyGrid g(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()));
+        for (int y = 0; y < g.height(); ++y)
+            for (int x = 0; x < g.width(); ++x)
+                g.setBlocked(x, y, rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] == '@');
+        return g;
+    }
+
+    /** First \e k agents of a MovingAI .scen, read here (not with the project's reader) as (start, goal). */
+    std::vector<PmcbsRobot> scenRobots(const std::string &file, int k)
+    {
+        std::ifstream in(test::sharedPath("benchmarks/movingai/scen/" + file));
+        std::string line;
+        std::getline(in, line);
+        std::vector<PmcbsRobot> out;
+        while (static_cast<int>(out.size()) < k && std::getline(in, line))
+        {
+            std::istringstream fields(line);
+            std::string bucket, map, w, h;
+            PmcbsRobot r;
+            fields >> bucket >> map >> w >> h >> r.start.x >> r.start.y >> r.goal.x >> r.goal.y;
+            out.push_back(r);
+        }
+        return out;
+    }
+
+    /** Checks a solved result with the independent checker and the plan's own consistency. */
+    void expectConflictFree(const OccupancyGrid &grid, const RegionGraph &graph, const std::vector<PmcbsRobot> &robots,
+                            const PmcbsResult &result, int margin)
+    {
+        ASSERT_EQ(result.status, PmcbsStatus::Solved) << result.message;
+        ASSERT_EQ(result.plans.size(), robots.size());
+        std::vector<test::TimedCells> timed;
+        for (std::size_t i = 0; i < robots.size(); ++i)
+        {
+            const auto &p = result.plans[i];
+            ASSERT_FALSE(p.cells.empty());
+            EXPECT_EQ(p.cells.front().cell, robots[i].start) << "robot " << i;
+            EXPECT_EQ(p.cells.back().cell, robots[i].goal) << "robot " << i;
+            for (std::size_t k = 1; k < p.cells.size(); ++k)
+                ASSERT_EQ(p.cells[k].t, p.cells[k - 1].t + 1) << "one cell per step";
+            // The robot does not leave its start cell before its earliest start.
+            for (const auto &c : p.cells)
+                if (c.t <= robots[i].earliestStart)
+                    EXPECT_EQ(c.cell, robots[i].start);
+            // The cells agree with the region plan: at every step the robot is in the region the plan says.
+            for (const auto &c : p.cells)
+            {
+                int expected = -1;
+                for (const auto &v : p.regions)
+                    if (v.tIn <= c.t && c.t < v.tOut)
+                        expected = v.region;
+                EXPECT_EQ(graph.regionOf(c.cell), expected) << "robot " << i << " t=" << c.t;
+            }
+            test::TimedCells tc;
+            tc.start = p.cells.front().t;
+            for (const auto &c : p.cells)
+                tc.cells.push_back(c.cell);
+            tc.hold = robots[i].service;
+            timed.push_back(tc);
+        }
+        const auto bad = test::regionTimeConflicts(grid, graph, timed, margin);
+        EXPECT_TRUE(bad.empty()) << bad.size() << " problems, first: " << (bad.empty() ? "" : bad[0]);
+        // Entry order: per region, the k-th listed robot entered no earlier than the (k-1)-th (entry steps read
+        // off the refined cells), and every entry is listed.
+        for (int r = 0; r < graph.regionCount(); ++r)
+        {
+            std::vector<std::vector<int>> entryTimes(robots.size());
+            std::size_t total = 0;
+            for (std::size_t i = 0; i < robots.size(); ++i)
+            {
+                const auto &cells = result.plans[i].cells;
+                for (std::size_t k = 0; k < cells.size(); ++k)
+                    if (graph.regionOf(cells[k].cell) == r && (k == 0 || graph.regionOf(cells[k - 1].cell) != r))
+                        entryTimes[i].push_back(cells[k].t);
+                total += entryTimes[i].size();
+            }
+            const auto &order = result.entryOrder[static_cast<std::size_t>(r)];
+            ASSERT_EQ(order.size(), total) << "region " << r;
+            std::vector<std::size_t> seen(robots.size(), 0);
+            int last = -1;
+            for (int robot : order)
+            {
+                const auto &times = entryTimes[static_cast<std::size_t>(robot)];
+                ASSERT_LT(seen[static_cast<std::size_t>(robot)], times.size());
+                const int t = times[seen[static_cast<std::size_t>(robot)]++];
+                EXPECT_GE(t, last) << "region " << r << " entry order";
+                last = t;
+            }
+        }
+    }
+
+    // Two rooms joined by a one-wide corridor (an aisle of capacity 1).
+    const std::vector<std::string> kRooms = {"@@@@@@@@@@@@@",
+                                             "@...@@@@@...@",
+                                             "@...........@",
+                                             "@...@@@@@...@",
+                                             "@@@@@@@@@@@@@"};
+}  // namespace
+
+TEST(PMCBS, OpposingRobotsTakeTurnsInACorridor)
+{
+    const auto grid = fromRows(kRooms);
+    RegionGraphOptions go;
+    go.tileSize = 3;
+    const RegionGraph graph(grid, go);
+    std::vector<PmcbsRobot> robots(2);
+    robots[0].start = {1, 2};
+    robots[0].goal = {11, 2};
+    robots[1].start = {11, 1};
+    robots[1].goal = {1, 1};
+    const auto result = solvePmcbs(graph, robots);
+    expectConflictFree(grid, graph, robots, result, 1);
+    // Without waiting both would be in the corridor at once: one of them must arrive later than alone.
+    const int aisle = graph.regionOf({6, 2});
+    const auto &order = result.entryOrder[static_cast<std::size_t>(aisle)];
+    ASSERT_EQ(order.size(), 2u);
+}
+
+TEST(PMCBS, EarlierDeadlineGoesFirst)
+{
+    // Two 6x5 rooms (one region each, capacity 7) joined by a 5-cell aisle on row 3.
+    const auto grid = fromRows({"@@@@@@@@@@@@@@@@@@@",
+                                "@......@@@@@......@",
+                                "@......@@@@@......@",
+                                "@.................@",
+                                "@......@@@@@......@",
+                                "@......@@@@@......@",
+                                "@@@@@@@@@@@@@@@@@@@"});
+    RegionGraphOptions go;
+    go.tileSize = 6;
+    const RegionGraph graph(grid, go);
+    const int aisle = graph.regionOf({9, 3});
+    ASSERT_EQ(graph.region(aisle).kind, RegionKind::Aisle);
+    for (int urgent = 0; urgent < 2; ++urgent)
+    {
+        std::vector<PmcbsRobot> robots(2);
+        robots[0].start = {6, 3};
+        robots[0].goal = {17, 5};
+        robots[1].start = {12, 3};
+        robots[1].goal = {1, 5};
+        robots[static_cast<std::size_t>(urgent)].deadline = 10.0;
+        const auto result = solvePmcbs(graph, robots);
+        expectConflictFree(grid, graph, robots, result, 1);
+        EXPECT_EQ(result.priorityOrder.front(), urgent);
+        ASSERT_EQ(result.entryOrder[static_cast<std::size_t>(aisle)].size(), 2u);
+        EXPECT_EQ(result.entryOrder[static_cast<std::size_t>(aisle)].front(), urgent);
+        EXPECT_LT(result.plans[static_cast<std::size_t>(urgent)].arrival,
+                  result.plans[static_cast<std::size_t>(1 - urgent)].arrival);
+    }
+}
+
+TEST(PMCBS, LowLevelHonoursConstraints)
+{
+    const auto grid = fromRows(kRooms);
+    RegionGraphOptions go;
+    go.tileSize = 3;
+    const RegionGraph graph(grid, go);
+    const int aisle = graph.regionOf({6, 2});
+    for (int margin : {0, 1, 2})
+        for (int until : {5, 17, 40})
+        {
+            RegionSipp sipp(graph, margin);
+            RegionReservations reservations(graph, margin);
+            reservations.addConstraint({aisle, {3, until}});
+            RegionSipp::Query q;
+            q.startRegion = graph.regionOf({1, 2});
+            q.goalRegion = graph.regionOf({11, 2});
+            std::vector<RegionVisit> plan;
+            std::size_t expanded = 0;
+            ASSERT_TRUE(sipp.plan(q, reservations, plan, expanded));
+            bool crossed = false;
+            for (std::size_t k = 0; k < plan.size(); ++k)
+            {
+                const auto &v = plan[k];
+                // Consecutive stays: adjacent regions, long enough to cross each region.
+                if (k + 1 < plan.size())
+                {
+                    EXPECT_EQ(v.tOut, plan[k + 1].tIn);
+                    EXPECT_NE(graph.edge(v.region, plan[k + 1].region), nullptr);
+                    EXPECT_GE(v.tOut - v.tIn, graph.region(v.region).span + 1);
+                }
+                if (v.region == aisle)
+                {
+                    crossed = true;
+                    EXPECT_TRUE(v.tOut + margin <= 3 || v.tIn >= until) << "stay overlaps the constraint";
+                }
+            }
+            EXPECT_TRUE(crossed);
+            // With the aisle closed until `until`, the earliest arrival is bounded below by it.
+            if (until > 5)
+                EXPECT_GE(plan.back().tIn, until);
+        }
+}
+
+TEST(PMCBS, RegionGraphRefinesIntoCells)
+{
+    const auto grid = fromRows(kRooms);
+    RegionGraphOptions go;
+    go.tileSize = 3;
+    const RegionGraph graph(grid, go);
+    std::vector<PmcbsRobot> robots(1);
+    robots[0].start = {1, 3};
+    robots[0].goal = {11, 1};
+    robots[0].earliestStart = 4;
+    robots[0].service = 3;
+    const auto result = solvePmcbs(graph, robots);
+    expectConflictFree(grid, graph, robots, result, 1);
+    // Alone on the map the cells follow a shortest path (12 moves); region dwell bounds may add waits.
+    int moves = 0;
+    for (std::size_t k = 1; k < result.plans[0].cells.size(); ++k)
+        moves += result.plans[0].cells[k].cell != result.plans[0].cells[k - 1].cell;
+    EXPECT_EQ(moves, 12);
+    EXPECT_GE(result.plans[0].arrival, 4 + 12);
+}
+
+TEST(PMCBS, WarehouseFiftyRobotsAreRegionTimeConflictFree)
+{
+    const auto grid = readMovingAiMap(test::sharedPath("benchmarks/movingai/maps/warehouse-10-20-10-2-1.map"));
+    const RegionGraph graph(grid);
+    auto robots = scenRobots("warehouse-10-20-10-2-1-random-1.scen", 50);
+    for (std::size_t i = 0; i < robots.size(); ++i)
+    {
+        robots[i].service = static_cast<int>(i % 3);
+        robots[i].earliestStart = static_cast<int>(i % 5);
+        robots[i].deadline = 100.0 + static_cast<double>((i * 37) % 50);
+    }
+    PmcbsOptions opt;
+    opt.timeLimit = 30.0;
+    const auto result = solvePmcbs(graph, robots, opt);
+    expectConflictFree(grid, graph, robots, result, opt.margin);
+}
+
+TEST(PMCBS, InstantConstraintsAndMarginZeroAlsoConflictFree)
+{
+    const auto grid = readMovingAiMap(test::sharedPath("benchmarks/movingai/maps/room-32-32-4.map"));
+    const RegionGraph graph(grid);
+    const auto robots = scenRobots("room-32-32-4-random-1.scen", 20);
+    for (int margin : {0, 2})
+    {
+        PmcbsOptions opt;
+        opt.timeLimit = 30.0;
+        opt.margin = margin;
+        opt.intervalConstraints = false;
+        expectConflictFree(grid, graph, robots, solvePmcbs(graph, robots, opt), margin);
+    }
+}
+
+TEST(PMCBS, PlainCbsWithoutAvoidanceStillResolvesConflicts)
+{
+    const auto grid = readMovingAiMap(test::sharedPath("benchmarks/movingai/maps/random-32-32-20.map"));
+    const RegionGraph graph(grid);
+    const auto robots = scenRobots("random-32-32-20-random-1.scen", 8);
+    PmcbsOptions opt;
+    opt.timeLimit = 30.0;
+    opt.avoidOthers = false;
+    const auto result = solvePmcbs(graph, robots, opt);
+    expectConflictFree(grid, graph, robots, result, opt.margin);
+    EXPECT_GE(result.highLevelExpanded, 1u);
+}
+
+TEST(PMCBS, DeterministicResults)
+{
+    const auto grid = readMovingAiMap(test::sharedPath("benchmarks/movingai/maps/warehouse-10-20-10-2-1.map"));
+    const RegionGraph graph(grid);
+    const auto robots = scenRobots("warehouse-10-20-10-2-1-random-1.scen", 40);
+    PmcbsOptions opt;
+    opt.timeLimit = 0.0;
+    const auto a = solvePmcbs(graph, robots, opt), b = solvePmcbs(graph, robots, opt);
+    ASSERT_EQ(a.status, PmcbsStatus::Solved);
+    ASSERT_EQ(b.status, PmcbsStatus::Solved);
+    EXPECT_EQ(a.highLevelExpanded, b.highLevelExpanded);
+    EXPECT_EQ(a.lowLevelExpanded, b.lowLevelExpanded);
+    for (std::size_t i = 0; i < robots.size(); ++i)
+    {
+        ASSERT_EQ(a.plans[i].cells.size(), b.plans[i].cells.size());
+        for (std::size_t k = 0; k < a.plans[i].cells.size(); ++k)
+            EXPECT_EQ(a.plans[i].cells[k].cell, b.plans[i].cells[k].cell);
+    }
+}
+
+TEST(PMCBS, ReportsUnsolvableInstancesQuickly)
+{
+    // A wall cuts the map in two: the goal cannot be reached.
+    const auto grid = fromRows({"@@@@@@@", "@..@..@", "@..@..@", "@@@@@@@"});
+    const RegionGraph graph(grid);
+    std::vector<PmcbsRobot> robots(1);
+    robots[0].start = {1, 1};
+    robots[0].goal = {5, 2};
+    EXPECT_EQ(solvePmcbs(graph, robots).status, PmcbsStatus::Unsolvable);
+    // Two robots held forever in one corridor of capacity 1.
+    const auto corridor = fromRows({"@@@@@@@", "@.....@", "@@@@@@@"});
+    const RegionGraph line(corridor);
+    std::vector<PmcbsRobot> two(2);
+    two[0].start = {1, 1};
+    two[0].goal = {3, 1};
+    two[1].start = {5, 1};
+    two[1].goal = {4, 1};
+    PmcbsOptions opt;
+    opt.holdGoalForever = true;
+    EXPECT_EQ(solvePmcbs(line, two, opt).status, PmcbsStatus::Unsolvable);
+}
+
+TEST(PMCBS, TimesOutOnRequest)
+{
+    const auto grid = readMovingAiMap(test::sharedPath("benchmarks/movingai/maps/warehouse-10-20-10-2-1.map"));
+    const RegionGraph graph(grid);
+    const auto robots = scenRobots("warehouse-10-20-10-2-1-random-1.scen", 30);
+    PmcbsOptions opt;
+    opt.avoidOthers = false;  // root full of conflicts, so the search has to expand nodes
+    const auto result = solvePmcbs(graph, robots, opt, [] { return true; });
+    EXPECT_EQ(result.status, PmcbsStatus::Timeout);
+    EXPECT_TRUE(result.plans.empty());
+}
+
+TEST(PMCBS, RejectsBadInput)
+{
+    const auto grid = fromRows(kRooms);
+    const RegionGraph graph(grid);
+    std::vector<PmcbsRobot> robots(2);
+    robots[0].start = {0, 0};
+    robots[0].goal = {1, 1};
+    EXPECT_THROW(solvePmcbs(graph, robots), InputError);
+    robots[0].start = {1, 1};
+    robots[1].start = {1, 1};
+    robots[1].goal = {2, 2};
+    EXPECT_THROW(solvePmcbs(graph, robots), InputError);
+}
+
+TEST(PMCBS, CheckerCatchesTwoRobotsInOneAisle)
+{
+    // The oracle itself: two robots walking into the corridor from both ends at once must be reported.
+    const auto grid = fromRows(kRooms);
+    RegionGraphOptions go;
+    go.tileSize = 3;
+    const RegionGraph graph(grid, go);
+    test::TimedCells a, b;
+    for (int x = 3; x <= 9; ++x)
+        a.cells.push_back({x, 2});
+    for (int x = 9; x >= 3; --x)
+        b.cells.push_back({x, 2});
+    EXPECT_FALSE(test::regionTimeConflicts(grid, graph, {a, b}, 0).empty());
+    // One after the other, with a gap of more than the margin, is fine.
+    b.start = 9;
+    EXPECT_TRUE(test::regionTimeConflicts(grid, graph, {a, b}, 1).empty());
+}
