@@ -223,8 +223,11 @@ namespace fleet
             readController(f, root["controller"], sc.controller);
             readNoise(f, root["noise"], sc.noise);
             readTasks(f, root["tasks"], sc);
-            sc.estimation = root["estimation"];
-            sc.policy = root["policy"];
+            // Raw sections for the libraries that read them (assigning a missing node would throw).
+            if (root["estimation"])
+                sc.estimation = root["estimation"];
+            if (root["policy"])
+                sc.policy = root["policy"];
             return sc;
         }
 

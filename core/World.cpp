@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/Error.h"
 #include "core/Inflation.h"
@@ -162,6 +163,30 @@ namespace fleet
             return tasks;
         }
     }  // namespace
+
+    Cell nearestFreeCell(const OccupancyGrid &grid, const Vec2 &p)
+    {
+        const Cell own = cellOf(p);
+        if (grid.free(own))
+            return own;
+        Cell best = own;
+        double bestD = std::numeric_limits<double>::infinity();
+        const int maxR = std::max(grid.width(), grid.height());
+        for (int r = 1; r <= maxR && bestD > r - 1; ++r)  // rings of growing Chebyshev radius
+            for (int y = own.y - r; y <= own.y + r; ++y)
+                for (int x = own.x - r; x <= own.x + r; ++x)
+                {
+                    if (std::max(std::abs(x - own.x), std::abs(y - own.y)) != r || grid.blocked(x, y))
+                        continue;
+                    const double d = std::hypot(x + 0.5 - p.x, y + 0.5 - p.y);
+                    if (d < bestD)
+                    {
+                        bestD = d;
+                        best = {x, y};
+                    }
+                }
+        return best;
+    }
 
     int labelComponents(const OccupancyGrid &grid, std::vector<int> &labels)
     {

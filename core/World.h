@@ -35,6 +35,10 @@ namespace fleet
         task lies in an obstacle of G~ or cannot be reached, or when the map has no room for what was asked. */
     World buildWorld(const Scenario &scenario, std::uint64_t seed);
 
+    /** \brief The free cell of \e grid nearest to \e p (the cell containing it when free; otherwise the closest
+        free cell centre, ties broken by row then column). Returns \e p's cell when the grid has no free cell. */
+    Cell nearestFreeCell(const OccupancyGrid &grid, const Vec2 &p);
+
     /** \brief Labels the 4-connected components of the free cells (-1 for blocked cells); returns the count. */
     int labelComponents(const OccupancyGrid &grid, std::vector<int> &labels);
 }  // namespace fleet

@@ -6,6 +6,7 @@ target_compile_definitions(fleet_test_support PRIVATE FLEET_SOURCE_DIR="${PROJEC
 target_link_libraries(fleet_test_support PUBLIC GTest::gtest)
 
 fleet_add_test_suite(test_core DEPS core)
+fleet_add_test_suite(test_policies DEPS allocation)
 foreach(lib estimation planners allocation bench)
     if(TARGET ${lib} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib})
         fleet_add_test_suite(test_${lib} DEPS ${lib})

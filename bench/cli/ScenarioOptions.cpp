@@ -1,0 +1,44 @@
+#include "bench/cli/ScenarioOptions.h"
+
+#include "core/Error.h"
+
+namespace fleet
+{
+    namespace cli
+    {
+        void ScenarioOptions::add(CLI::App &app)
+        {
+            app.add_option("scenario", scenario, "scenario YAML (default: the embedded default scenario)");
+            app.add_option("--map", map, "map file replacing the scenario's (.map, .yaml ROS map, .grid)");
+            app.add_option("--robots", robots, "number of robots (starts drawn per seed)")->check(CLI::Range(1, 100000));
+            app.add_option("--tasks", tasks, "number of generated tasks")->check(CLI::Range(0, 1000000));
+            app.add_option("--steps", steps, "maximum number of steps")->check(CLI::Range(1, 100000000));
+        }
+
+        Scenario ScenarioOptions::load() const
+        {
+            Scenario sc = scenario.empty() ? defaultScenario() : loadScenario(scenario);
+            if (!map.empty())
+            {
+                sc.map.file = map;
+                if (sc.robotStarts.size() > 0 && robots == 0)
+                    throw InputError("--map", "the scenario gives robot starts for its own map; pass --robots N too");
+                if (!sc.tasks.empty() && tasks < 0)
+                    throw InputError("--map", "the scenario lists tasks for its own map; pass --tasks M too");
+            }
+            if (robots > 0)
+            {
+                sc.robotStarts.clear();
+                sc.robotCount = robots;
+            }
+            if (tasks >= 0)
+            {
+                sc.tasks.clear();
+                sc.taskGenerator.count = tasks;
+            }
+            if (steps > 0)
+                sc.maxSteps = steps;
+            return sc;
+        }
+    }  // namespace cli
+}  // namespace fleet

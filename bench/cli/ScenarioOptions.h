@@ -1,0 +1,31 @@
+#ifndef FLEET_BENCH_CLI_SCENARIOOPTIONS_
+#define FLEET_BENCH_CLI_SCENARIOOPTIONS_
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+#include "core/Scenario.h"
+
+namespace fleet
+{
+    namespace cli
+    {
+        /** \brief The scenario options `fleet run` and `fleet bench` share: an optional scenario file (the
+            embedded default otherwise) and overrides of its map, robot and task counts and step limit. */
+        struct ScenarioOptions
+        {
+            std::string scenario;
+            std::string map;
+            int robots{0};
+            int tasks{-1};
+            int steps{0};
+
+            void add(CLI::App &app);
+            /** \brief Loads the scenario and applies the overrides (validating them). */
+            Scenario load() const;
+        };
+    }  // namespace cli
+}  // namespace fleet
+
+#endif

@@ -1,0 +1,88 @@
+// `fleet run`: one episode of one policy, with a metrics table, JSON, a per-step trace and a figure.
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "allocation/policies/Policy.h"
+#include "bench/cli/Command.h"
+#include "bench/cli/Parse.h"
+#include "bench/cli/ScenarioOptions.h"
+#include "bench/report/EpisodeReport.h"
+#include "bench/report/Figure.h"
+#include "bench/report/TraceWriter.h"
+#include "core/Error.h"
+
+namespace fleet
+{
+    namespace
+    {
+        void writeJson(const std::string &target, const nlohmann::ordered_json &j)
+        {
+            if (target == "-")
+            {
+                std::cout << j.dump(2) << '\n';
+                return;
+            }
+            std::ofstream out(target);
+            if (!out)
+                throw InputError(target, "cannot open the JSON file for writing");
+            out << j.dump(2) << '\n';
+        }
+
+        int runCommand(const std::vector<std::string> &args)
+        {
+            CLI::App app("Run one episode of a policy and report its metrics (paper §III-J).", "fleet run");
+            cli::ScenarioOptions scenarioOptions;
+            scenarioOptions.add(app);
+            std::string policy = "greedy", json, trace, figure;
+            PolicyOptions policyOptions;
+            long long seed = -1;
+            bool timing = false;
+            app.add_option("--policy", policy, "policy: " + policyNames())->capture_default_str();
+            app.add_option("--planner", policyOptions.planner, "MAPF planner for coordinated policies");
+            app.add_option("--seed", seed, "episode seed (default: the scenario's)")->check(CLI::NonNegativeNumber);
+            app.add_option("--json", json, "write the result as JSON to FILE, or - for stdout");
+            app.add_option("--trace", trace, "write one CSV row per robot per step to FILE");
+            app.add_option("--figure", figure, "draw the episode into a PNG");
+            app.add_flag("--timing", timing, "include wall-clock planning time (not reproducible) in the outputs");
+            if (const int rc = cli::parse(app, args); rc >= 0)
+                return rc;
+
+            const Scenario scenario = scenarioOptions.load();
+            const World world = buildWorld(scenario, seed >= 0 ? static_cast<std::uint64_t>(seed) : scenario.seed);
+            auto coordinator = makePolicy(policy, world, policyOptions);
+
+            std::unique_ptr<TraceWriter> traceWriter;
+            EpisodeOptions options;
+            if (!trace.empty())
+            {
+                traceWriter = std::make_unique<TraceWriter>(trace);
+                options.trace = [&](const TraceRow &row) { traceWriter->write(row); };
+            }
+            options.record = !figure.empty();
+            EpisodeResult result;
+            try
+            {
+                result = runEpisode(world, *coordinator, options);
+            }
+            catch (const RuntimeFailure &e)
+            {
+                if (!json.empty())
+                    writeJson(json, {{"policy", policy}, {"seed", world.seed}, {"scenario", scenario.name},
+                                     {"status", "failed"}, {"error", e.what()}});
+                std::cerr << "fleet run: episode failed: " << e.what() << '\n';
+                return 1;
+            }
+            printMetricsTable(json == "-" ? std::cerr : std::cout, world, policy, result, timing);
+            if (!json.empty())
+                writeJson(json, episodeJson(world, policy, result, timing));
+            if (!figure.empty())
+                drawEpisodeFigure(figure, world, result,
+                                  policy + " - " + scenario.name + " - seed " + std::to_string(world.seed));
+            return 0;
+        }
+    }  // namespace
+
+    FLEET_REGISTER_COMMAND(run, "run", "run one episode of a policy: metrics table, --json, --trace, --figure",
+                           runCommand);
+}  // namespace fleet

@@ -1,0 +1,27 @@
+#ifndef FLEET_BENCH_REPORT_EPISODEREPORT_
+#define FLEET_BENCH_REPORT_EPISODEREPORT_
+
+#include <nlohmann/json.hpp>
+
+#include <ostream>
+#include <string>
+
+#include "core/Episode.h"
+#include "core/World.h"
+
+namespace fleet
+{
+    /** \brief The metrics of one episode as a JSON object (keys in a fixed order). Wall-clock figures
+        (planning_time) only with \e timing, so that the same seed gives byte-identical output by default. */
+    nlohmann::ordered_json metricsJson(const EpisodeMetrics &m, bool timing);
+
+    /** \brief `fleet run --json`: policy, seed, scenario, settings, metrics and per-task outcomes. */
+    nlohmann::ordered_json episodeJson(const World &world, const std::string &policy, const EpisodeResult &result,
+                                       bool timing);
+
+    /** \brief The human-readable metrics table `fleet run` prints. */
+    void printMetricsTable(std::ostream &out, const World &world, const std::string &policy,
+                           const EpisodeResult &result, bool timing);
+}  // namespace fleet
+
+#endif

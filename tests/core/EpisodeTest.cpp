@@ -1,0 +1,122 @@
+// The episode loop's rules and metrics on a hand-built episode whose figures are computed by hand.
+#include <gtest/gtest.h>
+
+#include "core/Episode.h"
+
+namespace
+{
+    /** Gives robot 0 one scripted route to task 0 at the start, nothing else. */
+    class ScriptedCoordinator : public fleet::Coordinator
+    {
+    public:
+        std::string name() const override
+        {
+            return "scripted";
+        }
+        void reset(const fleet::World &) override
+        {
+        }
+        std::vector<std::optional<fleet::RobotPlan>> plan(const fleet::Snapshot &s) override
+        {
+            ++calls;
+            std::vector<std::optional<fleet::RobotPlan>> out(s.robots.size());
+            if (s.reason == fleet::ReplanReason::Start)
+            {
+                fleet::RobotPlan p;
+                p.task = 0;
+                for (int x = 2; x <= 5; ++x)
+                    p.waypoints.push_back({x + 0.5, 1.5});
+                out[0] = p;
+            }
+            return out;
+        }
+        int calls{0};
+    };
+
+    /** A 10 x 3 corridor with walls above and below; robot 0 at (1.5, 1.5) heading +x, robot 1 idle at
+        (3.5, 1.5). k_v = 10 and dt = 0.1 make robot 0 move exactly 0.1 per step until it is within 0.1 of the
+        last waypoint. */
+    fleet::World corridor()
+    {
+        fleet::World w;
+        w.grid = fleet::OccupancyGrid(10, 3);
+        for (int x = 0; x < 10; ++x)
+        {
+            w.grid.setBlocked(x, 0, true);
+            w.grid.setBlocked(x, 2, true);
+        }
+        w.planning = w.grid;
+        w.travel = std::make_unique<fleet::TravelTimes>(w.planning, 1.0);
+        fleet::Scenario &sc = w.scenario;
+        sc.dt = 0.1;
+        sc.maxSteps = 500;
+        sc.noise = {0.0, 0.0};
+        sc.limits.vMax = 1.0;
+        sc.limits.radius = 0.3;
+        sc.limits.deltaMin = 0.75;
+        sc.controller.kV = 10.0;
+        sc.controller.waypointTolerance = 0.3;
+        sc.controller.arrivalTolerance = 0.25;
+        w.starts = {{1.5, 1.5, 0.0}, {3.5, 1.5, 0.0}};
+        fleet::Task served{0, {5, 1}, 0.0, 100.0, 1.0, 10.0, 1.0};
+        fleet::Task missed{1, {8, 1}, 0.0, 2.0, 1.0, 5.0, 1.0};
+        w.tasks = {served, missed};
+        return w;
+    }
+}  // namespace
+
+TEST(Episode, HandBuiltEpisodeMetricsMatchHandComputation)
+{
+    const fleet::World w = corridor();
+    ScriptedCoordinator c;
+    const auto r = fleet::runEpisode(w, c);
+    const auto &m = r.metrics;
+    // Robot 0 drives 38 steps of 0.1 (it is within the 0.25 arrival tolerance when 0.2 short of 5.5), then
+    // serves from t = 3.8 for 1 s: the service completes at step 48, so the episode has 49 steps.
+    EXPECT_NEAR(m.distance, 3.8, 1e-9);
+    EXPECT_EQ(m.tasksCompleted, 1);
+    EXPECT_DOUBLE_EQ(m.totalUtility, 10.0);
+    EXPECT_EQ(m.steps, 49);
+    EXPECT_EQ(m.finishStep, 49);
+    EXPECT_NEAR(m.utilityPerDistance, 10.0 / 3.8, 1e-9);
+    EXPECT_NEAR(m.utilityPerStep, 10.0 / 49, 1e-12);
+    // Task 1 (deadline 2, duration 1) can no longer finish once t > 1: expired, a deadline miss.
+    EXPECT_EQ(m.deadlineMisses, 1);
+    EXPECT_EQ(r.taskStatus[1], fleet::TaskStatus::Expired);
+    EXPECT_EQ(r.taskStatus[0], fleet::TaskStatus::Succeeded);
+    EXPECT_EQ(r.servedBy[0], 0);
+    // Robot 0 passes robot 1 at x = 3.5: separation < 0.75 for x in {2.8, ..., 4.2}, 15 steps, one contact.
+    EXPECT_EQ(m.collisionSteps, 15);
+    EXPECT_EQ(m.collisionEvents, 1);
+    EXPECT_EQ(m.obstacleHits, 0);
+    // Replans: the start, and the expiry of task 1 (the completion ends the episode before another replan).
+    EXPECT_EQ(c.calls, 2);
+    ASSERT_EQ(r.trajectories[0].size(), 49u);
+    EXPECT_NEAR(r.trajectories[0].back().x, 5.3, 1e-9);
+}
+
+TEST(Episode, FailedSuccessDrawCountsAsFailureNotCompletion)
+{
+    fleet::World w = corridor();
+    w.tasks[0].success = 0.0;
+    ScriptedCoordinator c;
+    const auto r = fleet::runEpisode(w, c);
+    EXPECT_EQ(r.metrics.tasksCompleted, 0);
+    EXPECT_EQ(r.metrics.tasksFailed, 1);
+    EXPECT_EQ(r.taskStatus[0], fleet::TaskStatus::Failed);
+    EXPECT_DOUBLE_EQ(r.metrics.utilityPerStep, 0.0);
+}
+
+TEST(Episode, ObstacleHitRevertsThePose)
+{
+    fleet::World w = corridor();
+    w.starts[0].theta = M_PI / 2;  // facing the wall above: the controller turns, but first steps hit nothing
+    w.scenario.controller.headingScaling = false;  // drive while turning: the first steps go into the wall
+    w.scenario.controller.kV = 1.0;
+    w.starts[0].y = 1.6;
+    ScriptedCoordinator c;
+    const auto r = fleet::runEpisode(w, c);
+    EXPECT_GT(r.metrics.obstacleHits, 0);
+    for (const auto &p : r.trajectories[0])
+        ASSERT_GE(p.y, 1.3 - 1e-9);  // the disc never enters the wall cells (rows 0 and 2)
+}

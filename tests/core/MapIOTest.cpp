@@ -1,0 +1,185 @@
+// Map readers on good files and on every bad-input class of the warehouse-world issue.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/Error.h"
+#include "core/io/MapIO.h"
+#include "tests/support/TestData.h"
+
+using fleet::InputError;
+using fleet::OccupancyGrid;
+
+namespace
+{
+    /** Runs \e fn, expecting an InputError whose message contains every string in \e parts. */
+    template <typename Fn>
+    void expectInputError(Fn fn, std::initializer_list<const char *> parts)
+    {
+        try
+        {
+            fn();
+            ADD_FAILURE() << "expected an InputError";
+        }
+        catch (const InputError &e)
+        {
+            for (const char *p : parts)
+                EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << "message: " << e.what() << " lacks " << p;
+        }
+    }
+
+    std::string dir()
+    {
+        static const std::string d = fleet::test::tempDir("mapio");
+        return d;
+    }
+
+    std::string file(const std::string &name, const std::string &text)
+    {
+        return fleet::test::writeFile(dir() + "/" + name, text);
+    }
+}  // namespace
+
+TEST(MovingAiMap, ReadsTheSharedBenchmarkMapsWithTheirDimensions)
+{
+    const auto g = fleet::readMovingAiMap(fleet::test::sharedPath("benchmarks/movingai/maps/warehouse-10-20-10-2-1.map"));
+    EXPECT_EQ(g.width(), 161);
+    EXPECT_EQ(g.height(), 63);
+    const auto e = fleet::readMovingAiMap(fleet::test::sharedPath("benchmarks/movingai/maps/empty-8-8.map"));
+    EXPECT_EQ(e.width(), 8);
+    EXPECT_EQ(e.freeCount(), 64);
+}
+
+TEST(MovingAiMap, ParsesCharactersAndOrientation)
+{
+    // Height before width, as MovingAI writes them; row 0 is the top.
+    const auto g = fleet::readMovingAiMap(file("small.map", "type octile\nheight 2\nwidth 4\nmap\n.@GT\nSO.W\n"));
+    ASSERT_EQ(g.width(), 4);
+    ASSERT_EQ(g.height(), 2);
+    const bool expected[2][4] = {{false, true, false, true}, {false, true, false, true}};
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 4; ++x)
+            EXPECT_EQ(g.blocked(x, y), expected[y][x]) << x << "," << y;
+}
+
+TEST(MovingAiMap, AcceptsCrLfLineEndings)
+{
+    const auto g = fleet::readMovingAiMap(file("crlf.map", "type octile\r\nheight 1\r\nwidth 2\r\nmap\r\n.@\r\n"));
+    EXPECT_TRUE(g.blocked(1, 0));
+}
+
+TEST(MovingAiMap, RejectsEveryBadInputClassWithFileAndLine)
+{
+    expectInputError([] { fleet::readMovingAiMap(dir() + "/missing.map"); }, {"missing.map", "cannot open"});
+    expectInputError([] { fleet::readMovingAiMap(file("h1.map", "type grid\nheight 1\nwidth 1\nmap\n.\n")); },
+                     {"h1.map:1", "octile"});
+    expectInputError([] { fleet::readMovingAiMap(file("h2.map", "type octile\nheight x\nwidth 1\nmap\n.\n")); },
+                     {"h2.map:2", "height"});
+    expectInputError([] { fleet::readMovingAiMap(file("h3.map", "type octile\nwidth 1\nmap\n.\n")); },
+                     {"h3.map", "height"});
+    expectInputError([] { fleet::readMovingAiMap(file("rows.map", "type octile\nheight 3\nwidth 2\nmap\n..\n..\n")); },
+                     {"rows.map", "2 rows", "3"});
+    expectInputError([] { fleet::readMovingAiMap(file("extra.map", "type octile\nheight 1\nwidth 2\nmap\n..\n..\n")); },
+                     {"extra.map:6", "more rows"});
+    expectInputError([] { fleet::readMovingAiMap(file("len.map", "type octile\nheight 2\nwidth 3\nmap\n...\n..\n")); },
+                     {"len.map:6", "2 characters", "width 3"});
+    expectInputError([] { fleet::readMovingAiMap(file("char.map", "type octile\nheight 1\nwidth 3\nmap\n.x.\n")); },
+                     {"char.map:5:2", "'x'"});
+    expectInputError([] { fleet::readMovingAiMap(file("big.map", "type octile\nheight 900000\nwidth 900000\nmap\n")); },
+                     {"big.map:2", "outside"});
+    expectInputError([] { fleet::readMovingAiMap(file("zero.map", "type octile\nheight 0\nwidth 4\nmap\n")); },
+                     {"zero.map:2"});
+    expectInputError([] { fleet::readMovingAiMap(file("area.map", "type octile\nheight 20000\nwidth 20000\nmap\n")); },
+                     {"area.map", "larger than"});
+}
+
+TEST(AsciiMap, RoundTripsThroughTheWriter)
+{
+    OccupancyGrid g(5, 3);
+    g.setBlocked(0, 0, true);
+    g.setBlocked(4, 2, true);
+    g.setBlocked(2, 1, true);
+    std::ostringstream out;
+    fleet::writeAsciiMap(out, g);
+    const auto back = fleet::readAsciiMap(file("round.grid", "# a comment\n" + out.str()));
+    EXPECT_TRUE(back == g);
+}
+
+TEST(AsciiMap, RejectsBadFiles)
+{
+    expectInputError([] { fleet::readAsciiMap(file("a1.grid", "grid 2 2\n..\n..\n")); }, {"a1.grid:1", "fleet-grid"});
+    expectInputError([] { fleet::readAsciiMap(file("a2.grid", "fleet-grid 2 2\n..\n.\n")); }, {"a2.grid:3", "1 characters"});
+    expectInputError([] { fleet::readAsciiMap(file("a3.grid", "fleet-grid 2 2\n..\n.?\n")); }, {"a3.grid:3:2", "'?'"});
+    expectInputError([] { fleet::readAsciiMap(file("a4.grid", "fleet-grid 2 3\n..\n..\n")); }, {"a4.grid", "2 rows"});
+    expectInputError([] { fleet::readAsciiMap(file("a5.grid", "fleet-grid 0 3\n")); }, {"a5.grid:1", "absurd"});
+}
+
+namespace
+{
+    std::string pgmP5(int w, int h, const std::string &pixels)
+    {
+        return "P5\n# made by a test\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n" + pixels;
+    }
+}  // namespace
+
+TEST(RosMap, ThresholdsPixelsAndReadsMetadata)
+{
+    // Pixels: 0 = black (occupied), 254 = white (free), 205 = unknown grey (p = 0.196... -> not free).
+    const std::string pixels = {char(0), char(254), char(205), char(254)};
+    file("m.pgm", pgmP5(2, 2, pixels));
+    const auto yaml = file("m.yaml",
+                           "image: m.pgm\nresolution: 0.05\norigin: [-1.0, 2.0, 0.0]\nnegate: 0\n"
+                           "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+    fleet::MapInfo info;
+    const auto g = fleet::readRosMap(yaml, &info);
+    EXPECT_DOUBLE_EQ(info.resolution, 0.05);
+    EXPECT_DOUBLE_EQ(info.originX, -1.0);
+    EXPECT_DOUBLE_EQ(info.originY, 2.0);
+    EXPECT_TRUE(g.blocked(0, 0));
+    EXPECT_FALSE(g.blocked(1, 0));
+    EXPECT_TRUE(g.blocked(0, 1));  // unknown is not free
+    EXPECT_FALSE(g.blocked(1, 1));
+
+    // negate: 1 inverts the meaning of the grey levels.
+    const auto yamlNeg = file("n.yaml", "image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 1\n");
+    const auto n = fleet::readRosMap(yamlNeg);
+    EXPECT_FALSE(n.blocked(0, 0));
+    EXPECT_TRUE(n.blocked(1, 0));
+}
+
+TEST(RosMap, ReadsAsciiPgm)
+{
+    file("a.pgm", "P2\n3 1\n255\n0 255 128\n");
+    const auto g = fleet::readPgm(dir() + "/a.pgm", false, 0.65, 0.196);
+    EXPECT_TRUE(g.blocked(0, 0));
+    EXPECT_FALSE(g.blocked(1, 0));
+    EXPECT_TRUE(g.blocked(2, 0));
+}
+
+TEST(RosMap, RejectsTruncatedOrMismatchedImagesAndBadYaml)
+{
+    file("short.pgm", pgmP5(3, 3, std::string(5, char(254))));
+    expectInputError([] { fleet::readPgm(dir() + "/short.pgm", false, 0.65, 0.196); }, {"short.pgm", "truncated"});
+    file("long.pgm", pgmP5(2, 2, std::string(7, char(254))));
+    expectInputError([] { fleet::readPgm(dir() + "/long.pgm", false, 0.65, 0.196); }, {"long.pgm", "beyond"});
+    file("magic.pgm", "P6\n1 1\n255\n...");
+    expectInputError([] { fleet::readPgm(dir() + "/magic.pgm", false, 0.65, 0.196); }, {"magic.pgm", "P6"});
+    file("p2short.pgm", "P2\n2 2\n255\n0 0 0\n");
+    expectInputError([] { fleet::readPgm(dir() + "/p2short.pgm", false, 0.65, 0.196); }, {"p2short.pgm", "truncated"});
+    file("ok.pgm", pgmP5(1, 1, std::string(1, char(254))));
+    expectInputError([] { fleet::readRosMap(file("r1.yaml", "image: ok.pgm\norigin: [0, 0, 0]\n")); },
+                     {"r1.yaml", "resolution"});
+    expectInputError([] { fleet::readRosMap(file("r2.yaml", "image: ok.pgm\nresolution: -2\norigin: [0, 0, 0]\n")); },
+                     {"r2.yaml", "positive"});
+    expectInputError([] { fleet::readRosMap(file("r3.yaml", "image: ok.pgm\nresolution: 1\norigin: [0, 0]\n")); },
+                     {"r3.yaml", "origin"});
+    expectInputError([] { fleet::readRosMap(file("r4.yaml", "image: nothere.pgm\nresolution: 1\norigin: [0, 0, 0]\n")); },
+                     {"nothere.pgm", "cannot open"});
+    expectInputError([] { fleet::readRosMap(file("r5.yaml", "image: [ok.pgm\n")); }, {"r5.yaml", "YAML"});
+}
+
+TEST(ReadMap, DispatchesOnExtension)
+{
+    EXPECT_EQ(fleet::readMap(fleet::test::sharedPath("benchmarks/movingai/maps/empty-8-8.map")).width(), 8);
+    expectInputError([] { fleet::readMap(file("x.bmp", "")); }, {"x.bmp", "unknown map format"});
+}
