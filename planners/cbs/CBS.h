@@ -1,0 +1,69 @@
+/* fleet: warehouse fleet allocation, planning and simulation. */
+
+#ifndef FLEET_PLANNERS_CBS_CBS_
+#define FLEET_PLANNERS_CBS_CBS_
+
+#include "planners/cbs/CbsSearch.h"
+#include "planners/mapf/JointPlanner.h"
+
+namespace fleet
+{
+    namespace planners
+    {
+        OMPL_CLASS_FORWARD(CBS);
+
+        /**
+           @anchor CBS
+           @par Short description
+           Conflict-Based Search over a JointGridStateSpace: a best-first search over a constraint tree whose
+           nodes hold one path per agent; a node's paths are found by space-time A* under the node's vertex and
+           edge constraints, and a node with a conflict is split into two children that each forbid one of the
+           two agents the conflicting step. Optimal for the sum of costs of notes/mapf.md §1; complete on solvable
+           instances (on unsolvable ones it ends by the instance pre-check or by the termination condition).
+           With the ICBS improvements (MDD-based conflict classification, cardinal conflicts first, bypassing)
+           and the CG heuristic. Parameters: `prioritize_conflicts`, `bypass`, `heuristic` (0 none, 1 CG).
+           @par External documentation
+           G. Sharon, R. Stern, A. Felner, N. Sturtevant, Conflict-based search for optimal multi-agent
+           pathfinding, Artificial Intelligence 219, 2015. DOI: 10.1016/j.artint.2014.11.006 \n
+           E. Boyarski et al., ICBS: Improved Conflict-Based Search Algorithm for Multi-Agent Pathfinding, IJCAI
+           2015. \n A. Felner et al., Adding Heuristics to Conflict-Based Search for Multi-Agent Path Finding,
+           ICAPS 2018.
+        */
+        class CBS : public JointPlanner
+        {
+        public:
+            explicit CBS(const ob::SpaceInformationPtr &si);
+
+            void setPrioritizeConflicts(bool v)
+            {
+                options_.prioritizeConflicts = v;
+            }
+            bool getPrioritizeConflicts() const
+            {
+                return options_.prioritizeConflicts;
+            }
+            void setBypass(bool v)
+            {
+                options_.bypass = v;
+            }
+            bool getBypass() const
+            {
+                return options_.bypass;
+            }
+            /** \brief 0: no high-level heuristic; 1: CG (minimum vertex cover of the cardinal conflict graph). */
+            void setHeuristic(int h);
+            int getHeuristic() const
+            {
+                return options_.conflictGraphHeuristic ? 1 : 0;
+            }
+
+        protected:
+            JointSearchResult solveInstance(const MapfInstance &instance, const std::function<bool()> &stop) override;
+
+        private:
+            CbsOptions options_;
+        };
+    }  // namespace planners
+}  // namespace fleet
+
+#endif

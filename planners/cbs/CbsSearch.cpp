@@ -1,0 +1,298 @@
+/* fleet: warehouse fleet allocation, planning and simulation. */
+
+#include "planners/cbs/CbsSearch.h"
+
+#include <algorithm>
+#include <queue>
+#include <tuple>
+
+#include "planners/cbs/ConflictGraph.h"
+#include "planners/search/SpaceTimeSearch.h"
+
+namespace fleet
+{
+    namespace planners
+    {
+        CbsSearch::CbsSearch(const MapfInstance &instance, const CbsOptions &options,
+                             std::atomic<long> &highLevelExpanded, std::atomic<long> &lowLevelExpanded)
+          : instance_(instance)
+          , options_(options)
+          , highLevelExpanded_(highLevelExpanded)
+          , lowLevelExpanded_(lowLevelExpanded)
+          , table_(*instance.graph)
+        {
+        }
+
+        CbsSearch::~CbsSearch() = default;
+
+        AgentConstraints CbsSearch::constraintsFor(const Node &node, int agent) const
+        {
+            AgentConstraints out;
+            for (const Node *n = &node; n != nullptr; n = n->parent)
+                for (const Constraint &c : n->added)
+                {
+                    if (c.agent != agent)
+                        continue;
+                    if (c.type == PathConflict::Vertex)
+                        out.addVertex(c.cell, c.t);
+                    else
+                        out.addEdge(c.cell, c.cell2, c.t);
+                }
+            return out;
+        }
+
+        CbsSearch::Path *CbsSearch::plan(const Node &, int agent, const AgentConstraints &constraints,
+                                         const std::function<bool()> &stop, bool &stopped)
+        {
+            const auto a = static_cast<std::size_t>(agent);
+            SpaceTimeQuery q;
+            q.start = instance_.starts[a];
+            q.goal = instance_.goals[a];
+            q.distances = &instance_.distanceToGoal[a];
+            q.constraints = &constraints;
+            q.avoid = &table_;
+            SpaceTimeResult r = spaceTimeAStar(*instance_.graph, q, stop);
+            lowLevelExpanded_ += r.expanded;
+            if (r.stopped)
+                stopped = true;
+            if (!r.found)
+                return nullptr;
+            paths_.push_back(std::make_unique<Path>());
+            paths_.back()->cells = std::move(r.path);
+            return paths_.back().get();
+        }
+
+        void CbsSearch::conflictsOf(const Node &node, int agent, std::vector<PathConflict> &out) const
+        {
+            for (int j = 0; j < static_cast<int>(node.paths.size()); ++j)
+            {
+                if (j == agent)
+                    continue;
+                const int lo = std::min(agent, j), hi = std::max(agent, j);
+                appendConflicts(lo, node.paths[static_cast<std::size_t>(lo)]->cells, hi,
+                                node.paths[static_cast<std::size_t>(hi)]->cells, out);
+            }
+        }
+
+        const Mdd &CbsSearch::mddOf(const Node &node, int agent)
+        {
+            Path *p = node.paths[static_cast<std::size_t>(agent)];
+            if (!p->mdd)
+            {
+                const auto a = static_cast<std::size_t>(agent);
+                p->mdd = std::make_unique<Mdd>(*instance_.graph, instance_.starts[a], instance_.goals[a], p->cost(),
+                                               instance_.distanceToGoal[a], constraintsFor(node, agent));
+            }
+            return *p->mdd;
+        }
+
+        void CbsSearch::evaluate(Node &node)
+        {
+            if (node.evaluated)
+                return;
+            node.evaluated = true;
+            if (!options_.prioritizeConflicts && !options_.conflictGraphHeuristic)
+                return;
+            node.cardinality.assign(node.conflicts.size(), NonCardinal);
+            std::vector<std::pair<int, int>> cardinalEdges;
+            auto cardinalFor = [&](int agent, const PathConflict &c, bool first) {
+                const int cost = node.paths[static_cast<std::size_t>(agent)]->cost();
+                if (c.type == PathConflict::Vertex)
+                    return c.t >= cost || mddOf(node, agent).onlyCell(c.t, c.cell);
+                const int from = first ? c.cell : c.cell2;
+                const int to = first ? c.cell2 : c.cell;
+                const Mdd &m = mddOf(node, agent);
+                return m.onlyCell(c.t, from) && m.onlyCell(c.t + 1, to);
+            };
+            for (std::size_t k = 0; k < node.conflicts.size(); ++k)
+            {
+                const PathConflict &c = node.conflicts[k];
+                const bool ca = cardinalFor(c.a, c, true);
+                const bool cb = cardinalFor(c.b, c, false);
+                node.cardinality[k] = ca && cb ? Cardinal : (ca || cb ? SemiCardinal : NonCardinal);
+                if (ca && cb)
+                    cardinalEdges.emplace_back(c.a, c.b);
+            }
+            if (options_.conflictGraphHeuristic)
+                node.h = std::max(node.h, static_cast<long>(minimumVertexCover(cardinalEdges)));
+        }
+
+        std::size_t CbsSearch::chooseConflict(const Node &node) const
+        {
+            std::size_t best = 0;
+            auto key = [&](std::size_t k) {
+                const PathConflict &c = node.conflicts[k];
+                const int card = node.cardinality.empty() ? 0 : node.cardinality[k];
+                return std::make_tuple(options_.prioritizeConflicts ? card : 0, c.t, c.a, c.b);
+            };
+            for (std::size_t k = 1; k < node.conflicts.size(); ++k)
+                if (key(k) < key(best))
+                    best = k;
+            return best;
+        }
+
+        void CbsSearch::addToTable(const Node &node, int except)
+        {
+            for (std::size_t i = 0; i < node.paths.size(); ++i)
+                if (static_cast<int>(i) != except)
+                    table_.add(node.paths[i]->cells);
+        }
+
+        void CbsSearch::removeFromTable(const Node &node, int except)
+        {
+            for (std::size_t i = 0; i < node.paths.size(); ++i)
+                if (static_cast<int>(i) != except)
+                    table_.remove(node.paths[i]->cells);
+        }
+
+        CbsSearch::Node *CbsSearch::makeChild(Node &parent, const Constraint &c, const std::function<bool()> &stop,
+                                              bool &stopped)
+        {
+            auto child = std::make_unique<Node>();
+            child->parent = &parent;
+            child->added = {c};
+            child->paths = parent.paths;
+            const auto x = static_cast<std::size_t>(c.agent);
+            const AgentConstraints constraints = constraintsFor(*child, c.agent);
+            table_.remove(parent.paths[x]->cells);  // the table holds every parent path: drop the replanned one
+            Path *path = plan(*child, c.agent, constraints, stop, stopped);
+            table_.add(parent.paths[x]->cells);
+            if (path == nullptr)
+                return nullptr;
+            child->paths[x] = path;
+            child->g = parent.g - parent.paths[x]->cost() + path->cost();
+            child->h = std::max(0L, parent.g + parent.h - child->g);  // pathmax: f never decreases
+            for (const PathConflict &pc : parent.conflicts)
+                if (pc.a != c.agent && pc.b != c.agent)
+                    child->conflicts.push_back(pc);
+            conflictsOf(*child, c.agent, child->conflicts);
+            child->id = static_cast<long>(nodes_.size());
+            nodes_.push_back(std::move(child));
+            return nodes_.back().get();
+        }
+
+        namespace
+        {
+            struct OpenEntry
+            {
+                long f;
+                std::size_t conflicts;
+                long id;
+                void *node;
+                bool operator>(const OpenEntry &o) const
+                {
+                    if (f != o.f)
+                        return f > o.f;
+                    if (conflicts != o.conflicts)
+                        return conflicts > o.conflicts;
+                    return id > o.id;
+                }
+            };
+        }  // namespace
+
+        JointSearchResult CbsSearch::run(const std::function<bool()> &stop)
+        {
+            JointSearchResult result;
+            const int k = static_cast<int>(instance_.agentCount());
+            auto root = std::make_unique<Node>();
+            root->paths.resize(static_cast<std::size_t>(k));
+            bool stopped = false;
+            for (int i = 0; i < k; ++i)
+            {
+                // Each agent avoids the ones planned before it, so the root starts with few conflicts.
+                Path *p = plan(*root, i, AgentConstraints(), stop, stopped);
+                if (p == nullptr)
+                {
+                    for (int j = 0; j < i; ++j)
+                        table_.remove(root->paths[static_cast<std::size_t>(j)]->cells);
+                    result.outcome = stopped ? JointSearchResult::Stopped : JointSearchResult::Exhausted;
+                    return result;
+                }
+                root->paths[static_cast<std::size_t>(i)] = p;
+                root->g += p->cost();
+                table_.add(p->cells);
+            }
+            removeFromTable(*root, -1);
+            for (int i = 0; i < k; ++i)
+                for (int j = i + 1; j < k; ++j)
+                    appendConflicts(i, root->paths[static_cast<std::size_t>(i)]->cells, j,
+                                    root->paths[static_cast<std::size_t>(j)]->cells, root->conflicts);
+            nodes_.push_back(std::move(root));
+
+            std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;
+            auto push = [&open](Node *n) { open.push({n->g + n->h, n->conflicts.size(), n->id, n}); };
+            push(nodes_.front().get());
+            while (!open.empty())
+            {
+                if (stop && stop())
+                {
+                    result.outcome = JointSearchResult::Stopped;
+                    return result;
+                }
+                const OpenEntry top = open.top();
+                open.pop();
+                Node &node = *static_cast<Node *>(top.node);
+                if (node.conflicts.empty())
+                {
+                    for (const Path *p : node.paths)
+                        result.paths.push_back(p->cells);
+                    result.outcome = JointSearchResult::Solved;
+                    return result;
+                }
+                if (!node.evaluated)
+                {
+                    evaluate(node);
+                    if (node.g + node.h > top.f)
+                    {
+                        push(&node);  // its f grew: let cheaper nodes go first
+                        continue;
+                    }
+                }
+                ++highLevelExpanded_;
+                const std::size_t ci = chooseConflict(node);
+                const PathConflict c = node.conflicts[ci];
+                const bool cardinal = !node.cardinality.empty() && node.cardinality[ci] == Cardinal;
+                Constraint first{c.a, c.type, c.cell, c.cell2, c.t};
+                Constraint second{c.b, c.type, c.type == PathConflict::Vertex ? c.cell : c.cell2,
+                                  c.type == PathConflict::Vertex ? c.cell : c.cell, c.t};
+                addToTable(node, -1);
+                Node *children[2] = {makeChild(node, first, stop, stopped), nullptr};
+                if (!stopped)
+                    children[1] = makeChild(node, second, stop, stopped);
+                removeFromTable(node, -1);
+                if (stopped)
+                {
+                    result.outcome = JointSearchResult::Stopped;
+                    return result;
+                }
+                bool bypassed = false;
+                for (Node *child : children)
+                {
+                    if (!options_.bypass || cardinal || child == nullptr || bypassed)
+                        continue;
+                    if (child->g == node.g && child->conflicts.size() < node.conflicts.size())
+                    {
+                        const int x = child->added.front().agent;
+                        paths_.push_back(std::make_unique<Path>());
+                        paths_.back()->cells = child->paths[static_cast<std::size_t>(x)]->cells;
+                        node.paths[static_cast<std::size_t>(x)] = paths_.back().get();
+                        node.conflicts = child->conflicts;
+                        node.cardinality.clear();
+                        node.evaluated = false;
+                        bypassed = true;
+                    }
+                }
+                if (bypassed)
+                {
+                    push(&node);
+                    continue;
+                }
+                for (Node *child : children)
+                    if (child != nullptr)
+                        push(child);
+            }
+            result.outcome = JointSearchResult::Exhausted;
+            return result;
+        }
+    }  // namespace planners
+}  // namespace fleet

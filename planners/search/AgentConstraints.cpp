@@ -1,0 +1,31 @@
+/* fleet: warehouse fleet allocation, planning and simulation. */
+
+#include "planners/search/AgentConstraints.h"
+
+#include <algorithm>
+
+namespace fleet
+{
+    namespace planners
+    {
+        void AgentConstraints::addVertex(int cell, int t)
+        {
+            vertex_.insert(key(cell, t));
+            auto it = lastAt_.emplace(cell, t).first;
+            it->second = std::max(it->second, t);
+            maxTime_ = std::max(maxTime_, t);
+        }
+
+        void AgentConstraints::addEdge(int from, int to, int t)
+        {
+            edge_.insert(edgeKey(from, to, t));
+            maxTime_ = std::max(maxTime_, t + 1);
+        }
+
+        void AgentConstraints::requireArrivalAtLeast(int t)
+        {
+            minArrival_ = std::max(minArrival_, t);
+            maxTime_ = std::max(maxTime_, t);
+        }
+    }  // namespace planners
+}  // namespace fleet

@@ -1,0 +1,56 @@
+/* fleet: warehouse fleet allocation, planning and simulation. */
+
+#ifndef FLEET_PLANNERS_SEARCH_SPACETIMESEARCH_
+#define FLEET_PLANNERS_SEARCH_SPACETIMESEARCH_
+
+#include <functional>
+#include <vector>
+
+#include "planners/mapf/GridGraph.h"
+#include "planners/search/AgentConstraints.h"
+#include "planners/search/ConflictTable.h"
+
+namespace fleet
+{
+    namespace planners
+    {
+        /** \brief One single-agent space-time query: from \e start at t = 0 to \e goal, where it stays, under
+            \e constraints, with \e distances[c] = exact static distance from c to the goal (the heuristic;
+            -1 = unreachable). \e avoid, when given, holds the other agents' paths: ties are broken toward fewer
+            conflicts with them (A*), or it is the focal heuristic (focal search). */
+        struct SpaceTimeQuery
+        {
+            int start{0};
+            int goal{0};
+            const std::vector<int> *distances{nullptr};
+            const AgentConstraints *constraints{nullptr};
+            const ConflictTable *avoid{nullptr};
+        };
+
+        struct SpaceTimeResult
+        {
+            bool found{false};
+            bool stopped{false};
+            CellPath path;      ///< index = time step, ends at the final arrival on the goal
+            int lowerBound{0};  ///< a lower bound on the optimal cost under the constraints (focal: f_min)
+            int conflicts{0};   ///< conflicts of \e path with the avoided paths, goal holding included
+            long expanded{0};
+        };
+
+        /** \brief Space-time A* with vertex, edge and goal-holding constraints (the CBS low level, Sharon et al.
+            2015): optimal cost; among optimal paths the fewest conflicts with \e avoid (lexicographic A* on
+            (cost, conflicts)); then deeper states first. States after the last step any constraint or avoided
+            path mentions are merged per cell, so the search is finite and an unsolvable query ends with
+            found = false. \e stop is polled every 1,024 expansions. */
+        SpaceTimeResult spaceTimeAStar(const GridGraph &graph, const SpaceTimeQuery &query,
+                                       const std::function<bool()> &stop = {});
+
+        /** \brief Focal search (Pearl and Kim 1982; the ECBS low level, Barer et al. 2014): expands, among open
+            states with f <= w * f_min, the one with the fewest conflicts with \e avoid. The path costs at most
+            w times the optimum under the constraints; lowerBound is f_min when it was found. */
+        SpaceTimeResult spaceTimeFocal(const GridGraph &graph, const SpaceTimeQuery &query, double w,
+                                       const std::function<bool()> &stop = {});
+    }  // namespace planners
+}  // namespace fleet
+
+#endif
