@@ -1,0 +1,23 @@
+#ifndef FLEET_ALLOCATION_IO_INSTANCEYAML_
+#define FLEET_ALLOCATION_IO_INSTANCEYAML_
+
+#include <string>
+
+#include "allocation/AllocationProblem.h"
+
+namespace fleet
+{
+    namespace allocation
+    {
+        /** \brief Reads an allocation instance (the YAML format of docs/allocation.md: robots, tasks, travel as
+            map + speed or explicit matrices, optional uncertainty, failure_duration and success_overrides). Throws
+            InputError naming the file, the line and the field on any bad value, unknown key, unknown or duplicate
+            id, or matrix of the wrong size. A map path is relative to the instance file. */
+        AllocationProblem readInstance(const std::string &path);
+
+        /** \brief The same from text; \e name is used in messages, \e baseDir resolves a relative map path. */
+        AllocationProblem parseInstance(const std::string &text, const std::string &name, const std::string &baseDir);
+    }  // namespace allocation
+}  // namespace fleet
+
+#endif

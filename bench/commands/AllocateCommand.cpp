@@ -1,0 +1,136 @@
+// `fleet allocate INSTANCE.yaml --solver scoba|ratio|nearest|cbba|exact [--json FILE|-] [--policy-tree]`: solves one
+// allocation instance (docs/allocation.md) and prints the plan, or writes it as JSON.
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "allocation/Allocator.h"
+#include "allocation/io/InstanceYaml.h"
+#include "bench/cli/Command.h"
+#include "bench/cli/Parse.h"
+#include "core/Error.h"
+
+namespace
+{
+    using fleet::allocation::AllocationResult;
+    using nlohmann::json;
+
+    json treeJson(const fleet::allocation::PolicyTree &tree)
+    {
+        json nodes = json::array();
+        for (const auto &n : tree.nodes)
+        {
+            json branches = json::array();
+            for (const auto &b : n.branches)
+                branches.push_back({{"probability", b.probability},
+                                    {"arrival", b.arrival},
+                                    {"start", b.start},
+                                    {"free_at", b.freeAt},
+                                    {"on_time", b.onTime},
+                                    {"success", b.success},
+                                    {"next", b.next}});
+            json node = {{"time", n.time}, {"value", n.value}, {"branches", branches}};
+            node["task"] = n.task < 0 ? json(nullptr) : json(n.task);
+            nodes.push_back(node);
+        }
+        return {{"robot", tree.robot}, {"value", tree.value}, {"truncated", tree.truncated}, {"nodes", nodes}};
+    }
+
+    json resultJson(const AllocationResult &r, const std::string &instance,
+                    const std::map<std::string, double> &params)
+    {
+        json assignments = json::array();
+        for (const auto &a : r.assignments)
+        {
+            json plan = json::array();
+            for (const auto &e : a.plan)
+                plan.push_back({{"task", e.task}, {"start", e.start}, {"finish", e.finish}, {"on_time", e.onTime}});
+            assignments.push_back({{"robot", a.robot}, {"expected_utility", a.expectedUtility}, {"tasks", plan}});
+        }
+        json out = {{"instance", instance},
+                    {"solver", r.solver},
+                    {"expected_utility", r.expectedUtility},
+                    {"runtime_s", r.runtimeSeconds},
+                    {"nodes_expanded", r.nodesExpanded},
+                    {"low_level_states", r.lowLevelStates},
+                    {"certified", r.certified},
+                    {"budget_exhausted", r.budgetExhausted},
+                    {"gap_bound", r.gapBound},
+                    {"note", r.note},
+                    {"params", params},
+                    {"assignments", assignments}};
+        if (!r.policyTrees.empty())
+        {
+            json trees = json::array();
+            for (const auto &t : r.policyTrees)
+                trees.push_back(treeJson(t));
+            out["policy_trees"] = trees;
+        }
+        return out;
+    }
+
+    void printText(std::ostream &out, const AllocationResult &r)
+    {
+        out << std::setprecision(10) << "solver " << r.solver << "  expected utility " << r.expectedUtility
+            << "  runtime " << r.runtimeSeconds << " s  nodes " << r.nodesExpanded
+            << (r.certified ? "  (certified optimal)" : "") << '\n';
+        if (!r.note.empty())
+            out << "note: " << r.note << '\n';
+        for (const auto &a : r.assignments)
+        {
+            out << "robot " << a.robot << " (E[U] " << a.expectedUtility << "):";
+            for (const auto &e : a.plan)
+                out << "  task " << e.task << " [" << e.start << ", " << e.finish << "]" << (e.onTime ? "" : " late");
+            out << '\n';
+        }
+    }
+
+    int runAllocate(const std::vector<std::string> &args)
+    {
+        CLI::App app{"Allocate the tasks of one instance to its robots", "allocate"};
+        std::string instance, solver = "scoba", jsonPath;
+        bool policyTree = false;
+        std::vector<std::string> params;
+        app.add_option("instance", instance, "instance YAML (docs/allocation.md)")->required();
+        app.add_option("--solver", solver, "scoba, ratio, nearest, cbba or exact");
+        app.add_option("--json", jsonPath, "write the result as JSON to FILE ('-' = standard output)");
+        app.add_flag("--policy-tree", policyTree, "include SCoBA's policy trees in the JSON");
+        app.add_option("--param", params, "solver parameter NAME=VALUE (repeatable; see docs/allocation.md)");
+        const int parsed = fleet::cli::parse(app, args);
+        if (parsed >= 0)
+            return parsed;
+
+        auto allocator = fleet::allocation::makeAllocator(solver);
+        for (const auto &p : params)
+            allocator->params().setAssignment(p);
+        if (policyTree)
+        {
+            if (solver != "scoba")
+                throw fleet::InputError("--policy-tree", "only the scoba solver builds policy trees");
+            allocator->params().set("policy_tree", "1");
+        }
+        const auto problem = fleet::allocation::readInstance(instance);
+        const AllocationResult result = allocator->allocate(problem);
+        if (jsonPath.empty())
+        {
+            printText(std::cout, result);
+            return 0;
+        }
+        const std::string text = resultJson(result, instance, allocator->params().values()).dump(2) + "\n";
+        if (jsonPath == "-")
+            std::cout << text;
+        else
+        {
+            std::ofstream file(jsonPath);
+            if (!file)
+                throw fleet::InputError("--json", "cannot write " + jsonPath);
+            file << text;
+        }
+        return 0;
+    }
+}  // namespace
+
+FLEET_REGISTER_COMMAND(allocate, "allocate", "allocate one instance's tasks (scoba, ratio, nearest, cbba, exact)",
+                       runAllocate);
