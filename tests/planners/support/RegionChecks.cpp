@@ -249,5 +249,62 @@ namespace fleet
             }
             return bad;
         }
+
+        std::string validateMapfPlan(const OccupancyGrid &grid, const std::vector<Cell> &starts,
+                                     const std::vector<Cell> &goals, const std::vector<std::vector<Cell>> &paths,
+                                     long *soc, long *makespan)
+        {
+            if (paths.size() != starts.size() || goals.size() != starts.size())
+                return "wrong number of paths";
+            std::vector<std::vector<Cell>> p = paths;
+            long sum = 0, longest = 0;
+            for (std::size_t i = 0; i < p.size(); ++i)
+            {
+                const std::string who = "agent " + std::to_string(i);
+                if (p[i].empty())
+                    return who + ": empty path";
+                while (p[i].size() > 1 && p[i].back() == goals[i] && p[i][p[i].size() - 2] == goals[i])
+                    p[i].pop_back();
+                if (p[i].front() != starts[i])
+                    return who + ": does not begin on its start";
+                if (p[i].back() != goals[i])
+                    return who + ": does not end on its goal";
+                for (std::size_t t = 0; t < p[i].size(); ++t)
+                {
+                    if (!grid.inBounds(p[i][t]) || grid.blocked(p[i][t]))
+                        return who + ": blocked cell at t=" + std::to_string(t);
+                    if (t > 0 && std::abs(p[i][t].x - p[i][t - 1].x) + std::abs(p[i][t].y - p[i][t - 1].y) > 1)
+                        return who + ": jumps at t=" + std::to_string(t);
+                }
+                const long cost = static_cast<long>(p[i].size()) - 1;
+                sum += cost;
+                longest = std::max(longest, cost);
+            }
+            auto at = [&](std::size_t i, long t) { return p[i][static_cast<std::size_t>(std::min<long>(t, static_cast<long>(p[i].size()) - 1))]; };
+            for (long t = 0; t <= longest; ++t)
+            {
+                std::map<std::pair<int, int>, std::size_t> occupied;
+                for (std::size_t i = 0; i < p.size(); ++i)
+                {
+                    const Cell c = at(i, t);
+                    auto ins = occupied.insert({{c.x, c.y}, i});
+                    if (!ins.second)
+                        return "vertex conflict of agents " + std::to_string(ins.first->second) + " and " +
+                               std::to_string(i) + " at t=" + std::to_string(t);
+                }
+                if (t == longest)
+                    break;
+                for (std::size_t i = 0; i < p.size(); ++i)
+                    for (std::size_t j = i + 1; j < p.size(); ++j)
+                        if (at(i, t) == at(j, t + 1) && at(j, t) == at(i, t + 1) && at(i, t) != at(i, t + 1))
+                            return "swap of agents " + std::to_string(i) + " and " + std::to_string(j) + " at t=" +
+                                   std::to_string(t);
+            }
+            if (soc)
+                *soc = sum;
+            if (makespan)
+                *makespan = longest;
+            return "";
+        }
     }  // namespace test
 }  // namespace fleet

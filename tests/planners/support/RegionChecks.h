@@ -42,6 +42,15 @@ namespace fleet
             at 20). Also reports paths that jump (not a 4-neighbour move or a wait) or enter blocked cells. */
         std::vector<std::string> regionTimeConflicts(const OccupancyGrid &grid, const planners::RegionGraph &graph,
                                                      const std::vector<TimedCells> &paths, int margin);
+
+        /** \brief MAPF plan validator of notes/mapf.md §1, written from that text: paths are expanded to one cell
+            per step (a path shorter than the makespan waits on its last cell), trailing goal repeats are dropped
+            for the cost, and the start, goal, free cells, 4-neighbour-or-wait moves, vertex conflicts (finished
+            agents held on their goals) and swaps are checked. Returns "" when valid, else the first problem;
+            \e soc and \e makespan receive the recomputed costs. */
+        std::string validateMapfPlan(const OccupancyGrid &grid, const std::vector<Cell> &starts,
+                                     const std::vector<Cell> &goals, const std::vector<std::vector<Cell>> &paths,
+                                     long *soc = nullptr, long *makespan = nullptr);
     }  // namespace test
 }  // namespace fleet
 
