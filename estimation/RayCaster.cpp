@@ -129,12 +129,15 @@ namespace fleet
             const int cy = static_cast<int>(y);
             const double invDx = 1.0 / dx;
             const double invDy = 1.0 / dy;
-            // Next face in each axis; the parameter of a face is recomputed from its coordinate rather than
-            // accumulated, so the hit distance carries no drift over long rays.
+            // Next face in each axis. The loop advances the face parameters by accumulation (the short
+            // dependency chain is what makes long rays fast); the reported distance is recomputed from the hit
+            // face's coordinate, so it carries no accumulated rounding.
             double bx = cx + (sx > 0 ? 1.0 : 0.0);
             double by = cy + (sy > 0 ? 1.0 : 0.0);
             double tMaxX = dx != 0.0 ? (bx - x) * invDx : inf;
             double tMaxY = dy != 0.0 ? (by - y) * invDy : inf;
+            const double tDeltaX = std::abs(invDx);
+            const double tDeltaY = std::abs(invDy);
             const std::uint8_t *c = cells_.data();
             const long rowStep = static_cast<long>(sy) * stride_;
             long idx = static_cast<long>(cy + 1) * stride_ + cx + 1;
@@ -146,9 +149,9 @@ namespace fleet
                         break;
                     idx += sx;
                     if (c[idx])
-                        return hitAt(tMaxX, idx, stride_, -sx, 0, false);
+                        return hitAt((bx - x) * invDx, idx, stride_, -sx, 0, false);
                     bx += sx;
-                    tMaxX = (bx - x) * invDx;
+                    tMaxX += tDeltaX;
                 }
                 else if (tMaxY < tMaxX)
                 {
@@ -156,9 +159,9 @@ namespace fleet
                         break;
                     idx += rowStep;
                     if (c[idx])
-                        return hitAt(tMaxY, idx, stride_, 0, -sy, false);
+                        return hitAt((by - y) * invDy, idx, stride_, 0, -sy, false);
                     by += sy;
-                    tMaxY = (by - y) * invDy;
+                    tMaxY += tDeltaY;
                 }
                 else
                 {
