@@ -85,7 +85,10 @@ namespace fleet
             // (f, -t, moves, id): smallest f, then latest step, then fewest moves, then oldest node.
             using Key = std::tuple<int, int, int, int>;
             std::priority_queue<Key, std::vector<Key>, std::greater<Key>> open;
-            open.push({h(start), 0, 0, 0});
+            // The goal cannot count before finishAfter + 1, so f is at least that (still admissible); the tie-break
+            // towards later steps then runs along that plateau instead of flooding it.
+            auto f = [&](const Cell &c, int t) { return std::max(t + h(c), finishAfter + 1); };
+            open.push({f(start, 0), 0, 0, 0});
             std::unordered_set<long long> closed;
             const long long cells = grid.cellCount();
             int found = -1;
@@ -121,7 +124,7 @@ namespace fleet
                         continue;
                     const int moves = cur.moves + (next != cur.cell);
                     nodes.push_back({next, t, moves, id});
-                    open.push({t + h(next), -t, moves, static_cast<int>(nodes.size()) - 1});
+                    open.push({f(next, t), -t, moves, static_cast<int>(nodes.size()) - 1});
                 }
             }
             if (found < 0)

@@ -63,7 +63,7 @@ namespace fleet
         };
 
         /** \brief Space-time A* (Silver, AIIDE 2005) for one robot against \e reservations: moves to a free
-            4-neighbour or waits, one step each; f = t + BFS distance to the goal; ties to the later step, then to
+            4-neighbour or waits, one step each; f = max(t + BFS distance to the goal, first step the goal may be kept); ties to the later step, then to
             fewer moves. The goal counts only once the robot can stay on it forever (nothing passes later). Steps
             are bounded by reservations.lastStep() + free cells + 1, after which waiting cannot help, so an
             exhausted search proves that no path exists against these reservations. \e stop is polled every 256
