@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "core/Error.h"
@@ -11,6 +12,10 @@
 #include "planners/pmcbs/RegionSipp.h"
 #include "tests/planners/support/RegionChecks.h"
 #include "tests/support/TestData.h"
+#include "planners/mapf/MapfSetup.h"
+#include "planners/mapf/SolveMapf.h"
+#include "planners/pmcbs/PMCBS.h"
+#include "planners/pmcbs/RegionTimeStateSpace.h"
 
 using namespace fleet;
 using namespace fleet::planners;
@@ -363,4 +368,77 @@ TEST(PMCBS, CheckerCatchesTwoRobotsInOneAisle)
     // One after the other, with a gap of more than the margin, is fine.
     b.start = 9;
     EXPECT_TRUE(test::regionTimeConflicts(grid, graph, {a, b}, 1).empty());
+}
+
+// ---- the OMPL planner PMCBS on a joint MAPF problem, and the region-time state space ----
+TEST(PMCBS, RegionTimeStateSpacePassesSanityChecks)
+{
+    const auto grid = readMovingAiMap(test::sharedPath("benchmarks/movingai/maps/room-32-32-4.map"));
+    auto space = std::make_shared<RegionTimeStateSpace>(std::make_shared<const RegionGraph>(grid), 100);
+    EXPECT_NO_THROW(space->sanityChecks());
+    ob::State *s = space->allocState();
+    s->as<RegionTimeStateSpace::StateType>()->set(3, 17);
+    std::vector<double> reals;
+    space->copyToReals(reals, s);
+    EXPECT_EQ(reals, (std::vector<double>{3.0, 17.0}));
+    space->freeState(s);
+}
+
+TEST(PMCBS, CellExactPlansPassTheMapfValidator)
+{
+    const std::vector<std::tuple<std::string, std::string, int>> cases = {
+        {"empty-8-8.map", "empty-8-8-even-10.scen", 8},
+        {"random-32-32-20.map", "random-32-32-20-random-1.scen", 20},
+        {"warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-random-1.scen", 40}};
+    for (const auto &c : cases)
+    {
+        MapfProblem p;
+        p.grid = readMovingAiMap(test::sharedPath("benchmarks/movingai/maps/" + std::get<0>(c)));
+        for (const auto &r : scenRobots(std::get<1>(c), std::get<2>(c)))
+        {
+            p.starts.push_back(r.start);
+            p.goals.push_back(r.goal);
+        }
+        const auto result = solveMapf("PMCBS", p, {}, 30.0);
+        ASSERT_TRUE(result.solved()) << std::get<0>(c) << ": " << result.message;
+        long soc = 0, makespan = 0;
+        EXPECT_EQ(test::validateMapfPlan(p.grid, p.starts, p.goals, result.paths, &soc, &makespan), "");
+        EXPECT_EQ(soc, result.sumOfCosts);
+    }
+}
+
+TEST(PMCBS, PlannerKeepsRegionPathsOverTheRegionTimeSpace)
+{
+    MapfProblem p;
+    p.grid = readMovingAiMap(test::sharedPath("benchmarks/movingai/maps/warehouse-10-20-10-2-1.map"));
+    // Goals are held forever, so keep the first 30 agents whose goals lie in distinct regions.
+    const RegionGraph regions(p.grid);
+    std::set<int> goalRegions;
+    for (const auto &r : scenRobots("warehouse-10-20-10-2-1-random-1.scen", 200))
+        if (p.starts.size() < 30 && goalRegions.insert(regions.regionOf(r.goal)).second)
+        {
+            p.starts.push_back(r.start);
+            p.goals.push_back(r.goal);
+        }
+    const auto problem = makeOmplProblem(p, PlannerSpace::Joint);
+    auto planner = std::make_shared<PMCBS>(problem.si);
+    ASSERT_TRUE(planner->params().setParam("cell_exact", "0"));
+    planner->setProblemDefinition(problem.pdef);
+    planner->setup();
+    ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(planner->getRegionPaths().size(), 30u);
+    for (const auto &path : planner->getRegionPaths())
+        EXPECT_TRUE(path->check());  // adjacent regions, each stay at least span + 1 steps
+    // The topometric plan: region-time conflict-free with goals held forever.
+    const RegionGraph graph(p.grid);
+    std::vector<test::TimedCells> timed;
+    for (const auto &plan : planner->getLastResult().plans)
+    {
+        test::TimedCells tc;
+        for (const auto &c : plan.cells)
+            tc.cells.push_back(c.cell);
+        tc.hold = 1000;  // far beyond every arrival: "forever" for the checker
+        timed.push_back(tc);
+    }
+    EXPECT_TRUE(test::regionTimeConflicts(p.grid, graph, timed, 1).empty());
 }
