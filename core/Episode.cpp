@@ -1,7 +1,9 @@
 #include "core/Episode.h"
 
 #include <algorithm>
+#include <Eigen/Cholesky>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <stdexcept>
 
@@ -266,7 +268,26 @@ namespace fleet
                     return {};
                 r.view.activity = RobotActivity::Moving;
                 checkDeviation(r, belief);
-                return steerTowards(belief, wps[r.view.waypoint], sc_.controller, sc_.limits);
+                const Vec2 speedTarget = sc_.controller.straightRunSpeed ? wps[straightRunEnd(r)] : wps[r.view.waypoint];
+                return steerTowards(belief, wps[r.view.waypoint], speedTarget, sc_.controller, sc_.limits);
+            }
+
+            /** Last waypoint of the straight run through the current one: the robot need not slow down before. */
+            static std::size_t straightRunEnd(const RobotState &r)
+            {
+                const auto &wps = r.plan.waypoints;
+                const std::size_t k = r.view.waypoint;
+                const Vec2 from = k > 0 ? wps[k - 1] : r.segmentStart;
+                const double dx = wps[k].x - from.x, dy = wps[k].y - from.y;
+                std::size_t m = k;
+                while (m + 1 < wps.size())
+                {
+                    const double ex = wps[m + 1].x - wps[m].x, ey = wps[m + 1].y - wps[m].y;
+                    if (std::abs(dx * ey - dy * ex) > 1e-9 || dx * ex + dy * ey <= 0)
+                        break;
+                    ++m;
+                }
+                return m;
             }
 
             bool atEnd(const RobotState &r, const Pose &belief) const
@@ -362,23 +383,46 @@ namespace fleet
                     executed.omega += gaussian(actuationRng_, sc_.noise.sigmaOmega);
                 }
                 const Pose next = integrate(r.truth, executed, sc_.dt);
-                if (collisions_.collides(next))
-                    ++result_.metrics.obstacleHits;  // §III-F: revert to the previous pose
-                else
+                if (!collisions_.collides(next))
                 {
                     result_.metrics.distance += std::abs(executed.v) * sc_.dt;
                     r.truth = next;
+                }
+                else
+                {
+                    // §III-F: revert to the previous position. The rotation is kept when it is free on its own,
+                    // or a robot pressed against a wall would repeat the same blocked step forever.
+                    ++result_.metrics.obstacleHits;
+                    const Pose turned{r.truth.x, r.truth.y, next.theta};
+                    if (!collisions_.collides(turned))
+                        r.truth = turned;
                 }
                 r.localizer->step(step, r.truth, command, sc_.dt, sensorRng_);
                 r.view.belief = r.localizer->belief();
                 if (!r.view.belief.mean.allFinite() || !r.view.belief.covariance.allFinite())
                     throw RuntimeFailure("robot " + std::to_string(i) + ": belief became non-finite at step " +
                                          std::to_string(step));
+                accumulateEstimationError(r);
                 if (options_.record)
                     result_.trajectories[static_cast<std::size_t>(i)].push_back(r.truth);
                 if (options_.trace)
                     options_.trace({step, (step + 1) * sc_.dt, i, r.truth, command, r.view.belief, r.view.activity,
                                     r.view.task});
+            }
+
+            /** Squared position and heading errors and the NEES of the belief against the truth. */
+            void accumulateEstimationError(const RobotState &r)
+            {
+                const Eigen::Vector3d e(r.truth.x - r.view.belief.mean.x(), r.truth.y - r.view.belief.mean.y(),
+                                        wrapAngle(r.truth.theta - r.view.belief.mean.z()));
+                squaredPosition_ += e.head<2>().squaredNorm();
+                squaredHeading_ += e.z() * e.z();
+                ++errorSamples_;
+                const Eigen::LDLT<Eigen::Matrix3d> ldlt(r.view.belief.covariance);
+                if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.vectorD().minCoeff() > 1e-300)
+                    neesSum_ += e.dot(ldlt.solve(e));
+                else
+                    neesValid_ = false;
             }
 
             /** Eq. (19) on the true positions: the per-step count, and contact events per pair. */
@@ -407,6 +451,12 @@ namespace fleet
                 m.steps = steps;
                 m.utilityPerDistance = m.distance > 0 ? m.totalUtility / m.distance : 0.0;
                 m.utilityPerStep = steps > 0 ? m.totalUtility / steps : 0.0;
+                if (errorSamples_ > 0)
+                {
+                    m.positionRmse = std::sqrt(squaredPosition_ / errorSamples_);
+                    m.headingRmse = std::sqrt(squaredHeading_ / errorSamples_);
+                    m.meanNees = neesValid_ ? neesSum_ / errorSamples_ : std::numeric_limits<double>::quiet_NaN();
+                }
                 result_.taskStatus = tasks_;
                 for (const RobotState &r : robots_)
                 {
@@ -426,6 +476,9 @@ namespace fleet
             std::vector<int> holder_;
             std::vector<bool> released_;
             std::vector<bool> inContact_;
+            double squaredPosition_{0.0}, squaredHeading_{0.0}, neesSum_{0.0};
+            long errorSamples_{0};
+            bool neesValid_{true};
             bool pending_{false};
             ReplanReason reason_{ReplanReason::Start};
             EpisodeResult result_;

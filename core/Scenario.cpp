@@ -123,7 +123,8 @@ namespace fleet
         {
             if (!c)
                 return;
-            f.onlyKeys(c, "controller", {"k_v", "k_omega", "waypoint_tolerance", "arrival_tolerance", "heading_scaling"});
+            f.onlyKeys(c, "controller", {"k_v", "k_omega", "waypoint_tolerance", "arrival_tolerance", "heading_scaling", "heading_gate",
+                        "straight_run_speed"});
             g.kV = f.number(c, "k_v", "controller.k_v", g.kV, 0.0, 1e3, true);
             g.kOmega = f.number(c, "k_omega", "controller.k_omega", g.kOmega, 0.0, 1e3, true);
             g.waypointTolerance =
@@ -131,6 +132,8 @@ namespace fleet
             g.arrivalTolerance =
                 f.number(c, "arrival_tolerance", "controller.arrival_tolerance", g.arrivalTolerance, 0.0, 10.0, true);
             g.headingScaling = f.boolean(c, "heading_scaling", "controller.heading_scaling", g.headingScaling);
+            g.headingGate = f.number(c, "heading_gate", "controller.heading_gate", g.headingGate, 0.0, M_PI, true);
+            g.straightRunSpeed = f.boolean(c, "straight_run_speed", "controller.straight_run_speed", g.straightRunSpeed);
         }
 
         void readNoise(const YamlFields &f, const YAML::Node &n, ActuationNoise &a)

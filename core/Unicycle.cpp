@@ -16,14 +16,15 @@ namespace fleet
                 wrapAngle(p.theta + u.omega * dt)};
     }
 
-    Control steerTowards(const Pose &pose, const Vec2 &w, const ControllerGains &gains, const RobotLimits &limits)
+    Control steerTowards(const Pose &pose, const Vec2 &w, const Vec2 &speedTarget, const ControllerGains &gains,
+                         const RobotLimits &limits)
     {
-        const double dx = w.x - pose.x, dy = w.y - pose.y;
-        const double dist = std::hypot(dx, dy);
-        const double alpha = wrapAngle(std::atan2(dy, dx) - pose.theta);
-        double v = gains.kV * dist;
+        const double alpha = wrapAngle(std::atan2(w.y - pose.y, w.x - pose.x) - pose.theta);
+        double v = gains.kV * std::hypot(speedTarget.x - pose.x, speedTarget.y - pose.y);
         if (gains.headingScaling)
             v *= std::max(0.0, std::cos(alpha));
+        if (std::abs(alpha) > gains.headingGate)
+            v = 0.0;
         return saturate({v, gains.kOmega * alpha}, limits);
     }
 }  // namespace fleet

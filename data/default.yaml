@@ -32,9 +32,11 @@ limits:
 controller:
   k_v: 1.0
   k_omega: 2.5
-  waypoint_tolerance: 0.3
+  waypoint_tolerance: 0.1
   arrival_tolerance: 0.25
   heading_scaling: true
+  heading_gate: 0.5
+  straight_run_speed: true
 
 noise:
   sigma_v: 0.03        # std dev of the executed v around the command (cells/s)

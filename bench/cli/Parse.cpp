@@ -23,7 +23,7 @@ namespace fleet
             }
             catch (const CLI::ParseError &e)
             {
-                throw InputError(app.get_name(), e.what());
+                throw InputError("", e.what());
             }
             return -1;
         }

@@ -1,6 +1,8 @@
 #include "bench/cli/ScenarioOptions.h"
 
 #include "core/Error.h"
+#include "estimation/EkfLocalizer.h"
+#include "estimation/EstimationConfig.h"
 
 namespace fleet
 {
@@ -13,6 +15,20 @@ namespace fleet
             app.add_option("--robots", robots, "number of robots (starts drawn per seed)")->check(CLI::Range(1, 100000));
             app.add_option("--tasks", tasks, "number of generated tasks")->check(CLI::Range(0, 1000000));
             app.add_option("--steps", steps, "maximum number of steps")->check(CLI::Range(1, 100000000));
+            app.add_option("--estimation", estimation,
+                           "localization: off (true pose), dead-reckoning, gps, paper, gated (default: the scenario's, "
+                           "else gated)");
+        }
+
+        LocalizerFactory ScenarioOptions::localizer(const World &world) const
+        {
+            const Scenario &sc = world.scenario;
+            estimation::EstimationConfig config =
+                sc.estimation ? estimation::fromYaml(sc.estimation, sc.source + ": estimation")
+                              : estimation::EstimationConfig{};
+            if (!estimation.empty())
+                config.mode = estimation::parseMode(estimation, "--estimation");
+            return estimation::makeLocalizerFactory(config, world.planning, sc.noise);
         }
 
         Scenario ScenarioOptions::load() const

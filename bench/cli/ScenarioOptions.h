@@ -5,7 +5,9 @@
 
 #include <string>
 
+#include "core/Localizer.h"
 #include "core/Scenario.h"
+#include "core/World.h"
 
 namespace fleet
 {
@@ -20,10 +22,13 @@ namespace fleet
             int robots{0};
             int tasks{-1};
             int steps{0};
+            std::string estimation;
 
             void add(CLI::App &app);
             /** \brief Loads the scenario and applies the overrides (validating them). */
             Scenario load() const;
+            /** \brief Each robot's localizer: the scenario's `estimation:` section with --estimation applied. */
+            LocalizerFactory localizer(const World &world) const;
         };
     }  // namespace cli
 }  // namespace fleet

@@ -54,6 +54,7 @@ namespace fleet
 
             std::unique_ptr<TraceWriter> traceWriter;
             EpisodeOptions options;
+            options.localizer = scenarioOptions.localizer(world);
             if (!trace.empty())
             {
                 traceWriter = std::make_unique<TraceWriter>(trace);

@@ -1,5 +1,6 @@
 #include "bench/report/EpisodeReport.h"
 
+#include <cmath>
 #include <iomanip>
 
 namespace fleet
@@ -20,6 +21,12 @@ namespace fleet
         j["tasks_failed"] = m.tasksFailed;
         j["obstacle_hits"] = m.obstacleHits;
         j["replans"] = m.replans;
+        j["position_rmse"] = m.positionRmse;
+        j["heading_rmse"] = m.headingRmse;
+        if (std::isfinite(m.meanNees))
+            j["mean_nees"] = m.meanNees;
+        else
+            j["mean_nees"] = nullptr;  // no covariance to normalise by (estimation off)
         if (timing)
             j["planning_time"] = m.planningTime;
         return j;
@@ -88,6 +95,9 @@ namespace fleet
         row("failed services (success draw)", std::to_string(m.tasksFailed));
         row("obstacle hits (reverted steps)", std::to_string(m.obstacleHits));
         row("replanning events", std::to_string(m.replans));
+        row("position RMSE (cells)", num(m.positionRmse, 4));
+        row("heading RMSE (rad)", num(m.headingRmse, 4));
+        row("mean NEES (3-D)", std::isfinite(m.meanNees) ? num(m.meanNees, 3) : std::string("- (estimation off)"));
         if (timing)
             row("planning time (s)", num(m.planningTime, 4));
     }

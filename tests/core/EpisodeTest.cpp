@@ -112,6 +112,7 @@ TEST(Episode, ObstacleHitRevertsThePose)
     fleet::World w = corridor();
     w.starts[0].theta = M_PI / 2;  // facing the wall above: the controller turns, but first steps hit nothing
     w.scenario.controller.headingScaling = false;  // drive while turning: the first steps go into the wall
+    w.scenario.controller.headingGate = M_PI;
     w.scenario.controller.kV = 1.0;
     w.starts[0].y = 1.6;
     ScriptedCoordinator c;

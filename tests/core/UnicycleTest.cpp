@@ -31,6 +31,7 @@ TEST(Controller, PointsAtTheWaypointWithProportionalGains)
     g.kV = 0.5;
     g.kOmega = 2.0;
     g.headingScaling = false;
+    g.headingGate = M_PI;  // the paper's controller: no turning in place
     fleet::RobotLimits lim;
     lim.vMax = 10;
     lim.omegaMax = 10;
@@ -40,6 +41,12 @@ TEST(Controller, PointsAtTheWaypointWithProportionalGains)
     EXPECT_NEAR(u.omega, M_PI, 1e-12);
     g.headingScaling = true;  // cos(pi/2) = 0: turn in place
     EXPECT_NEAR(fleet::steerTowards({0, 0, 0}, {0, 2}, g, lim).v, 0.0, 1e-12);
+    g.headingScaling = false;
+    g.headingGate = 0.5;  // alpha = 0.6 > gate: turn in place; alpha = 0.4: drive at k_v |w - x|
+    EXPECT_EQ(fleet::steerTowards({0, 0, 0}, {std::cos(0.6), std::sin(0.6)}, g, lim).v, 0.0);
+    EXPECT_NEAR(fleet::steerTowards({0, 0, 0}, {std::cos(0.4), std::sin(0.4)}, g, lim).v, 0.5, 1e-12);
+    // The speed comes from the speed target (end of a straight run), the heading from the waypoint.
+    EXPECT_NEAR(fleet::steerTowards({0, 0, 0}, {1, 0}, {4, 0}, g, lim).v, 2.0, 1e-12);
 }
 
 TEST(Controller, ReachesAWaypointBehindIt)
