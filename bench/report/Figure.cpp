@@ -240,6 +240,8 @@ namespace fleet
         cairo_paint(cr);
         cairo_save(cr);
         cairo_scale(cr, scale, scale);
+        cairo_rectangle(cr, 0, 0, W, H);  // nothing (rays at max range) spills into the legend
+        cairo_clip(cr);
         drawCells(cr, world);
         cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);  // grid lines
         cairo_set_line_width(cr, 0.02);
