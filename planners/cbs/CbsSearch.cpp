@@ -51,6 +51,7 @@ namespace fleet
             q.distances = &instance_.distanceToGoal[a];
             q.constraints = &constraints;
             q.avoid = &table_;
+            q.workspace = &workspace_;
             SpaceTimeResult r = spaceTimeAStar(*instance_.graph, q, stop);
             lowLevelExpanded_ += r.expanded;
             if (r.stopped)

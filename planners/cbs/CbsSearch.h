@@ -14,6 +14,7 @@
 #include "planners/mapf/MapfInstance.h"
 #include "planners/mapf/PathConflicts.h"
 #include "planners/search/ConflictTable.h"
+#include "planners/search/SpaceTimeSearch.h"
 
 namespace fleet
 {
@@ -94,6 +95,7 @@ namespace fleet
             std::atomic<long> &highLevelExpanded_;
             std::atomic<long> &lowLevelExpanded_;
             ConflictTable table_;
+            SpaceTimeWorkspace workspace_;
             std::deque<std::unique_ptr<Node>> nodes_;
             std::deque<std::unique_ptr<Path>> paths_;
         };

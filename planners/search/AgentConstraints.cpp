@@ -11,6 +11,7 @@ namespace fleet
         void AgentConstraints::addVertex(int cell, int t)
         {
             vertex_.insert(key(cell, t));
+            vertexMask_ |= bit(cell);
             auto it = lastAt_.emplace(cell, t).first;
             it->second = std::max(it->second, t);
             maxTime_ = std::max(maxTime_, t);
@@ -19,6 +20,7 @@ namespace fleet
         void AgentConstraints::addEdge(int from, int to, int t)
         {
             edge_.insert(edgeKey(from, to, t));
+            edgeMask_ |= bit(from);
             maxTime_ = std::max(maxTime_, t + 1);
         }
 

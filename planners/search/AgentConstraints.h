@@ -27,11 +27,11 @@ namespace fleet
 
             bool vertexForbidden(int cell, int t) const
             {
-                return !vertex_.empty() && vertex_.count(key(cell, t)) != 0;
+                return (vertexMask_ & bit(cell)) != 0 && vertex_.count(key(cell, t)) != 0;
             }
             bool edgeForbidden(int from, int to, int t) const
             {
-                return !edge_.empty() && edge_.count(edgeKey(from, to, t)) != 0;
+                return (edgeMask_ & bit(from)) != 0 && edge_.count(edgeKey(from, to, t)) != 0;
             }
             /** \brief Latest step of a vertex constraint on \e cell, or -1. */
             int lastVertexTime(int cell) const
@@ -60,6 +60,11 @@ namespace fleet
             }
 
         private:
+            // One bit per cell residue: a cheap "maybe constrained" filter before the hash lookup.
+            static std::uint64_t bit(int cell)
+            {
+                return std::uint64_t(1) << (static_cast<unsigned>(cell) * 0x9E3779B1u >> 26);
+            }
             static std::uint64_t key(int cell, int t)
             {
                 return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(t)) << 32) |
@@ -88,6 +93,8 @@ namespace fleet
             std::unordered_set<std::uint64_t> vertex_;
             std::unordered_set<EdgeKey, EdgeHash> edge_;
             std::unordered_map<int, int> lastAt_;
+            std::uint64_t vertexMask_{0};
+            std::uint64_t edgeMask_{0};
             int maxTime_{-1};
             int minArrival_{0};
         };

@@ -12,7 +12,9 @@ namespace fleet
         }
 
         ConflictTable::ConflictTable(const GridGraph &graph)
-          : graph_(graph), holdFrom_(static_cast<std::size_t>(graph.cellCount()), kNoHold)
+          : graph_(graph)
+          , holdFrom_(static_cast<std::size_t>(graph.cellCount()), kNoHold)
+          , visits_(static_cast<std::size_t>(graph.cellCount()), 0)
         {
         }
 
@@ -37,6 +39,7 @@ namespace fleet
                 const auto c = static_cast<std::size_t>(path[static_cast<std::size_t>(t)]);
                 auto &o = occupancy_[static_cast<std::size_t>(t)][c];
                 o = static_cast<std::uint8_t>(o + delta);
+                visits_[c] += delta;
                 const int next = path[static_cast<std::size_t>(t) + 1];
                 const int d = graph_.direction(static_cast<int>(c), next);
                 if (d >= 0)
@@ -63,6 +66,8 @@ namespace fleet
 
         int ConflictTable::visitsAfter(int cell, int t) const
         {
+            if (visits_[static_cast<std::size_t>(cell)] == 0)
+                return 0;
             int n = 0;
             for (int k = t + 1; k < layers(); ++k)
                 n += occupancy_[static_cast<std::size_t>(k)][static_cast<std::size_t>(cell)];

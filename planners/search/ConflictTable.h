@@ -63,6 +63,7 @@ namespace fleet
             std::vector<std::vector<std::uint8_t>> occupancy_;
             std::vector<std::vector<std::uint8_t>> moves_;
             std::vector<int> holdFrom_;
+            std::vector<int> visits_;  // per cell: entries in occupancy_ (so visitsAfter can skip unvisited cells)
             std::vector<int> lengthCount_;
         };
     }  // namespace planners

@@ -13,16 +13,7 @@ namespace fleet
     {
         namespace
         {
-            struct Node
-            {
-                int cell;
-                int t;  // = g: every action, waits included, costs 1
-                int f;
-                int conflicts;
-                int parent;
-                bool terminal;  // "finish here": the goal reached for good
-                bool dead;      // expanded or superseded by a better node of the same state
-            };
+            using Node = SpaceTimeWorkspace::NodeRecord;
 
             struct StateInfo
             {
@@ -34,13 +25,35 @@ namespace fleet
             class SearchCore
             {
             public:
-                SearchCore(const GridGraph &graph, const SpaceTimeQuery &q) : graph_(graph), q_(q)
+                SearchCore(const GridGraph &graph, const SpaceTimeQuery &q)
+                  : graph_(graph), q_(q), nodes_(q.workspace ? q.workspace->nodes : ownNodes_)
                 {
+                    nodes_.clear();
                     const int constraintEnd = q.constraints ? q.constraints->maxTime() : -1;
                     const int avoidEnd = q.avoid ? q.avoid->horizon() : 0;
                     cap_ = std::max({constraintEnd, avoidEnd, earliestFinish()}) + 1;
                     nodes_.reserve(1024);
-                    states_.reserve(2048);
+                    const std::size_t dense = static_cast<std::size_t>(cap_ + 1) * static_cast<std::size_t>(graph.cellCount());
+                    if (q.workspace != nullptr && dense <= (std::size_t(1) << 25))
+                    {
+                        ws_ = q.workspace;
+                        if (ws_->stamp.size() < dense)
+                        {
+                            // Grow geometrically: the horizon creeps up over a CBS run.
+                            const std::size_t size =
+                                std::min(std::max(dense, 2 * ws_->stamp.size()), std::size_t(1) << 25);
+                            ws_->stamp.assign(size, 0);
+                            ws_->node.assign(size, 0);
+                            ws_->generation = 0;
+                        }
+                        if (++ws_->generation == 0)
+                        {
+                            std::fill(ws_->stamp.begin(), ws_->stamp.end(), 0);
+                            ws_->generation = 1;
+                        }
+                    }
+                    else
+                        states_.reserve(2048);
                 }
 
                 int earliestFinish() const
@@ -60,21 +73,76 @@ namespace fleet
                     returns its index or -1. */
                 int offer(int cell, int t, int conflicts, int parent)
                 {
-                    const std::uint64_t k = key(cell, t);
-                    auto it = states_.find(k);
-                    if (it != states_.end())
+                    StateInfo *info = lookup(cell, t);
+                    if (info != nullptr)
                     {
-                        if (it->second.closed)
+                        if (info->closed)
                             return -1;
-                        Node &old = nodes_[static_cast<std::size_t>(it->second.node)];
+                        Node &old = nodes_[static_cast<std::size_t>(info->node)];
                         if (old.t < t || (old.t == t && old.conflicts <= conflicts))
                             return -1;
-                        old.dead = true;
+                        kill(old);
                     }
                     const int idx = static_cast<int>(nodes_.size());
                     nodes_.push_back({cell, t, t + h(cell), conflicts, parent, false, false});
-                    states_[k] = {idx, false};
+                    countLive(nodes_.back().f, +1);
+                    store(cell, t, {idx, false});
                     return idx;
+                }
+
+                /** Smallest f of a live node, searching upward from \e from; -1 when none is left. */
+                int lowestLiveF(int from) const
+                {
+                    for (int f = std::max(from, 0); f < static_cast<int>(live_.size()); ++f)
+                        if (live_[static_cast<std::size_t>(f)] > 0)
+                            return f;
+                    return -1;
+                }
+
+                void countLive(int f, int delta)
+                {
+                    if (static_cast<int>(live_.size()) <= f)
+                        live_.resize(static_cast<std::size_t>(f) + 1, 0);
+                    live_[static_cast<std::size_t>(f)] += delta;
+                }
+
+                void kill(Node &n)
+                {
+                    n.dead = true;
+                    countLive(n.f, -1);
+                }
+
+                StateInfo *lookup(int cell, int t)
+                {
+                    if (ws_ != nullptr)
+                    {
+                        const std::size_t i = denseIndex(cell, t);
+                        if (ws_->stamp[i] != ws_->generation)
+                            return nullptr;
+                        const int v = ws_->node[i];
+                        scratch_ = {v >= 0 ? v : -v - 2, v < 0};
+                        return &scratch_;
+                    }
+                    auto it = states_.find(key(cell, t));
+                    return it == states_.end() ? nullptr : &it->second;
+                }
+
+                void store(int cell, int t, const StateInfo &info)
+                {
+                    if (ws_ != nullptr)
+                    {
+                        const std::size_t i = denseIndex(cell, t);
+                        ws_->stamp[i] = ws_->generation;
+                        ws_->node[i] = info.closed ? -info.node - 2 : info.node;
+                        return;
+                    }
+                    states_[key(cell, t)] = info;
+                }
+
+                std::size_t denseIndex(int cell, int t) const
+                {
+                    return static_cast<std::size_t>(std::min(t, cap_)) * static_cast<std::size_t>(graph_.cellCount()) +
+                           static_cast<std::size_t>(cell);
                 }
 
                 /** Marks the node's state closed; false when the node is stale. */
@@ -83,9 +151,9 @@ namespace fleet
                     Node &n = nodes_[static_cast<std::size_t>(idx)];
                     if (n.dead)
                         return false;
-                    n.dead = true;
+                    kill(n);
                     if (!n.terminal)
-                        states_[key(n.cell, n.t)].closed = true;
+                        store(n.cell, n.t, {idx, true});
                     return true;
                 }
 
@@ -97,6 +165,7 @@ namespace fleet
                         return -1;
                     const int extra = q_.avoid ? q_.avoid->visitsAfter(q_.goal, n.t) : 0;
                     nodes_.push_back({n.cell, n.t, n.t, n.conflicts + extra, idx, true, false});
+                    countLive(n.t, +1);
                     return static_cast<int>(nodes_.size()) - 1;
                 }
 
@@ -146,8 +215,12 @@ namespace fleet
                 const GridGraph &graph_;
                 const SpaceTimeQuery &q_;
                 int cap_;
-                std::vector<Node> nodes_;
+                std::vector<Node> ownNodes_;
+                std::vector<int> live_;  // live (open) nodes per f value
+                std::vector<Node> &nodes_;
                 std::unordered_map<std::uint64_t, StateInfo> states_;
+                SpaceTimeWorkspace *ws_{nullptr};
+                StateInfo scratch_{0, false};
             };
 
             bool unsolvableAtOnce(const SpaceTimeQuery &q)
@@ -251,42 +324,40 @@ namespace fleet
             if (unsolvableAtOnce(query))
                 return fail;
             SearchCore core(graph, query);
-            MinHeap<ByF> open;     // every live node, for f_min
-            MinHeap<ByF> waiting;  // live nodes with f above the focal bound
+            // f values are small integers and f_min never decreases (consistent heuristic): live nodes are counted
+            // per f, and nodes above the focal bound wait in per-f buckets, so only the focal list is a heap.
+            std::vector<std::vector<int>> waiting;
             MinHeap<ByFocal> focal;
             std::uint32_t seq = 0;
-            double bound = 0.0;
+            int fmin = 0;
+            int released = -1;  // buckets up to here have been moved into focal
             auto push = [&](int idx) {
                 const Node &n = core.node(idx);
-                const std::uint32_t s = seq++;
-                open.push({n.f, s, idx});
-                if (n.f <= bound)
-                    focal.push({n.conflicts, n.f, n.t, s, idx});
-                else
-                    waiting.push({n.f, s, idx});
+                if (n.f <= released)
+                {
+                    focal.push({n.conflicts, n.f, n.t, seq++, idx});
+                    return;
+                }
+                if (static_cast<int>(waiting.size()) <= n.f)
+                    waiting.resize(static_cast<std::size_t>(n.f) + 1);
+                waiting[static_cast<std::size_t>(n.f)].push_back(idx);
             };
             push(core.offer(query.start, 0, 0, -1));
             long expanded = 0;
-            int fmin = -1;
             while (true)
             {
-                while (!open.empty() && core.node(open.top().idx).dead)
-                    open.pop();
-                if (open.empty())
+                fmin = core.lowestLiveF(fmin);
+                if (fmin < 0)
                     break;
-                if (open.top().f > fmin)
-                {
-                    fmin = open.top().f;
-                    bound = w * fmin + 1e-9;
-                    while (!waiting.empty() && waiting.top().f <= bound)
+                const int bound = static_cast<int>(w * fmin + 1e-9);
+                for (; released < bound && released + 1 < static_cast<int>(waiting.size()); ++released)
+                    for (int idx : waiting[static_cast<std::size_t>(released) + 1])
                     {
-                        const ByF e = waiting.top();
-                        waiting.pop();
-                        const Node &n = core.node(e.idx);
+                        const Node &n = core.node(idx);
                         if (!n.dead)
-                            focal.push({n.conflicts, n.f, n.t, e.seq, e.idx});
+                            focal.push({n.conflicts, n.f, n.t, seq++, idx});
                     }
-                }
+                released = std::max(released, bound);
                 while (!focal.empty() && core.node(focal.top().idx).dead)
                     focal.pop();
                 if (focal.empty())

@@ -3,6 +3,7 @@
 #ifndef FLEET_PLANNERS_SEARCH_SPACETIMESEARCH_
 #define FLEET_PLANNERS_SEARCH_SPACETIMESEARCH_
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -18,6 +19,26 @@ namespace fleet
             \e constraints, with \e distances[c] = exact static distance from c to the goal (the heuristic;
             -1 = unreachable). \e avoid, when given, holds the other agents' paths: ties are broken toward fewer
             conflicts with them (A*), or it is the focal heuristic (focal search). */
+        /** \brief Scratch memory a caller can keep between many low-level searches on one graph (a dense table of
+            visited space-time states, reset in O(1) by a generation stamp). */
+        struct SpaceTimeWorkspace
+        {
+            struct NodeRecord
+            {
+                int cell;
+                int t;  // = g: every action, waits included, costs 1
+                int f;
+                int conflicts;
+                int parent;
+                bool terminal;  // "finish here": the goal reached for good
+                bool dead;      // expanded or superseded by a better node of the same state
+            };
+            std::vector<NodeRecord> nodes;
+            std::vector<std::uint32_t> stamp;
+            std::vector<int> node;  // node index, or -(index + 2) once closed
+            std::uint32_t generation{0};
+        };
+
         struct SpaceTimeQuery
         {
             int start{0};
@@ -25,6 +46,7 @@ namespace fleet
             const std::vector<int> *distances{nullptr};
             const AgentConstraints *constraints{nullptr};
             const ConflictTable *avoid{nullptr};
+            SpaceTimeWorkspace *workspace{nullptr};  ///< optional; speeds up repeated searches
         };
 
         struct SpaceTimeResult

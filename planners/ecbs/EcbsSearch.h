@@ -1,0 +1,90 @@
+/* fleet: warehouse fleet allocation, planning and simulation. */
+
+#ifndef FLEET_PLANNERS_ECBS_ECBSSEARCH_
+#define FLEET_PLANNERS_ECBS_ECBSSEARCH_
+
+#include <atomic>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "planners/mapf/JointPlanner.h"
+#include "planners/mapf/MapfInstance.h"
+#include "planners/mapf/PathConflicts.h"
+#include "planners/search/ConflictTable.h"
+#include "planners/search/SpaceTimeSearch.h"
+
+namespace fleet
+{
+    namespace planners
+    {
+        /** \brief Enhanced CBS (Barer, Sharon, Stern, Felner, SoCS 2014): focal search at both levels with one
+            suboptimality factor w. The low level returns, for the replanned agent, a path within w of its optimum
+            under its constraints (fewest conflicts with the other agents' paths among those) and f_min, a lower
+            bound on that optimum. A constraint-tree node's LB is the sum of its agents' bounds; the high level
+            expands, among open nodes with cost <= w * min LB, the one with the fewest conflicts. The plan's sum of
+            costs is at most w times the optimum (notes/mapf.md §1). Deterministic tie-breaking throughout. */
+        class EcbsSearch
+        {
+        public:
+            EcbsSearch(const MapfInstance &instance, double w, bool bypass, std::atomic<long> &highLevelExpanded,
+                       std::atomic<long> &lowLevelExpanded);
+            ~EcbsSearch();
+
+            JointSearchResult run(const std::function<bool()> &stop);
+            /** \brief min LB over open nodes when the search ended: SoC* >= this (the certificate of the bound). */
+            long lowerBound() const
+            {
+                return lowerBound_;
+            }
+
+        private:
+            struct Constraint
+            {
+                int agent;
+                PathConflict::Type type;
+                int cell;
+                int cell2;
+                int t;
+            };
+            struct Path
+            {
+                CellPath cells;
+                int lowerBound{0};
+                int cost() const
+                {
+                    return static_cast<int>(cells.size()) - 1;
+                }
+            };
+            struct Node
+            {
+                const Node *parent{nullptr};
+                Constraint added{};
+                bool hasConstraint{false};
+                std::vector<const Path *> paths;
+                std::vector<PathConflict> conflicts;
+                long cost{0};
+                long lb{0};
+                long id{0};
+                bool closed{false};
+            };
+
+            const Path *plan(const Node &node, int agent, const std::function<bool()> &stop, bool &stopped);
+            Node *makeChild(Node &parent, const Constraint &c, const std::function<bool()> &stop, bool &stopped);
+
+            const MapfInstance &instance_;
+            double w_;
+            bool bypass_;
+            std::atomic<long> &highLevelExpanded_;
+            std::atomic<long> &lowLevelExpanded_;
+            ConflictTable table_;
+            SpaceTimeWorkspace workspace_;
+            std::deque<std::unique_ptr<Node>> nodes_;
+            std::deque<std::unique_ptr<Path>> paths_;
+            long lowerBound_{0};
+        };
+    }  // namespace planners
+}  // namespace fleet
+
+#endif
