@@ -1,7 +1,10 @@
 #include "allocation/ScobaAllocator.h"
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <queue>
+#include <unordered_set>
 
 #include "allocation/RouteEvaluation.h"
 #include "allocation/TaskSet.h"
@@ -20,6 +23,7 @@ namespace fleet
                 std::vector<double> values;
                 std::vector<TaskSet> used;
                 double total{0.0};
+                std::size_t conflicts{0};  ///< tasks on two or more USED sets (tie-break only)
                 std::size_t serial{0};
             };
 
@@ -47,6 +51,68 @@ namespace fleet
                     if (n.used[i].test(first))
                         out.robots.push_back(i);
                 return true;
+            }
+
+            std::size_t countConflicts(const SearchNode &n, std::size_t taskCount)
+            {
+                TaskSet seen(taskCount), twice(taskCount);
+                for (const TaskSet &u : n.used)
+                {
+                    TaskSet both = u;
+                    both &= seen;
+                    twice |= both;
+                    seen |= u;
+                }
+                return twice.count();
+            }
+
+            /** Hash of a node's constraint set (the allowed sets): identical sets have identical subtrees. */
+            struct AllowedHash
+            {
+                std::size_t operator()(const std::vector<TaskSet> &v) const
+                {
+                    std::size_t h = 0;
+                    for (const TaskSet &s : v)
+                        h = h * 1000003u ^ s.hash();
+                    return h;
+                }
+            };
+
+            /** Strong branching: among all conflicting tasks, the one whose best child has the lowest value (the
+                largest certain drop of the bound; a cardinal conflict if below the parent). Ties: smallest id. */
+            void chooseStrongConflict(const SearchNode &n, std::size_t taskCount, scoba::PolicySearch &search,
+                                      Conflict &out)
+            {
+                std::vector<std::size_t> owners(taskCount, 0);
+                for (const TaskSet &u : n.used)
+                    u.forEach([&](std::size_t j) { ++owners[j]; });
+                double bestChild = std::numeric_limits<double>::infinity();
+                for (std::size_t j = 0; j < taskCount; ++j)
+                {
+                    if (owners[j] < 2)
+                        continue;
+                    std::vector<std::size_t> robots;
+                    double lossSum = 0.0, minLossKept = std::numeric_limits<double>::infinity();
+                    std::vector<double> loss;
+                    for (std::size_t i = 0; i < n.used.size(); ++i)
+                        if (n.used[i].test(j))
+                        {
+                            TaskSet without = n.allowed[i];
+                            without.reset(j);
+                            robots.push_back(i);
+                            loss.push_back(n.values[i] - search.value(i, without));
+                            lossSum += loss.back();
+                        }
+                    for (double l : loss)  // child k keeps j: everybody else in K loses it
+                        minLossKept = std::min(minLossKept, lossSum - l);
+                    const double child = n.total - minLossKept;
+                    if (child < bestChild)
+                    {
+                        bestChild = child;
+                        out.task = j;
+                        out.robots = robots;
+                    }
+                }
             }
 
             void replan(SearchNode &n, std::size_t i, scoba::PolicySearch &search)
@@ -94,13 +160,52 @@ namespace fleet
                 n.total = sum(n.values);
             }
 
+            /** A conflict-free start for the incumbent: repeatedly fix the robot with the highest optimal value on
+                the remaining pool and remove the tasks its policy uses (ties: smaller id). */
+            SearchNode priorityGreedy(const SearchNode &root, std::size_t taskCount, scoba::PolicySearch &search)
+            {
+                SearchNode n = root;
+                const std::size_t robots = root.allowed.size();
+                TaskSet taken(taskCount);
+                std::vector<bool> fixed(robots, false);
+                for (std::size_t step = 0; step < robots; ++step)
+                {
+                    std::size_t pick = robots;
+                    double pickValue = -1.0;
+                    std::vector<TaskSet> allowed(robots);
+                    for (std::size_t i = 0; i < robots; ++i)
+                    {
+                        if (fixed[i])
+                            continue;
+                        allowed[i] = root.allowed[i];
+                        taken.forEach([&](std::size_t j) { allowed[i].reset(j); });
+                        const double v = search.value(i, allowed[i]);
+                        if (v > pickValue)
+                        {
+                            pickValue = v;
+                            pick = i;
+                        }
+                    }
+                    fixed[pick] = true;
+                    n.allowed[pick] = allowed[pick];
+                    n.values[pick] = pickValue;
+                    n.used[pick] = search.used(pick, allowed[pick]);
+                    taken |= n.used[pick];
+                }
+                n.total = sum(n.values);
+                n.conflicts = 0;
+                return n;
+            }
+
             struct ByValue
             {
                 bool operator()(const SearchNode *a, const SearchNode *b) const
                 {
-                    // max-heap on value; equal values pop in creation order
+                    // max-heap on value; equal values: fewer conflicts first, then creation order
                     if (a->total != b->total)
                         return a->total < b->total;
+                    if (a->conflicts != b->conflicts)
+                        return a->conflicts > b->conflicts;
                     return a->serial > b->serial;
                 }
             };
@@ -115,6 +220,10 @@ namespace fleet
             params_.declareParam(
                 "time_budget", [this](double v) { setTimeBudget(v); }, [this] { return timeBudget_; },
                 "seconds before the repair (0 = none; not deterministic, use node_budget for reproducible runs)");
+            params_.declareParam(
+                "strong_branching", [this](double v) { strongBranching_ = v != 0.0; },
+                [this] { return strongBranching_ ? 1.0 : 0.0; },
+                "1 = branch on the conflict with the largest bound drop; 0 = on the smallest task id");
             params_.declareParam(
                 "policy_tree", [this](double v) { setPolicyTrees(v != 0.0); },
                 [this] { return policyTrees_ ? 1.0 : 0.0; }, "1 = return each robot's policy tree");
@@ -143,16 +252,33 @@ namespace fleet
                 root->used.push_back(search.used(i, root->allowed[i]));
             }
             root->total = sum(root->values);
+            root->conflicts = countConflicts(*root, m);
+            std::unordered_set<std::vector<TaskSet>, AllowedHash> generated;
+            generated.insert(root->allowed);
             open.push(root.get());
             nodes.push_back(std::move(root));
 
             AllocationResult result;
             result.solver = name();
+            // Incumbent: the best conflict-free node known, from repairs of popped nodes (at expansion 0, 1, 2, 4,
+            // ...) and from conflict-free children. Once no open node can beat it, it is optimal.
+            SearchNode incumbent = priorityGreedy(*nodes.front(), m, search);
+
+            auto offer = [&](const SearchNode &candidate) {
+                if (candidate.total > incumbent.total)
+                    incumbent = candidate;
+            };
             SearchNode final;
             std::size_t expanded = 0;
             Conflict conflict;
             while (true)
             {
+                if (open.empty() || open.top()->total <= incumbent.total + 1e-9 * (1.0 + std::abs(incumbent.total)))
+                {
+                    final = incumbent;  // no open node can do better
+                    result.certified = true;
+                    break;
+                }
                 const SearchNode *best = open.top();
                 open.pop();
                 if (!findConflict(*best, m, conflict))
@@ -163,26 +289,41 @@ namespace fleet
                 }
                 if (expanded >= nodeBudget_ || (timeBudget_ > 0.0 && elapsed() > timeBudget_))
                 {
-                    final = *best;
-                    repair(final, m, search);
+                    SearchNode repaired = *best;
+                    repair(repaired, m, search);
+                    offer(repaired);
+                    final = incumbent;
                     result.budgetExhausted = true;
                     result.gapBound = std::max(0.0, best->total - final.total);
                     result.note = "budget exhausted after " + std::to_string(expanded) +
                                   " high-level nodes: conflicts repaired greedily, result not certified optimal";
                     break;
                 }
+                if ((expanded & (expanded - 1)) == 0)  // 0, 1, 2, 4, 8, ...
+                {
+                    SearchNode repaired = *best;
+                    repair(repaired, m, search);
+                    offer(repaired);
+                }
                 ++expanded;
+                if (strongBranching_)
+                    chooseStrongConflict(*best, m, search, conflict);
                 for (std::size_t keeper : conflict.robots)  // ascending robot index = ascending id
                 {
                     auto child = std::make_unique<SearchNode>(*best);
                     child->serial = nodes.size();
                     for (std::size_t i : conflict.robots)
                         if (i != keeper)
-                        {
                             child->allowed[i].reset(conflict.task);
+                    if (!generated.insert(child->allowed).second)
+                        continue;  // reached before through another branching order
+                    for (std::size_t i : conflict.robots)
+                        if (i != keeper)
                             replan(*child, i, search);
-                        }
                     child->total = sum(child->values);
+                    child->conflicts = countConflicts(*child, m);
+                    if (child->conflicts == 0)
+                        offer(*child);
                     open.push(child.get());
                     nodes.push_back(std::move(child));
                 }

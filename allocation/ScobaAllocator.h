@@ -48,6 +48,10 @@ namespace fleet
             {
                 policyTrees_ = on;
             }
+            void setStrongBranching(bool on)
+            {
+                strongBranching_ = on;
+            }
             void setTreeNodeCap(double n)
             {
                 treeNodeCap_ = static_cast<std::size_t>(n);
@@ -57,6 +61,7 @@ namespace fleet
             std::size_t nodeBudget_{100000};
             double timeBudget_{0.0};  ///< seconds, 0 = none
             bool policyTrees_{false};
+            bool strongBranching_{true};
             std::size_t treeNodeCap_{10000};
         };
     }  // namespace allocation

@@ -70,6 +70,12 @@ namespace fleet
             {
                 return firstCommon(o) < size_;
             }
+            TaskSet &operator&=(const TaskSet &o)
+            {
+                for (std::size_t w = 0; w < words_.size(); ++w)
+                    words_[w] &= o.words_[w];
+                return *this;
+            }
             TaskSet &operator|=(const TaskSet &o)
             {
                 for (std::size_t w = 0; w < words_.size(); ++w)

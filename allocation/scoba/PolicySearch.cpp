@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <tuple>
 
@@ -34,6 +35,59 @@ namespace fleet
 
             PolicySearch::PolicySearch(const AllocationProblem &problem) : problem_(problem)
             {
+                // Admissible test, tabulated per (location, task): with the triangle inequality no later route
+                // reaches j sooner than the direct fastest leg; without it, no leg into j is faster than
+                // fastestInto(j). j can be on time from (l, t) only if t <= d_j - Delta_j - fastest leg (and
+                // r_j + Delta_j <= d_j).
+                const std::size_t n = problem.robotCount(), m = problem.taskCount();
+                latestDeparture_.assign((n + m) * m, -std::numeric_limits<double>::infinity());
+                for (std::size_t l = 0; l < n + m; ++l)
+                {
+                    const int loc = static_cast<int>(l) - static_cast<int>(n);
+                    for (std::size_t j = 0; j < m; ++j)
+                    {
+                        const Task &task = problem.task(j);
+                        double tau = travel(loc, 0, j);
+                        if (!problem.metric())
+                            tau = std::min(tau, problem.fastestInto(j));
+                        if (task.release + task.duration <= task.deadline)
+                        {
+                            // widened by a rounding margin: a looser test stays admissible
+                            const double latest = task.deadline - task.duration - problem.model().fastestScale() * tau;
+                            latestDeparture_[l * m + j] = latest + 1e-9 * (1.0 + std::abs(latest));
+                        }
+                    }
+                }
+                // Per location, tasks by latest departure (descending) and the prefix sets: the tasks still
+                // possibly on time from (l, t) are the prefix of those with latest departure >= t.
+                sortedLatest_.resize(n + m);
+                prefixSets_.resize(n + m);
+                for (std::size_t l = 0; l < n + m; ++l)
+                {
+                    std::vector<std::size_t> order(m);
+                    for (std::size_t j = 0; j < m; ++j)
+                        order[j] = j;
+                    const double *row = &latestDeparture_[l * m];
+                    std::stable_sort(order.begin(), order.end(),
+                                     [row](std::size_t a, std::size_t b) { return row[a] > row[b]; });
+                    TaskSet prefix(m);
+                    prefixSets_[l].push_back(prefix);
+                    for (std::size_t j : order)
+                    {
+                        sortedLatest_[l].push_back(row[j]);
+                        prefix.set(j);
+                        prefixSets_[l].push_back(prefix);
+                    }
+                }
+            }
+
+            const TaskSet &PolicySearch::possiblyOnTimeSet(int loc, double t) const
+            {
+                const std::size_t l = static_cast<std::size_t>(loc + static_cast<int>(problem_.robotCount()));
+                const auto &latest = sortedLatest_[l];  // descending
+                const auto count = std::upper_bound(latest.begin(), latest.end(), t, std::greater<double>()) -
+                                   latest.begin();  // entries >= t
+                return prefixSets_[l][static_cast<std::size_t>(count)];
             }
 
             double PolicySearch::travel(int loc, std::size_t robot, std::size_t j) const
@@ -50,14 +104,10 @@ namespace fleet
 
             bool PolicySearch::possiblyOnTime(int loc, std::size_t robot, double t, std::size_t j) const
             {
-                // Admissible test: with the triangle inequality no later route reaches j sooner than the direct
-                // fastest leg; without it, no leg into j is faster than fastestInto(j).
-                double tau = travel(loc, robot, j);
-                if (!problem_.metric())
-                    tau = std::min(tau, problem_.fastestInto(j));
-                const Task &task = problem_.task(j);
-                return std::max(task.release, t + problem_.model().fastestScale() * tau) + task.duration <=
-                       task.deadline;
+                (void)robot;
+                return t <= latestDeparture_[static_cast<std::size_t>(loc + static_cast<int>(problem_.robotCount())) *
+                                                 problem_.taskCount() +
+                                             j];
             }
 
             PolicySearch::Key PolicySearch::rootKey(std::size_t robot, const TaskSet &allowed)
@@ -74,11 +124,10 @@ namespace fleet
 
             PolicySearch::Key PolicySearch::successor(const Key &k, std::size_t robot, std::size_t j, double t) const
             {
-                Key next{static_cast<int>(j), t, k.profile, TaskSet(problem_.taskCount())};
-                k.remaining.forEach([&](std::size_t x) {
-                    if (x != j && possiblyOnTime(next.loc, robot, t, x))
-                        next.remaining.set(x);
-                });
+                (void)robot;
+                Key next{static_cast<int>(j), t, k.profile, k.remaining};
+                next.remaining &= possiblyOnTimeSet(next.loc, t);
+                next.remaining.reset(j);
                 return next;
             }
 

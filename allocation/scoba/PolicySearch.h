@@ -86,6 +86,7 @@ namespace fleet
                 Key rootKey(std::size_t robot, const TaskSet &allowed);
                 double travel(int loc, std::size_t robot, std::size_t j) const;
                 bool possiblyOnTime(int loc, std::size_t robot, double t, std::size_t j) const;
+                const TaskSet &possiblyOnTimeSet(int loc, double t) const;
                 double earliestStart(int loc, std::size_t robot, double t, std::size_t j) const;
                 Key successor(const Key &k, std::size_t robot, std::size_t j, double t) const;
                 std::vector<Outcome> outcomes(const Key &k, std::size_t robot, std::size_t j) const;
@@ -96,6 +97,9 @@ namespace fleet
                 const AllocationProblem &problem_;
                 std::unordered_map<Key, Entry, KeyHash> memo_;
                 std::size_t boundViolations_{0};
+                std::vector<double> latestDeparture_;  ///< [(loc + robots) * tasks + j]
+                std::vector<std::vector<double>> sortedLatest_;
+                std::vector<std::vector<TaskSet>> prefixSets_;
             };
         }  // namespace scoba
     }  // namespace allocation

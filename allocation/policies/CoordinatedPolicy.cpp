@@ -1,0 +1,284 @@
+#include "allocation/policies/CoordinatedPolicy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "allocation/AllocationProblem.h"
+#include "allocation/policies/GreedyPolicy.h"
+#include "core/Error.h"
+#include "planners/mapf/SolveMapf.h"
+#include "planners/pmcbs/PmcbsSolver.h"
+#include "planners/search/GridSearch.h"
+
+namespace fleet
+{
+    namespace
+    {
+        constexpr int kParkSteps = 100000;  // a parked robot holds its cell until the next plan
+        constexpr double kPlanningTimeLimit = 1.0;
+
+        /** Route = start cell followed by the cells of \e timed with consecutive repeats (waits) dropped;
+            \e steps gets the planned step at which each is reached. */
+        void compress(const Cell &start, const std::vector<Cell> &cells, const std::vector<int> &times,
+                      std::vector<Cell> &route, std::vector<int> &steps)
+        {
+            route.assign(1, start);
+            steps.assign(1, 0);
+            for (std::size_t k = 0; k < cells.size(); ++k)
+                if (cells[k] != route.back())
+                {
+                    route.push_back(cells[k]);
+                    steps.push_back(times[k]);
+                }
+        }
+    }  // namespace
+
+    CoordinatedPolicy::CoordinatedPolicy(std::string name, std::string allocator, std::string planner)
+      : name_(std::move(name)), allocatorName_(std::move(allocator)), plannerName_(std::move(planner))
+    {
+        allocator_ = allocation::makeAllocator(allocatorName_);
+    }
+
+    void CoordinatedPolicy::reset(const World &world)
+    {
+        world_ = &world;
+        regions_ = std::make_unique<planners::RegionGraph>(world.planning);
+        fallbacks_ = 0;
+    }
+
+    std::vector<CoordinatedPolicy::Goal> CoordinatedPolicy::chooseGoals(const Snapshot &snap)
+    {
+        const double v = world_->scenario.limits.nominalSpeed;
+        std::vector<Goal> goals(snap.robots.size());
+        for (std::size_t i = 0; i < snap.robots.size(); ++i)
+        {
+            const RobotView &r = snap.robots[i];
+            Goal &g = goals[i];
+            g.start = nearestFreeCell(world_->planning, {r.belief.mean.x(), r.belief.mean.y()});
+            g.goal = g.start;
+            if (r.task < 0)
+                continue;
+            const Task &t = world_->tasks[static_cast<std::size_t>(r.task)];
+            g.task = r.task;
+            g.goal = t.cell;
+            g.deadline = t.deadline;
+            g.utility = t.utility;
+            if (r.activity == RobotActivity::Serving)
+            {
+                g.start = t.cell;
+                g.holdSteps = static_cast<int>(std::ceil((r.busyUntil - snap.time) * v));
+            }
+            else
+            {
+                const int moves = std::max(0, world_->travel->steps(g.start, t.cell));
+                const double wait = std::max(0.0, t.release - (snap.time + moves / v));
+                g.holdSteps = static_cast<int>(std::ceil((wait + t.duration) * v));
+            }
+        }
+        allocateOpenTasks(snap, goals);
+        std::vector<Cell> taken;
+        for (const Goal &g : goals)
+            taken.push_back(g.goal);
+        for (std::size_t j = 0; j < snap.tasks.size(); ++j)
+            if (!resolved(snap.tasks[j]))
+                taken.push_back(world_->tasks[j].cell);
+        for (Goal &g : goals)
+            if (g.task < 0)
+            {
+                g.park = true;
+                g.goal = parkingCell(g.start, taken);
+                g.holdSteps = kParkSteps;
+                taken.push_back(g.goal);
+            }
+        return goals;
+    }
+
+    void CoordinatedPolicy::allocateOpenTasks(const Snapshot &snap, std::vector<Goal> &goals)
+    {
+        std::vector<Task> open;
+        for (std::size_t j = 0; j < snap.tasks.size(); ++j)
+            if (snap.tasks[j] == TaskStatus::Open)
+                open.push_back(world_->tasks[j]);
+        if (open.empty())
+            return;
+        std::map<int, int> indexOfId;
+        for (std::size_t j = 0; j < world_->tasks.size(); ++j)
+            indexOfId[world_->tasks[j].id] = static_cast<int>(j);
+        // Each robot enters the allocation where and when it will be free: busy robots after their task.
+        const double v = world_->scenario.limits.nominalSpeed;
+        std::vector<allocation::RobotStart> robots;
+        for (std::size_t i = 0; i < goals.size(); ++i)
+        {
+            const Goal &g = goals[i];
+            double ready = snap.time;
+            if (g.task >= 0)
+                ready += (std::max(0, world_->travel->steps(g.start, g.goal)) + g.holdSteps) / v;
+            robots.push_back({static_cast<int>(i), g.goal, ready});
+        }
+        const auto problem = allocation::AllocationProblem::fromTravelTimes(
+            robots, open, *world_->travel, allocation::TravelModel::deterministic(), snap.time);
+        const auto result = allocator_->allocate(problem);
+        for (const auto &a : result.assignments)
+        {
+            Goal &g = goals[static_cast<std::size_t>(a.robot)];
+            if (g.task >= 0 || a.plan.empty() || !a.plan.front().onTime)
+                continue;  // busy robots keep their committed task; the rest of a plan is not committed
+            const int j = indexOfId.at(a.plan.front().task);
+            const Task &t = world_->tasks[static_cast<std::size_t>(j)];
+            g.task = j;
+            g.goal = t.cell;
+            g.deadline = t.deadline;
+            g.utility = t.utility;
+            const int moves = std::max(0, world_->travel->steps(g.start, t.cell));
+            g.holdSteps = static_cast<int>(std::ceil((std::max(0.0, t.release - (snap.time + moves / v)) + t.duration) * v));
+        }
+    }
+
+    Cell CoordinatedPolicy::parkingCell(const Cell &from, const std::vector<Cell> &taken) const
+    {
+        // Breadth-first from the robot: the nearest free cell of a region that holds several robots (open
+        // areas, junction-free tiles), so that parked robots block no aisle.
+        const OccupancyGrid &g = world_->planning;
+        std::vector<int> seen(static_cast<std::size_t>(g.cellCount()), 0);
+        std::vector<Cell> queue{from};
+        seen[static_cast<std::size_t>(g.index(from))] = 1;
+        Cell nbrs[4];
+        for (std::size_t head = 0; head < queue.size(); ++head)
+        {
+            const Cell c = queue[head];
+            const bool free = head == 0 || std::find(taken.begin(), taken.end(), c) == taken.end();
+            if (free && regions_->region(regions_->regionOf(c)).capacity > 1)
+                return c;
+            const int n = g.freeNeighbours(c, nbrs);
+            for (int k = 0; k < n; ++k)
+                if (!seen[static_cast<std::size_t>(g.index(nbrs[k]))]++)
+                    queue.push_back(nbrs[k]);
+        }
+        return from;
+    }
+
+    bool CoordinatedPolicy::planRegions(const Snapshot &snap, const std::vector<Goal> &goals,
+                                        std::vector<std::vector<Cell>> &routes, std::vector<std::vector<int>> &steps)
+    {
+        (void)snap;
+        std::vector<planners::PmcbsRobot> robots;
+        for (const Goal &g : goals)
+            robots.push_back({g.start, g.goal, 0, std::max(1, g.holdSteps), g.deadline, g.utility});
+        planners::PmcbsOptions options;
+        options.timeLimit = kPlanningTimeLimit;
+        planners::PmcbsResult result;
+        try
+        {
+            result = planners::solvePmcbs(*regions_, robots, options);
+        }
+        catch (const InputError &)
+        {
+            return false;  // e.g. two beliefs in one cell after a disturbance: plan independently this time
+        }
+        if (result.status != planners::PmcbsStatus::Solved)
+            return false;
+        for (std::size_t i = 0; i < goals.size(); ++i)
+        {
+            std::vector<Cell> cells;
+            std::vector<int> times;
+            for (const auto &tc : result.plans[i].cells)
+            {
+                cells.push_back(tc.cell);
+                times.push_back(tc.t);
+            }
+            compress(goals[i].start, cells, times, routes[i], steps[i]);
+        }
+        return true;
+    }
+
+    bool CoordinatedPolicy::planCells(const std::vector<Goal> &goals, std::vector<std::vector<Cell>> &routes,
+                                      std::vector<std::vector<int>> &steps)
+    {
+        planners::MapfProblem problem;
+        problem.grid = world_->planning;
+        for (const Goal &g : goals)
+        {
+            problem.starts.push_back(g.start);
+            problem.goals.push_back(g.goal);
+        }
+        const auto result = planners::solveMapf(plannerName_, problem, {}, kPlanningTimeLimit);
+        if (result.status != planners::MapfStatus::Solved)
+            return false;
+        for (std::size_t i = 0; i < goals.size(); ++i)
+        {
+            std::vector<int> times(result.paths[i].size());
+            for (std::size_t t = 0; t < times.size(); ++t)
+                times[t] = static_cast<int>(t);
+            compress(goals[i].start, result.paths[i], times, routes[i], steps[i]);
+        }
+        return true;
+    }
+
+    void CoordinatedPolicy::planIndependently(const std::vector<Goal> &goals, std::vector<std::vector<Cell>> &routes,
+                                              std::vector<std::vector<int>> &steps)
+    {
+        ++fallbacks_;
+        for (std::size_t i = 0; i < goals.size(); ++i)
+        {
+            const auto path = planners::gridAStar(world_->planning, goals[i].start, goals[i].goal);
+            const std::vector<Cell> cells = path ? *path : std::vector<Cell>{goals[i].start};
+            std::vector<int> times(cells.size());
+            for (std::size_t t = 0; t < times.size(); ++t)
+                times[t] = static_cast<int>(t);
+            compress(goals[i].start, cells, times, routes[i], steps[i]);
+        }
+    }
+
+    std::vector<std::optional<RobotPlan>> CoordinatedPolicy::plan(const Snapshot &snap)
+    {
+        const std::vector<Goal> goals = chooseGoals(snap);
+        const std::size_t n = goals.size();
+        std::vector<std::vector<Cell>> routes(n);
+        std::vector<std::vector<int>> steps(n);
+        const bool regionLevel = plannerName_ == "PMCBS";
+        const bool planned = regionLevel ? planRegions(snap, goals, routes, steps) : planCells(goals, routes, steps);
+        if (!planned)
+            planIndependently(goals, routes, steps);
+
+        std::vector<std::optional<RobotPlan>> out(n);
+        const double v = world_->scenario.limits.nominalSpeed;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (snap.robots[i].activity == RobotActivity::Serving)
+            {
+                routes[i].assign(1, goals[i].start);  // it stays until its service ends
+                steps[i].assign(1, 0);
+                continue;
+            }
+            RobotPlan p = planAlongCells(routes[i], goals[i].park ? -1 : goals[i].task);
+            for (std::size_t k = routes[i].size() > 1 ? 1 : 0; k < routes[i].size(); ++k)
+                p.times.push_back(snap.time + steps[i][k] / v);
+            out[i] = std::move(p);
+        }
+        if (regionLevel && planned)
+        {
+            std::vector<int> capacity;
+            for (const auto &r : regions_->regions())
+                capacity.push_back(r.capacity);
+            const planners::RegionGraph *graph = regions_.get();
+            gate_.setPlans(routes, steps, [graph](const Cell &c) { return graph->regionOf(c); }, capacity);
+        }
+        else
+        {
+            const OccupancyGrid *grid = &world_->planning;
+            gate_.setPlans(routes, steps, [grid](const Cell &c) { return grid->index(c); },
+                           std::vector<int>(static_cast<std::size_t>(grid->cellCount()), 1));
+        }
+        return out;
+    }
+
+    bool CoordinatedPolicy::mayProceed(int robot, std::size_t index, const Snapshot &snap)
+    {
+        std::vector<std::size_t> progress;
+        progress.reserve(snap.robots.size());
+        for (const RobotView &r : snap.robots)
+            progress.push_back(r.waypoint);
+        return gate_.requestEntry(robot, index, progress);
+    }
+}  // namespace fleet

@@ -1,0 +1,80 @@
+#ifndef FLEET_ALLOCATION_POLICIES_COORDINATEDPOLICY_
+#define FLEET_ALLOCATION_POLICIES_COORDINATEDPOLICY_
+
+#include <memory>
+#include <string>
+
+#include "allocation/Allocator.h"
+#include "allocation/policies/ExecutionGate.h"
+#include "core/Coordinator.h"
+#include "planners/regions/RegionGraph.h"
+
+namespace fleet
+{
+    /** \brief The paper's full stack (eq. 21): allocation (SCoBA, or the paper's ratio rule) -> conflict-free
+        planning (PM-CBS on the topometric region graph, with its grid refinement; or any registered MAPF planner
+        on the planning grid) -> execution that keeps the plan's order of entry into regions (or cells).
+
+        At every replanning event: tasks held by robots stay theirs (committed when the robot departed); the open
+        tasks are allocated among the robots from where and when each will be free; every free robot takes the
+        first task of its allocated plan; robots without work park in the nearest free cell of an open region.
+        Then all robots are planned jointly from the cells of their beliefs, and the execution gate is reset to
+        the new plan. When planning fails (time limit), robots fall back to independent A* paths, which the gate
+        still keeps apart cell by cell. */
+    class CoordinatedPolicy : public Coordinator
+    {
+    public:
+        /** \brief \e allocator: scoba or ratio; \e planner: "PMCBS" or a registered MAPF planner's name. */
+        CoordinatedPolicy(std::string name, std::string allocator, std::string planner);
+
+        std::string name() const override
+        {
+            return name_;
+        }
+        void reset(const World &world) override;
+        std::vector<std::optional<RobotPlan>> plan(const Snapshot &snapshot) override;
+        bool mayProceed(int robot, std::size_t index, const Snapshot &snapshot) override;
+
+        /** \brief The region graph the plans use (for figures); null before reset(). */
+        const planners::RegionGraph *regionGraph() const
+        {
+            return regions_.get();
+        }
+        /** \brief Planning failures that fell back to independent paths. */
+        int fallbacks() const
+        {
+            return fallbacks_;
+        }
+
+    private:
+        struct Goal
+        {
+            Cell start;
+            Cell goal;
+            int task{-1};
+            int holdSteps{0};  ///< steps to stay at the goal (service, or waiting for the release)
+            bool park{false};
+            double deadline{1e300};
+            double utility{0.0};
+        };
+
+        std::vector<Goal> chooseGoals(const Snapshot &snapshot);
+        void allocateOpenTasks(const Snapshot &snapshot, std::vector<Goal> &goals);
+        Cell parkingCell(const Cell &from, const std::vector<Cell> &taken) const;
+        bool planRegions(const Snapshot &snapshot, const std::vector<Goal> &goals,
+                         std::vector<std::vector<Cell>> &routes, std::vector<std::vector<int>> &steps);
+        bool planCells(const std::vector<Goal> &goals, std::vector<std::vector<Cell>> &routes,
+                       std::vector<std::vector<int>> &steps);
+        void planIndependently(const std::vector<Goal> &goals, std::vector<std::vector<Cell>> &routes,
+                               std::vector<std::vector<int>> &steps);
+
+        std::string name_, allocatorName_, plannerName_;
+        const World *world_{nullptr};
+        std::unique_ptr<allocation::Allocator> allocator_;
+        std::unique_ptr<planners::RegionGraph> regions_;
+        ExecutionGate gate_;
+        int fallbacks_{0};
+    };
+}  // namespace fleet
+
+#endif
