@@ -1,0 +1,219 @@
+// `fleet mapf-bench`: registered MAPF planners (built-in or plugins) x MovingAI instances through the stock
+// ompl::tools::Benchmark over the joint grid space, one OMPL benchmark log per instance, which Debian's
+// ompl_benchmark_statistics turns into a Planner Arena database (issue 4, notes/ompl-fcl.md §5-7).
+#include <cctype>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "bench/cli/Command.h"
+#include "bench/cli/Parse.h"
+#include "core/Error.h"
+#include "core/TravelTimes.h"
+#include "core/io/MapIO.h"
+#include "core/io/MovingAiScenario.h"
+#include "fleet/Version.h"
+#include "planners/mapf/MapfSetup.h"
+#include "planners/mapf/PlanCheck.h"
+#include "planners/plugin/PluginLoader.h"
+#include "planners/registry/PlannerRegistry.h"
+
+namespace fleet
+{
+    namespace
+    {
+        namespace ob = ompl::base;
+        namespace og = ompl::geometric;
+        namespace ot = ompl::tools;
+
+        /** The stock benchmark with fleet's version on line 1 (Debian's OMPL_VERSION is empty, pitfall 4). */
+        class FleetBenchmark : public ot::Benchmark
+        {
+        public:
+            using ot::Benchmark::Benchmark;
+            bool saveResultsToStream(std::ostream &out) const override
+            {
+                std::ostringstream buf;
+                if (!ot::Benchmark::saveResultsToStream(buf))
+                    return false;
+                const std::string s = buf.str();
+                out << "fleet version " << FLEET_VERSION << s.substr(s.find('\n'));
+                return true;
+            }
+        };
+
+        /** "NAME" or "NAME:key=value,key=value": one planner configuration. */
+        struct PlannerConfig
+        {
+            std::string planner;
+            std::map<std::string, std::string> params;
+            std::string label;  // the run name: planner plus its parameters (pitfall 7)
+        };
+
+        PlannerConfig parseConfig(const std::string &text)
+        {
+            PlannerConfig c;
+            const auto colon = text.find(':');
+            c.planner = text.substr(0, colon);
+            c.label = c.planner;
+            if (colon != std::string::npos)
+            {
+                std::istringstream items(text.substr(colon + 1));
+                std::string item;
+                while (std::getline(items, item, ','))
+                {
+                    const auto eq = item.find('=');
+                    if (eq == std::string::npos || eq == 0)
+                        throw InputError("--planner", "expected NAME:key=value,..., got '" + text + "'");
+                    c.params[item.substr(0, eq)] = item.substr(eq + 1);
+                    std::string value = item.substr(eq + 1);
+                    for (char &ch : value)
+                        if (!std::isalnum(static_cast<unsigned char>(ch)))
+                            ch = 'p';  // 1.2 -> 1p2: names stay plain identifiers
+                    c.label += "_" + item.substr(0, eq) + value;
+                }
+            }
+            if (c.planner.empty())
+                throw InputError("--planner", "empty planner name");
+            return c;
+        }
+
+        std::string stem(const std::string &path)
+        {
+            const auto slash = path.find_last_of('/');
+            std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+            const auto dot = name.find_last_of('.');
+            return dot == std::string::npos ? name : name.substr(0, dot);
+        }
+
+        /** Runs every configuration on one instance; returns the log's path. */
+        std::string benchmarkInstance(const OccupancyGrid &grid, const std::string &scenPath,
+                                      const std::vector<ScenarioAgent> &agents, const std::vector<PlannerConfig> &configs,
+                                      const ot::Benchmark::Request &request, const std::string &outDir)
+        {
+            planners::MapfProblem problem{grid, {}, {}};
+            long socLowerBound = 0;
+            for (const ScenarioAgent &a : agents)
+            {
+                problem.starts.push_back(a.start);
+                problem.goals.push_back(a.goal);
+                socLowerBound += DistanceField(grid, a.goal).steps(a.start);
+            }
+            const auto omplProblem = planners::makeOmplProblem(problem, planners::PlannerSpace::Joint);
+            og::SimpleSetup ss(omplProblem.si);
+            ss.getProblemDefinition()->addStartState(omplProblem.pdef->getStartState(0));
+            ss.setGoal(omplProblem.pdef->getGoal());
+            const std::string name = stem(scenPath) + "_k" + std::to_string(agents.size());
+            FleetBenchmark benchmark(ss, name);
+            benchmark.addExperimentParameter("agents", "INTEGER", std::to_string(agents.size()));
+            benchmark.addExperimentParameter("map_cells", "INTEGER", std::to_string(grid.freeCount()));
+            benchmark.addExperimentParameter("soc_lower_bound", "INTEGER", std::to_string(socLowerBound));
+            ob::PlannerPtr first;
+            for (const PlannerConfig &c : configs)
+            {
+                const auto info = planners::PlannerRegistry::instance().info(c.planner);
+                if (info.space != planners::PlannerSpace::Joint)
+                    throw InputError("--planner", c.planner + " is a single-agent planner; mapf-bench runs joint ones");
+                ob::PlannerPtr planner = planners::PlannerRegistry::instance().create(c.planner, ss.getSpaceInformation());
+                for (const auto &p : c.params)
+                    if (!planner->params().setParam(p.first, p.second))
+                        throw InputError("--planner", c.planner + " has no parameter '" + p.first + "' or rejects '" +
+                                                          p.second + "'");
+                planner->setName(c.label);
+                benchmark.addPlanner(planner);
+                if (!first)
+                    first = planner;
+            }
+            // The plan of every run is re-checked (notes/mapf.md §1); costs are recorded only for valid plans.
+            benchmark.setPostRunEvent([&problem, &ss](const ob::PlannerPtr &, ot::Benchmark::RunProperties &run) {
+                std::string soc, makespan, valid = "0";
+                if (ss.haveExactSolutionPath())
+                {
+                    const auto paths = planners::decodePath(ss.getSolutionPath());
+                    if (planners::checkPlan(problem, paths).empty())
+                    {
+                        valid = "1";
+                        soc = std::to_string(planners::sumOfCosts(paths));
+                        makespan = std::to_string(planners::makespan(paths));
+                    }
+                }
+                run["sum_of_costs INTEGER"] = soc;
+                run["makespan INTEGER"] = makespan;
+                run["valid plan BOOLEAN"] = valid;
+            });
+            ss.setPlanner(first);  // pitfall 13: no default planner allocation
+            benchmark.benchmark(request);
+            const std::string path = outDir + "/" + name + ".log";
+            if (!benchmark.saveResultsToFile(path.c_str()))
+                throw InputError(path, "the benchmark recorded nothing");
+            return path;
+        }
+
+        int mapfBenchCommand(const std::vector<std::string> &args)
+        {
+            CLI::App app("Benchmark registered MAPF planners on MovingAI instances with ompl::tools::Benchmark; one "
+                         "OMPL benchmark log per instance (convert with ompl_benchmark_statistics LOG... -d out.db).",
+                         "fleet mapf-bench");
+            std::string mapPath, scenPath, outDir = ".";
+            std::vector<std::string> plannerItems, plugins;
+            std::vector<std::size_t> agentCounts;
+            double timeLimit = 30.0, memoryMb = 4096.0;
+            unsigned int runs = 1;
+            std::uint64_t seed = 1;
+            bool verbose = false;
+            app.add_option("--map", mapPath, "MovingAI .map file")->required();
+            app.add_option("--scen", scenPath, "MovingAI .scen file")->required();
+            app.add_option("--agents", agentCounts, "agent counts K (first K lines of the .scen), one log each")
+                ->required();
+            app.add_option("--planner", plannerItems,
+                           "planner configuration NAME or NAME:key=value,... (repeatable; default CBS)");
+            app.add_option("--plugin", plugins, "load planners from a shared library first (repeatable)");
+            app.add_option("--runs", runs, "runs per planner")->capture_default_str()->check(CLI::PositiveNumber);
+            app.add_option("--time-limit", timeLimit, "seconds per run")->capture_default_str()->check(CLI::PositiveNumber);
+            app.add_option("--memory", memoryMb, "MB per run")->capture_default_str()->check(CLI::PositiveNumber);
+            app.add_option("--seed", seed, "OMPL random seed recorded in the log")->capture_default_str();
+            app.add_option("--output-dir", outDir, "directory for the logs <scen>_k<K>.log")->capture_default_str();
+            app.add_flag("--verbose", verbose, "keep OMPL's informational output");
+            if (const int rc = cli::parse(app, args); rc >= 0)
+                return rc;
+            ompl::RNG::setSeed(seed);  // before any sampler exists
+            if (!verbose)
+                ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+            for (const std::string &plugin : plugins)
+                planners::loadPlannerPlugin(plugin);
+            if (plannerItems.empty())
+                plannerItems.push_back("CBS");
+            std::vector<PlannerConfig> configs;
+            for (const std::string &item : plannerItems)
+            {
+                configs.push_back(parseConfig(item));
+                planners::PlannerRegistry::instance().info(configs.back().planner);  // unknown names throw here
+            }
+            const OccupancyGrid grid = readMovingAiMap(mapPath);
+            const auto scenario = readMovingAiScenario(scenPath);
+            ot::Benchmark::Request request;
+            request.maxTime = timeLimit;
+            request.maxMem = memoryMb;
+            request.runCount = runs;
+            request.simplify = false;           // pitfall 3
+            request.saveConsoleOutput = false;  // pitfall 5
+            request.displayProgress = false;
+            for (std::size_t k : agentCounts)
+            {
+                const auto agents = scenarioInstance(scenario, k, grid, scenPath);
+                const std::string log = benchmarkInstance(grid, scenPath, agents, configs, request, outDir);
+                std::cout << "fleet mapf-bench: " << log << '\n';
+            }
+            return 0;
+        }
+    }  // namespace
+
+    FLEET_REGISTER_COMMAND(mapfbench, "mapf-bench",
+                           "OMPL benchmark log of MAPF planners on MovingAI instances (issue 4)", mapfBenchCommand);
+}  // namespace fleet
