@@ -54,7 +54,7 @@ namespace fleet
         {
             if (config_.usesLidar())
             {
-                fusion_.emplace(fusionParams(config_), *sensors_.caster, *sensors_.pattern);
+                fusion_.emplace(fusionParams(config_), *sensors_.caster, *sensors_.pattern, sensors_.beamModel.get());
                 lidarInterval_ = config_.mode == EstimationMode::Paper ? config_.paperInterval : config_.gatedInterval;
                 truth_.resize(static_cast<std::size_t>(sensors_.pattern->size()));
                 readings_.resize(truth_.size());

@@ -50,7 +50,7 @@ namespace fleet
             int gatedInterval{2};        ///< LiDAR update every 2nd step
             int gatedBeams{4};           ///< at most this many surviving beams per update
             double gatedRLidar{0.04};    ///< R_lidar (cells^2); sigma_hit^2 unless set
-            double gatedGate{6.635};     ///< chi^2(1) gate on nu^2/S (6.635 = 99 %)
+            double gatedGate{10.828};    ///< chi^2(1) gate on nu^2/S (10.828 = 99.9 %)
             double cornerMargin{0.05};   ///< extra distance to a face-changing corner (cells)
             double minIncidence{0.2};    ///< smallest |cos| between beam and face normal
 

@@ -9,9 +9,41 @@ namespace fleet
 {
     namespace estimation
     {
-        LidarFusion::LidarFusion(const LidarFusionParams &params, const RayCaster &caster, const BeamPattern &pattern)
-          : params_(params), caster_(&caster), pattern_(&pattern)
+        LidarFusion::LidarFusion(const LidarFusionParams &params, const RayCaster &caster, const BeamPattern &pattern,
+                                 const BeamModel *model)
+          : params_(params), caster_(&caster), pattern_(&pattern), model_(model)
         {
+        }
+
+        GateMoments gatedInnovationMoments(const BeamModel &model, double h, double S, double gate)
+        {
+            // True returns: N(0, S) truncated to |nu| <= g sqrt(S).
+            const double g = std::sqrt(gate);
+            const double inside = std::erf(g / std::sqrt(2.0));
+            const double phi = std::exp(-0.5 * gate) / std::sqrt(2.0 * M_PI);
+            const double hitMass = model.weightHit() * inside;
+            const double hitVariance = S * (1.0 - 2.0 * g * phi / inside);
+            // Short and random returns inside the window, by the midpoint rule (the expected range h stands in
+            // for the unknown true range).
+            const double half = g * std::sqrt(S);
+            constexpr int n = 32;
+            const double dz = 2.0 * half / n;
+            double mass = 0.0, first = 0.0, second = 0.0;
+            for (int i = 0; i < n; ++i)
+            {
+                const double nu = -half + (i + 0.5) * dz;
+                const double z = h + nu;
+                const double p = (model.weightShort() * model.shortDensity(z, h) +
+                                  model.weightRand() * model.randDensity(z)) * dz;
+                mass += p;
+                first += p * nu;
+                second += p * nu * nu;
+            }
+            const double total = hitMass + mass;
+            GateMoments m;
+            m.bias = first / total;
+            m.variance = (hitMass * hitVariance + second) / total - m.bias * m.bias;
+            return m;
         }
 
         bool LidarFusion::nearFaceCorner(const RayCaster &caster, const RayHit &hit, double px, double py,
@@ -82,6 +114,7 @@ namespace fleet
                 cand.beam = k;
                 cand.innovation = z - hit.range;
                 cand.H = analyticRangeJacobian(hit, dx, dy);
+                cand.r = params_.rLidar;
                 candidates_.push_back(cand);
             }
             LidarFusionReport report;
@@ -102,7 +135,9 @@ namespace fleet
                 y(i) = selected_[static_cast<std::size_t>(i)].innovation;
                 H.row(i) = selected_[static_cast<std::size_t>(i)].H;
             }
-            const Eigen::MatrixXd R = Eigen::MatrixXd::Identity(m, m) * params_.rLidar;
+            Eigen::MatrixXd R = Eigen::MatrixXd::Zero(m, m);
+            for (int i = 0; i < m; ++i)
+                R(i, i) = selected_[static_cast<std::size_t>(i)].r;
             const double eta = params_.mode == LidarFusionMode::Paper ? params_.eta : 1.0;
             report.nis = ekf.update(y, H, R, eta);
             return report;
@@ -124,17 +159,28 @@ namespace fleet
         {
             gatedOut_ = 0;
             selected_.clear();
-            const double r = params_.rLidar;
             // Gate each beam on its own normalised innovation against chi^2(1), before any selection.
             std::size_t kept = 0;
             for (std::size_t i = 0; i < candidates_.size(); ++i)
             {
-                const Candidate &cand = candidates_[i];
-                const double S = (cand.H * P).dot(cand.H) + r;
+                Candidate cand = candidates_[i];
+                const double hph = (cand.H * P).dot(cand.H);
+                const double S = hph + cand.r;
                 if (cand.innovation * cand.innovation / S > params_.gate)
+                {
                     ++gatedOut_;
-                else
-                    candidates_[kept++] = cand;
+                    continue;
+                }
+                if (model_)
+                {
+                    // Short and random returns inside the gate are not true hits: match the first two moments
+                    // of what the gate lets through, so they neither bias the update nor make it overconfident.
+                    const double expected = predicted_[static_cast<std::size_t>(cand.beam)].range;
+                    const GateMoments gm = gatedInnovationMoments(*model_, expected, S, params_.gate);
+                    cand.innovation -= gm.bias;
+                    cand.r = std::max(cand.r, gm.variance - hph);
+                }
+                candidates_[kept++] = cand;
             }
             candidates_.resize(kept);
             // Greedy D-optimal choice: each round takes the beam whose range is most uncertain relative to its
@@ -149,7 +195,7 @@ namespace fleet
                 {
                     if (taken[i])
                         continue;
-                    const double gain = (candidates_[i].H * Pc).dot(candidates_[i].H) / r;
+                    const double gain = (candidates_[i].H * Pc).dot(candidates_[i].H) / candidates_[i].r;
                     if (best < 0 || gain > bestGain)
                     {
                         best = static_cast<int>(i);
@@ -159,9 +205,9 @@ namespace fleet
                 if (best < 0)
                     break;
                 taken[static_cast<std::size_t>(best)] = true;
-                const Eigen::RowVector3d &h = candidates_[static_cast<std::size_t>(best)].H;
-                const Eigen::Vector3d Ph = Pc * h.transpose();
-                Pc -= Ph * Ph.transpose() / (h.dot(Ph) + r);
+                const Candidate &chosen = candidates_[static_cast<std::size_t>(best)];
+                const Eigen::Vector3d Ph = Pc * chosen.H.transpose();
+                Pc -= Ph * Ph.transpose() / (chosen.H.dot(Ph) + chosen.r);
                 selected_.push_back(candidates_[static_cast<std::size_t>(best)]);
             }
         }

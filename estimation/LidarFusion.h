@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "estimation/BeamModel.h"
 #include "estimation/Ekf.h"
 #include "estimation/RayCaster.h"
 
@@ -35,6 +36,17 @@ namespace fleet
             double minIncidence{0.2};    ///< gated: drop beams with |n.d| below this (grazing incidence)
         };
 
+        /** \brief Mean and variance of the innovation z - h of the readings a chi^2 gate lets through, under
+            the beam model: the true returns (N(0, S) truncated to the gate) plus the short and random returns
+            that happen to fall inside the gate window |z - h| <= sqrt(gate S) (the short ones only below h, so
+            they bias the innovation). */
+        struct GateMoments
+        {
+            double bias{0.0};
+            double variance{0.0};
+        };
+        GateMoments gatedInnovationMoments(const BeamModel &model, double h, double S, double gate);
+
         /** \brief What one LiDAR update did. */
         struct LidarFusionReport
         {
@@ -50,7 +62,9 @@ namespace fleet
         class LidarFusion
         {
         public:
-            LidarFusion(const LidarFusionParams &params, const RayCaster &caster, const BeamPattern &pattern);
+            /** \brief \e model (may be null) lets the gated mode account for the outliers inside its gate. */
+            LidarFusion(const LidarFusionParams &params, const RayCaster &caster, const BeamPattern &pattern,
+                        const BeamModel *model = nullptr);
 
             const LidarFusionParams &params() const
             {
@@ -72,7 +86,7 @@ namespace fleet
                 int beam{0};
                 double innovation{0.0};
                 Eigen::RowVector3d H{Eigen::RowVector3d::Zero()};
-                double score{0.0};
+                double r{0.0};  ///< this beam's noise variance in the update
             };
 
             bool usable(const RayHit &hit, double reading, double nd) const;
@@ -82,6 +96,7 @@ namespace fleet
             LidarFusionParams params_;
             const RayCaster *caster_;
             const BeamPattern *pattern_;
+            const BeamModel *model_;
             std::vector<RayHit> predicted_;
             std::vector<Candidate> candidates_;
             std::vector<Candidate> selected_;
