@@ -15,10 +15,9 @@ namespace fleet
     {
         int defaultHorizon(const MapfProblem &problem)
         {
-            const long bound = static_cast<long>(problem.grid.freeCount()) *
-                                   static_cast<long>(std::max<std::size_t>(1, problem.agentCount())) +
-                               1;
-            return static_cast<int>(std::min<long>(bound, 1L << 26));
+            const long agents = static_cast<long>(std::max<std::size_t>(1, problem.agentCount()));
+            const long bound = 2 * static_cast<long>(problem.grid.freeCount()) * (agents + 1);
+            return static_cast<int>(std::min<long>(std::max<long>(bound, 4096), 1L << 26));
         }
 
         MapfOmplProblem makeOmplProblem(const MapfProblem &problem, PlannerSpace space)

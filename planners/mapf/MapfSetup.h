@@ -14,8 +14,9 @@ namespace fleet
 {
     namespace planners
     {
-        /** \brief Largest time step a plan of \e problem may use: a generous bound (free cells times agents plus
-            one), so that the time component of the space-time and joint spaces never cuts off a solution. */
+        /** \brief Largest time step a plan of \e problem may use: a generous bound (twice the free cells times the
+            agents plus one, at least 4,096), so that the time component of the space-time and joint spaces does
+            not cut off a solution in practice. */
         int defaultHorizon(const MapfProblem &problem);
 
         /** \brief An OMPL problem for \e problem on the state space \e space needs: SpaceInformation with fleet's

@@ -1,0 +1,211 @@
+// CBS: the four worked examples of notes/mapf.md §1, corridor swap and following, equality with brute-force
+// joint-space search on random tiny instances, every plan through the independent validator, clear statuses for
+// unsolvable instances, TIMEOUT under a tiny time limit, determinism, and optimality on small MovingAI instances
+// (against CBS with the improvements switched off, a different search order over the same constraint tree).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/io/MapIO.h"
+#include "core/io/MovingAiScenario.h"
+#include "planners/mapf/SolveMapf.h"
+#include "tests/planners/support/PlanValidator.h"
+#include "tests/support/TestData.h"
+
+using namespace fleet;
+using namespace fleet::planners;
+
+namespace
+{
+    MapfResult solveChecked(const std::string &planner, const MapfProblem &p,
+                            const std::map<std::string, std::string> &params = {}, double limit = 10.0)
+    {
+        MapfResult r = solveMapf(planner, p, params, limit);
+        if (r.solved())
+        {
+            const test::Verdict v = test::validatePlan(p.grid, p.starts, p.goals, r.paths);
+            EXPECT_TRUE(v.valid) << v.error;
+            EXPECT_EQ(v.soc, r.sumOfCosts) << "reported cost differs from the recomputed one";
+            EXPECT_EQ(v.makespan, r.makespan);
+        }
+        return r;
+    }
+
+    OccupancyGrid row(int n)
+    {
+        return OccupancyGrid(n, 1);
+    }
+
+    MapfProblem randomTiny(std::mt19937_64 &rng, int w, int h, int agents, int obstacles)
+    {
+        MapfProblem p{OccupancyGrid(w, h), {}, {}};
+        std::vector<Cell> cells;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                cells.push_back({x, y});
+        std::shuffle(cells.begin(), cells.end(), rng);
+        for (int i = 0; i < obstacles; ++i)
+            p.grid.setBlocked(cells[static_cast<std::size_t>(i)].x, cells[static_cast<std::size_t>(i)].y, true);
+        std::vector<Cell> freeCells(cells.begin() + obstacles, cells.end());
+        std::vector<Cell> goals = freeCells;
+        std::shuffle(goals.begin(), goals.end(), rng);
+        for (int i = 0; i < agents; ++i)
+        {
+            p.starts.push_back(freeCells[static_cast<std::size_t>(i)]);
+            p.goals.push_back(goals[static_cast<std::size_t>(i)]);
+        }
+        return p;
+    }
+}  // namespace
+
+TEST(CBS, WorkedExampleFollowing)
+{
+    const MapfProblem p{row(4), {{1, 0}, {0, 0}}, {{3, 0}, {2, 0}}};
+    const MapfResult r = solveChecked("CBS", p);
+    ASSERT_TRUE(r.solved()) << r.message;
+    EXPECT_EQ(r.sumOfCosts, 4);
+    EXPECT_EQ(r.makespan, 2);
+}
+
+TEST(CBS, WorkedExampleSwapIsInfeasible)
+{
+    const MapfProblem p{row(2), {{0, 0}, {1, 0}}, {{1, 0}, {0, 0}}};
+    const MapfResult r = solveChecked("CBS", p, {}, 5.0);
+    EXPECT_EQ(r.status, MapfStatus::Infeasible) << r.message;
+    EXPECT_LT(r.runtimeSeconds, 1.0);
+    EXPECT_FALSE(test::bruteForceSoc(p.grid, p.starts, p.goals).has_value());
+}
+
+TEST(CBS, WorkedExampleRotation)
+{
+    const MapfProblem p{OccupancyGrid(2, 2), {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{1, 0}, {1, 1}, {0, 1}, {0, 0}}};
+    const MapfResult r = solveChecked("CBS", p);
+    ASSERT_TRUE(r.solved()) << r.message;
+    EXPECT_EQ(r.sumOfCosts, 4);
+    EXPECT_EQ(r.makespan, 1);
+}
+
+TEST(CBS, WorkedExampleLeavingTheGoal)
+{
+    MapfProblem p{OccupancyGrid(3, 2), {{1, 0}, {0, 0}}, {{1, 0}, {2, 0}}};
+    p.grid.setBlocked(0, 1, true);
+    p.grid.setBlocked(2, 1, true);
+    const MapfResult r = solveChecked("CBS", p);
+    ASSERT_TRUE(r.solved()) << r.message;
+    EXPECT_EQ(r.sumOfCosts, 4);
+    EXPECT_EQ(r.makespan, 2);
+    EXPECT_EQ(r.paths[0], (std::vector<Cell>{{1, 0}, {1, 1}, {1, 0}}));
+    EXPECT_EQ(*test::bruteForceSoc(p.grid, p.starts, p.goals), 4);
+}
+
+TEST(CBS, CorridorSwapWithPassingBay)
+{
+    // A 5-cell corridor with one bay above its middle: the two agents exchange ends through the bay.
+    MapfProblem p{OccupancyGrid(5, 2), {{0, 0}, {4, 0}}, {{4, 0}, {0, 0}}};
+    for (int x : {0, 1, 3, 4})
+        p.grid.setBlocked(x, 1, true);
+    const MapfResult r = solveChecked("CBS", p);
+    ASSERT_TRUE(r.solved()) << r.message;
+    EXPECT_EQ(r.sumOfCosts, *test::bruteForceSoc(p.grid, p.starts, p.goals));
+}
+
+TEST(CBS, CorridorWithoutBayIsProvedInfeasible)
+{
+    const MapfProblem p{row(6), {{0, 0}, {5, 0}}, {{5, 0}, {0, 0}}};
+    const MapfResult r = solveChecked("CBS", p, {}, 5.0);
+    EXPECT_EQ(r.status, MapfStatus::Infeasible);
+    EXPECT_LT(r.runtimeSeconds, 1.0);
+}
+
+TEST(CBS, ClearStatusesForBadInstances)
+{
+    MapfProblem shared{OccupancyGrid(4, 4), {{0, 0}, {3, 3}}, {{2, 2}, {2, 2}}};
+    EXPECT_EQ(solveChecked("CBS", shared).status, MapfStatus::Infeasible);
+    MapfProblem walled{OccupancyGrid(4, 4), {{0, 0}, {3, 0}}, {{0, 3}, {3, 3}}};
+    for (int x = 0; x < 4; ++x)
+        walled.grid.setBlocked(x, 2, true);
+    const MapfResult r = solveChecked("CBS", walled);
+    EXPECT_EQ(r.status, MapfStatus::Infeasible);
+    EXPECT_NE(r.message.find("Invalid goal"), std::string::npos) << r.message;
+    MapfProblem blockedStart{OccupancyGrid(4, 4), {{1, 1}}, {{3, 3}}};
+    blockedStart.grid.setBlocked(1, 1, true);
+    EXPECT_EQ(solveChecked("CBS", blockedStart).status, MapfStatus::Infeasible);
+}
+
+TEST(CBS, EqualsBruteForceOnRandomTinyInstances)
+{
+    std::mt19937_64 rng(2024);
+    int solved = 0, unsolvable = 0;
+    for (int trial = 0; trial < 60; ++trial)
+    {
+        const int agents = trial % 3 == 0 ? 3 : 2;
+        const MapfProblem p = agents == 3 ? randomTiny(rng, 3, 3, 3, trial % 2) : randomTiny(rng, 4, 3, 2, 2 + trial % 3);
+        bool reachable = true;
+        for (std::size_t i = 0; i < p.starts.size(); ++i)
+            reachable = reachable && test::bfsDistance(p.grid, p.starts[i], p.goals[i]) >= 0;
+        const auto oracle = test::bruteForceSoc(p.grid, p.starts, p.goals, agents == 3 ? 4 : 8);
+        const MapfResult r = solveChecked("CBS", p, {}, oracle ? 10.0 : 0.5);
+        if (!oracle)
+        {
+            EXPECT_FALSE(r.solved()) << "trial " << trial << ": CBS found a plan the exhaustive search did not";
+            ++unsolvable;
+            continue;
+        }
+        ASSERT_TRUE(r.solved()) << "trial " << trial << ": " << r.message;
+        EXPECT_EQ(r.sumOfCosts, *oracle) << "trial " << trial;
+        ++solved;
+        (void)reachable;
+    }
+    EXPECT_GT(solved, 40);
+}
+
+TEST(CBS, ImprovementsKeepOptimalityOnMovingAi)
+{
+    const std::string dir = test::sharedPath("benchmarks/movingai/");
+    const OccupancyGrid grid = readMovingAiMap(dir + "maps/room-32-32-4.map");
+    const auto agents = scenarioInstance(readMovingAiScenario(dir + "scen/room-32-32-4-even-10.scen"), 10, grid, "s");
+    MapfProblem p{grid, {}, {}};
+    for (const auto &a : agents)
+    {
+        p.starts.push_back(a.start);
+        p.goals.push_back(a.goal);
+    }
+    const MapfResult full = solveChecked("CBS", p, {}, 20.0);
+    const MapfResult plain =
+        solveChecked("CBS", p, {{"bypass", "0"}, {"heuristic", "0"}, {"prioritize_conflicts", "0"}}, 20.0);
+    ASSERT_TRUE(full.solved() && plain.solved());
+    EXPECT_EQ(full.sumOfCosts, plain.sumOfCosts);
+    long lb = 0;
+    for (std::size_t i = 0; i < p.starts.size(); ++i)
+        lb += test::bfsDistance(grid, p.starts[i], p.goals[i]);
+    EXPECT_GE(full.sumOfCosts, lb);
+}
+
+TEST(CBS, DeterministicPlans)
+{
+    std::mt19937_64 rng(5);
+    const MapfProblem p = randomTiny(rng, 6, 6, 8, 6);
+    const MapfResult a = solveChecked("CBS", p);
+    const MapfResult b = solveChecked("CBS", p);
+    ASSERT_EQ(a.status, b.status);
+    EXPECT_EQ(a.paths, b.paths);
+    EXPECT_EQ(a.highLevelExpanded, b.highLevelExpanded);
+    EXPECT_EQ(a.lowLevelExpanded, b.lowLevelExpanded);
+}
+
+TEST(CBS, TimesOutUnderATinyLimit)
+{
+    const std::string dir = test::sharedPath("benchmarks/movingai/");
+    const OccupancyGrid grid = readMovingAiMap(dir + "maps/warehouse-10-20-10-2-1.map");
+    const auto agents =
+        scenarioInstance(readMovingAiScenario(dir + "scen/warehouse-10-20-10-2-1-even-10.scen"), 60, grid, "s");
+    MapfProblem p{grid, {}, {}};
+    for (const auto &a : agents)
+    {
+        p.starts.push_back(a.start);
+        p.goals.push_back(a.goal);
+    }
+    const MapfResult r = solveMapf("CBS", p, {}, 0.05);
+    EXPECT_EQ(r.status, MapfStatus::Timeout);
+    EXPECT_LT(r.runtimeSeconds, 2.0);
+}
