@@ -218,6 +218,10 @@ namespace fleet
                 [this] { return static_cast<double>(nodeBudget_); },
                 "high-level nodes expanded before the deterministic repair");
             params_.declareParam(
+                "state_budget", [this](double v) { setStateBudget(v); },
+                [this] { return static_cast<double>(stateBudget_); },
+                "low-level states solved before the deterministic repair (checked between expansions)");
+            params_.declareParam(
                 "time_budget", [this](double v) { setTimeBudget(v); }, [this] { return timeBudget_; },
                 "seconds before the repair (0 = none; not deterministic, use node_budget for reproducible runs)");
             params_.declareParam(
@@ -287,16 +291,21 @@ namespace fleet
                     result.certified = true;
                     break;
                 }
-                if (expanded >= nodeBudget_ || (timeBudget_ > 0.0 && elapsed() > timeBudget_))
+                const bool outOfTime = timeBudget_ > 0.0 && elapsed() > timeBudget_;
+                if (expanded >= nodeBudget_ || search.statesSolved() >= stateBudget_ || outOfTime)
                 {
-                    SearchNode repaired = *best;
-                    repair(repaired, m, search);
-                    offer(repaired);
+                    if (!outOfTime)  // a last repair, unless the clock says stop now
+                    {
+                        SearchNode repaired = *best;
+                        repair(repaired, m, search);
+                        offer(repaired);
+                    }
                     final = incumbent;
                     result.budgetExhausted = true;
                     result.gapBound = std::max(0.0, best->total - final.total);
-                    result.note = "budget exhausted after " + std::to_string(expanded) +
-                                  " high-level nodes: conflicts repaired greedily, result not certified optimal";
+                    result.note = "budget exhausted after " + std::to_string(expanded) + " high-level nodes and " +
+                                  std::to_string(search.statesSolved()) +
+                                  " low-level states: best conflict-free repair returned, not certified optimal";
                     break;
                 }
                 if ((expanded & (expanded - 1)) == 0)  // 0, 1, 2, 4, 8, ...

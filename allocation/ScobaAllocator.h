@@ -18,10 +18,13 @@ namespace fleet
             J = max over disjoint S_1..S_n of sum_i V_i*(S_i). Ties: equal values pop in creation order; children
             are created in ascending robot id; the conflict chosen is the smallest task id.
 
-            If the node budget (deterministic) or the time budget runs out, the popped node is repaired
-            deterministically (the smallest-id conflicting task goes to the robot that loses most without it) and
-            the result says so: certified = false, budgetExhausted = true, gapBound = best open value - returned
-            value. The result never contains a task on two robots' policies.
+            An incumbent (the best conflict-free node known: a priority-greedy start that fixes robots in order of
+            their optimal values, repairs of popped nodes, conflict-free children) certifies optimality as soon as no
+            open node can beat it. If the node or low-level state budget (both deterministic) or the optional time
+            budget runs out, the incumbent is returned (after a last deterministic repair of the popped node: the
+            smallest-id conflicting task goes to the robot that loses most without it) and the result says so:
+            certified = false, budgetExhausted = true, gapBound = best open value - returned value. The result
+            never contains a task on two robots' policies.
 
             Online use: call it at every replanning event with the robots' free cells and times and only the open
             (uncommitted) tasks; committed tasks are held fixed simply by leaving them out of the problem. Each
@@ -39,6 +42,10 @@ namespace fleet
             void setNodeBudget(double n)
             {
                 nodeBudget_ = static_cast<std::size_t>(n);
+            }
+            void setStateBudget(double n)
+            {
+                stateBudget_ = static_cast<std::size_t>(n);
             }
             void setTimeBudget(double seconds)
             {
@@ -58,7 +65,8 @@ namespace fleet
             }
 
         private:
-            std::size_t nodeBudget_{100000};
+            std::size_t nodeBudget_{20000};
+            std::size_t stateBudget_{40000};
             double timeBudget_{0.0};  ///< seconds, 0 = none
             bool policyTrees_{false};
             bool strongBranching_{true};

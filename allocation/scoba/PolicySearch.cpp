@@ -25,12 +25,16 @@ namespace fleet
 
             std::size_t PolicySearch::KeyHash::operator()(const Key &k) const
             {
+                auto mix = [](std::uint64_t x) {  // splitmix64 finaliser
+                    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+                    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+                    return x ^ (x >> 31);
+                };
                 std::uint64_t bits;
                 std::memcpy(&bits, &k.t, sizeof bits);
-                std::size_t h = k.remaining.hash();
-                h ^= (bits * 0x9e3779b97f4a7c15ull) + (h << 6) + (h >> 2);
-                h ^= static_cast<std::size_t>(k.loc * 1000003 + k.profile) + 0x7f4a7c15 + (h << 6) + (h >> 2);
-                return h;
+                const std::uint64_t place = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.loc)) << 32) |
+                                            static_cast<std::uint32_t>(k.profile);
+                return static_cast<std::size_t>(mix(bits ^ mix(place ^ mix(k.remaining.hash()))));
             }
 
             PolicySearch::PolicySearch(const AllocationProblem &problem) : problem_(problem)

@@ -219,7 +219,12 @@ namespace fleet
             {
                 std::size_t operator()(const Key &k) const
                 {
-                    return static_cast<std::size_t>(k.time * 0x9e3779b97f4a7c15ull ^ (k.rest + (k.time >> 17)));
+                    auto mix = [](std::uint64_t x) {  // splitmix64 finaliser
+                        x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+                        x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+                        return x ^ (x >> 31);
+                    };
+                    return static_cast<std::size_t>(mix(k.time ^ mix(k.rest)));
                 }
             };
             std::unordered_map<Key, double, KeyHash> memo_;
