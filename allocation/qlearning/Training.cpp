@@ -1,6 +1,7 @@
 #include "allocation/qlearning/Training.h"
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "core/Episode.h"
 
@@ -10,10 +11,16 @@ namespace fleet
     {
         namespace
         {
+            /** The shortest decimal that reads back as \e v (settings like 0.1 stay readable). */
             std::string exact(double v)
             {
                 char buf[40];
-                std::snprintf(buf, sizeof buf, "%.17g", v);
+                for (int digits = 1; digits <= 17; ++digits)
+                {
+                    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+                    if (std::strtod(buf, nullptr) == v)
+                        break;
+                }
                 return buf;
             }
 

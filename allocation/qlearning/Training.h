@@ -15,7 +15,7 @@ namespace fleet
         /** \brief A fixed training budget and everything that shapes the table (docs/rl.md). */
         struct TrainingSettings
         {
-            int episodes{3000};
+            int episodes{5000};
             /** \brief Episode k (0-based) trains on world seed firstSeed + k. Evaluation (`fleet run`, `fleet
                 bench`) uses small seeds (1..N), so the default keeps training and evaluation seeds disjoint. */
             std::uint64_t firstSeed{1000000};
