@@ -1,0 +1,56 @@
+# cmake -P script: install fleet, build the example plugin against the installed package, run it through fleet mapf.
+function(run)
+    execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+    endif()
+    set(last_output "${out}${err}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(prefix ${WORK}/prefix)
+run(${CMAKE_COMMAND} --install ${FLEET_BUILD_DIR} --prefix ${prefix})
+foreach(header include/fleet/planners/registry/PlannerRegistry.h include/fleet/core/Grid.h include/fleet/fleet/Version.h
+        lib/cmake/fleet/fleetConfig.cmake lib/cmake/fleet/fleetTargets.cmake)
+    if(NOT EXISTS ${prefix}/${header})
+        message(FATAL_ERROR "not installed: ${header}")
+    endif()
+endforeach()
+# The example knows nothing of the build tree: only the installed package.
+run(${CMAKE_COMMAND} -S ${FLEET_SOURCE_DIR}/examples/plugin -B ${WORK}/build -DCMAKE_PREFIX_PATH=${prefix}
+    -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${WORK}/build)
+set(plugin ${WORK}/build/libfleet_example_plugin.so)
+if(NOT EXISTS ${plugin})
+    message(FATAL_ERROR "plugin not built: ${plugin}")
+endif()
+set(movingai ${FLEET_SOURCE_DIR}/../shared/benchmarks/movingai)
+run(${FLEET_EXE} mapf --plugin ${plugin} --planner ReversePrioritized --map ${movingai}/maps/random-32-32-20.map
+    --scen ${movingai}/scen/random-32-32-20-random-1.scen --agents 10 --output ${WORK}/plan.yaml --json ${WORK}/out.json)
+file(READ ${WORK}/out.json json)
+string(JSON solved GET "${json}" solved)
+string(JSON planner GET "${json}" planner)
+if(NOT solved STREQUAL "ON" AND NOT solved STREQUAL "true")
+    message(FATAL_ERROR "plugin planner did not solve: ${json}")
+endif()
+if(NOT planner STREQUAL "ReversePrioritized")
+    message(FATAL_ERROR "wrong planner: ${json}")
+endif()
+file(READ ${WORK}/plan.yaml yaml)
+if(NOT yaml MATCHES "schedule:" OR NOT yaml MATCHES "agent9:")
+    message(FATAL_ERROR "schedule YAML incomplete")
+endif()
+# The plugin is benchmarked by name too.
+run(${FLEET_EXE} mapf-bench --plugin ${plugin} --planner ReversePrioritized --map ${movingai}/maps/empty-8-8.map
+    --scen ${movingai}/scen/empty-8-8-even-10.scen --agents 4 --runs 2 --time-limit 5 --output-dir ${WORK})
+if(NOT EXISTS ${WORK}/empty-8-8-even-10_k4.log)
+    message(FATAL_ERROR "no benchmark log for the plugin")
+endif()
+# A missing plugin is bad input: exit code 2 and a message naming --plugin.
+execute_process(COMMAND ${FLEET_EXE} mapf --plugin ${WORK}/missing.so --map ${movingai}/maps/empty-8-8.map
+    --scen ${movingai}/scen/empty-8-8-even-10.scen --agents 2 RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--plugin")
+    message(FATAL_ERROR "missing plugin: expected exit 2 naming --plugin, got ${rc}: ${err}")
+endif()
+message(STATUS "plugin installed, built against the package, loaded and run")
