@@ -1,0 +1,91 @@
+// The instance YAML reader: the example file, and errors naming file, line and field.
+#include <gtest/gtest.h>
+
+#include "allocation/io/InstanceYaml.h"
+#include "core/Error.h"
+#include "tests/support/TestData.h"
+
+using namespace fleet;
+using namespace fleet::allocation;
+
+namespace
+{
+    const char *kGood = R"(robots:
+  - {id: 1, start: [0, 0]}
+  - {id: 2, start: [1, 0], ready: 3}
+tasks:
+  - {id: 10, location: [0, 1], release: 0, deadline: 9, duration: 2, utility: 1, success: 0.5}
+  - {id: 11, location: [1, 1], release: 1, deadline: 9, duration: 2, utility: 2}
+travel:
+  robot_to_task: [[1, 2], [2, 1]]
+  task_to_task: [[0, 1], [1, 0]]
+)";
+
+    std::string errorOf(const std::string &text)
+    {
+        try
+        {
+            parseInstance(text, "x.yaml", ".");
+        }
+        catch (const InputError &e)
+        {
+            return e.what();
+        }
+        return "";
+    }
+
+    std::string replace(std::string s, const std::string &from, const std::string &to)
+    {
+        const auto at = s.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        return s.replace(at, from.size(), to);
+    }
+}  // namespace
+
+TEST(InstanceYaml, ReadsAValidInstance)
+{
+    const auto p = parseInstance(kGood, "x.yaml", ".");
+    ASSERT_EQ(p.robotCount(), 2u);
+    ASSERT_EQ(p.taskCount(), 2u);
+    EXPECT_EQ(p.robot(1).ready, 3.0);
+    EXPECT_EQ(p.task(1).success, 1.0);  // default
+    EXPECT_EQ(p.robotToTask(1, 0), 2.0);
+    EXPECT_TRUE(p.model().isDeterministic());
+}
+
+TEST(InstanceYaml, ReadsTheExampleFile)
+{
+    const auto p = readInstance(test::sourcePath("data/allocation/example.yaml"));
+    EXPECT_EQ(p.robotCount(), 3u);
+    EXPECT_EQ(p.taskCount(), 8u);
+    EXPECT_EQ(p.model().outcomes().size(), 3u);
+    EXPECT_EQ(p.failureDuration(static_cast<std::size_t>(p.taskIndex(3))), 2.0);
+    EXPECT_TRUE(p.metric());
+}
+
+TEST(InstanceYaml, ErrorsNameFileLineAndField)
+{
+    EXPECT_EQ(errorOf(replace(kGood, "duration: 2, utility: 1", "duration: -2, utility: 1")),
+              "x.yaml:5: tasks[0].duration: must be >= 0");
+    EXPECT_EQ(errorOf(replace(kGood, "release: 1, deadline: 9", "release: 10, deadline: 9")),
+              "x.yaml:6: tasks[1].deadline: deadline before release");
+    EXPECT_EQ(errorOf(replace(kGood, "{id: 11,", "{id: 10,")), "x.yaml:6: tasks[1].id: duplicate task id 10");
+    EXPECT_EQ(errorOf(replace(kGood, "{id: 2, start", "{id: 1, start")), "x.yaml:3: robots[1].id: duplicate robot id 1");
+    EXPECT_EQ(errorOf(replace(kGood, "[[1, 2], [2, 1]]", "[[1, 2]]")),
+              "x.yaml:8: travel.robot_to_task: expected 2 rows, got 1");
+    EXPECT_EQ(errorOf(replace(kGood, "[[0, 1], [1, 0]]", "[[0, 1], [1]]")),
+              "x.yaml:9: travel.task_to_task[1]: expected 2 entries, got 1");
+    EXPECT_EQ(errorOf(replace(kGood, "utility: 2}", "utility: 2, colour: red}")),
+              "x.yaml:6: tasks[1].colour: unknown key");
+    EXPECT_EQ(errorOf(std::string(kGood) + "success_overrides:\n  - {robot: 7, task: 10, success: 0.5}\n"),
+              "x.yaml:11: success_overrides[0].robot: unknown robot id");
+    EXPECT_EQ(errorOf(std::string(kGood) + "success_overrides:\n  - {robot: 1, task: 12, success: 0.5}\n"),
+              "x.yaml:11: success_overrides[0].task: unknown task id");
+    EXPECT_EQ(errorOf(replace(kGood, "deadline: 9, duration: 2, utility: 1", "deadline: nine, duration: 2, utility: 1")),
+              "x.yaml:5: tasks[0].deadline: expected a number, got 'nine'");
+    EXPECT_NE(errorOf(std::string(kGood) + "uncertainty:\n  model: discrete\n  outcomes:\n    - {probability: 0.5, "
+                                            "scale: 1}\n")
+                  .find("sum"),
+              std::string::npos);
+    EXPECT_NE(errorOf("robots: [").find("x.yaml:"), std::string::npos);
+}
