@@ -5,6 +5,8 @@
 
 #include <random>
 
+#include "core/Inflation.h"
+#include "core/WarehouseGenerator.h"
 #include "core/io/MapIO.h"
 #include "planners/regions/RegionGraph.h"
 #include "tests/planners/support/RegionChecks.h"
@@ -153,4 +155,32 @@ TEST(RegionGraph, DeterministicForTheSameGrid)
     for (int y = 0; y < grid.height(); ++y)
         for (int x = 0; x < grid.width(); ++x)
             EXPECT_EQ(a.regionOf({x, y}), b.regionOf({x, y}));
+}
+
+TEST(RegionGraph, InvariantsOnGeneratedWarehouses)
+{
+    // The lead's Fig. 1 generator: default layout, narrow one-cell aisles and wide ones, several seeds; raw and
+    // inflated by r_rob = 0.4 as the episode loop does.
+    for (int aisle : {1, 2})
+        for (std::uint64_t seed : {1u, 7u, 19u})
+        {
+            fleet::WarehouseParams p;
+            p.aisleWidth = aisle;
+            p.crossAisleWidth = aisle;
+            p.seed = seed;
+            const auto grid = fleet::generateWarehouse(p).grid;
+            for (const auto &g : {grid, fleet::inflate(grid, 0.4)})
+            {
+                const RegionGraph graph(g);
+                expectValid(g, graph, "warehouse aisle " + std::to_string(aisle) + " seed " + std::to_string(seed));
+                EXPECT_GT(graph.regionCount(), 10);
+                if (aisle == 1)
+                {
+                    int aisles = 0;
+                    for (const auto &r : graph.regions())
+                        aisles += r.kind == RegionKind::Aisle;
+                    EXPECT_GT(aisles, 0) << "one-cell aisles become aisle regions";
+                }
+            }
+        }
 }
