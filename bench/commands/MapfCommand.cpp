@@ -5,6 +5,7 @@
 #include <map>
 
 #include <nlohmann/json.hpp>
+#include <ompl/util/Console.h>
 
 #include "bench/cli/Command.h"
 #include "bench/cli/Parse.h"
@@ -82,8 +83,11 @@ namespace fleet
             app.add_option("--time-limit", timeLimit, "seconds")->capture_default_str()->check(CLI::PositiveNumber);
             app.add_option("--output", output, "write libMultiRobotPlanning's schedule YAML to FILE (- = stdout)");
             app.add_option("--json", json, "write a JSON summary to FILE, or - for stdout");
+            bool verbose = false;
+            app.add_flag("--verbose", verbose, "show OMPL's informational messages");
             if (const int rc = cli::parse(app, args); rc >= 0)
                 return rc;
+            ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
             for (const std::string &plugin : plugins)
             {
 #ifdef FLEET_MAPF_HAVE_PLUGIN_LOADER
