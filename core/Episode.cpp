@@ -383,6 +383,9 @@ namespace fleet
                     executed.omega += gaussian(actuationRng_, sc_.noise.sigmaOmega);
                 }
                 const Pose next = integrate(r.truth, executed, sc_.dt);
+                // What odometry reports: the commanded control, or, when the step was blocked, no translation
+                // (the wheels did not advance) and the rotation only if it happened.
+                Control odometry = command;
                 if (!collisions_.collides(next))
                 {
                     result_.metrics.distance += std::abs(executed.v) * sc_.dt;
@@ -394,10 +397,12 @@ namespace fleet
                     // or a robot pressed against a wall would repeat the same blocked step forever.
                     ++result_.metrics.obstacleHits;
                     const Pose turned{r.truth.x, r.truth.y, next.theta};
-                    if (!collisions_.collides(turned))
+                    const bool rotated = !collisions_.collides(turned);
+                    if (rotated)
                         r.truth = turned;
+                    odometry = {0.0, rotated ? command.omega : 0.0};
                 }
-                r.localizer->step(step, r.truth, command, sc_.dt, sensorRng_);
+                r.localizer->step(step, r.truth, odometry, sc_.dt, sensorRng_);
                 r.view.belief = r.localizer->belief();
                 if (!r.view.belief.mean.allFinite() || !r.view.belief.covariance.allFinite())
                     throw RuntimeFailure("robot " + std::to_string(i) + ": belief became non-finite at step " +

@@ -27,15 +27,15 @@ limits:
   radius: 0.4          # r_rob (cells): inflation radius and disc footprint
   footprint: disc      # disc | box
   delta_min: 0.8       # robot-robot separation below which a collision is counted (eq. 19)
-  nominal_speed: 0.8   # speed assumed by travel times (cells/s)
+  nominal_speed: 0.65  # speed assumed by travel times (cells/s): the measured mean speed along grid paths
 
 controller:
   k_v: 1.0
   k_omega: 2.5
   waypoint_tolerance: 0.1
-  arrival_tolerance: 0.25
+  arrival_tolerance: 0.1
   heading_scaling: true
-  heading_gate: 0.5
+  heading_gate: 0.25
   straight_run_speed: true
 
 noise:
