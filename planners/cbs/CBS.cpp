@@ -14,6 +14,7 @@ namespace fleet
             declareParam<bool>("prioritize_conflicts", this, &CBS::setPrioritizeConflicts,
                                &CBS::getPrioritizeConflicts, "0,1");
             declareParam<bool>("bypass", this, &CBS::setBypass, &CBS::getBypass, "0,1");
+            declareParam<bool>("target_reasoning", this, &CBS::setTargetReasoning, &CBS::getTargetReasoning, "0,1");
             declareParam<int>("heuristic", this, &CBS::setHeuristic, &CBS::getHeuristic, "0:1:1");
         }
 

@@ -21,7 +21,9 @@ namespace fleet
            two agents the conflicting step. Optimal for the sum of costs of notes/mapf.md §1; complete on solvable
            instances (on unsolvable ones it ends by the instance pre-check or by the termination condition).
            With the ICBS improvements (MDD-based conflict classification, cardinal conflicts first, bypassing)
-           and the CG heuristic. Parameters: `prioritize_conflicts`, `bypass`, `heuristic` (0 none, 1 CG).
+           the CG heuristic and target reasoning (Li et al., ICAPS 2020: a conflict with an agent that holds its goal is split
+           into "it arrives after t" and "it arrives by t, and the other agent may not be there from t on").
+           Parameters: `prioritize_conflicts`, `bypass`, `heuristic` (0 none, 1 CG), `target_reasoning`.
            @par External documentation
            G. Sharon, R. Stern, A. Felner, N. Sturtevant, Conflict-based search for optimal multi-agent
            pathfinding, Artificial Intelligence 219, 2015. DOI: 10.1016/j.artint.2014.11.006 \n
@@ -49,6 +51,15 @@ namespace fleet
             bool getBypass() const
             {
                 return options_.bypass;
+            }
+            /** \brief Split target conflicts (an agent run over on its goal after arriving) on the arrival time. */
+            void setTargetReasoning(bool v)
+            {
+                options_.targetReasoning = v;
+            }
+            bool getTargetReasoning() const
+            {
+                return options_.targetReasoning;
             }
             /** \brief 0: no high-level heuristic; 1: CG (minimum vertex cover of the cardinal conflict graph). */
             void setHeuristic(int h);

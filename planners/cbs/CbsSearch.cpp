@@ -33,10 +33,24 @@ namespace fleet
                 {
                     if (c.agent != agent)
                         continue;
-                    if (c.type == PathConflict::Vertex)
-                        out.addVertex(c.cell, c.t);
-                    else
-                        out.addEdge(c.cell, c.cell2, c.t);
+                    switch (c.kind)
+                    {
+                        case Constraint::Vertex:
+                            out.addVertex(c.cell, c.t);
+                            break;
+                        case Constraint::Edge:
+                            out.addEdge(c.cell, c.cell2, c.t);
+                            break;
+                        case Constraint::ArrivalAfter:
+                            out.requireArrivalAtLeast(c.t + 1);
+                            break;
+                        case Constraint::ArrivalBy:
+                            out.requireArrivalAtMost(c.t);
+                            break;
+                        case Constraint::Barrier:
+                            out.addBarrier(c.cell, c.t);
+                            break;
+                    }
                 }
             return out;
         }
@@ -132,6 +146,19 @@ namespace fleet
             return best;
         }
 
+        int CbsSearch::finishedAgent(const Node &node, const PathConflict &c) const
+        {
+            if (!options_.targetReasoning || c.type != PathConflict::Vertex)
+                return -1;
+            for (int agent : {c.a, c.b})
+            {
+                const auto i = static_cast<std::size_t>(agent);
+                if (instance_.goals[i] == c.cell && c.t >= node.paths[i]->cost())
+                    return agent;
+            }
+            return -1;
+        }
+
         void CbsSearch::addToTable(const Node &node, int except)
         {
             for (std::size_t i = 0; i < node.paths.size(); ++i)
@@ -146,13 +173,15 @@ namespace fleet
                     table_.remove(node.paths[i]->cells);
         }
 
-        CbsSearch::Node *CbsSearch::makeChild(Node &parent, const Constraint &c, const std::function<bool()> &stop,
-                                              bool &stopped)
+        CbsSearch::Node *CbsSearch::makeChild(Node &parent, std::vector<Constraint> added, int replan,
+                                              const std::function<bool()> &stop, bool &stopped)
         {
             auto child = std::make_unique<Node>();
             child->parent = &parent;
-            child->added = {c};
+            child->added = std::move(added);
+            child->replanned = replan;
             child->paths = parent.paths;
+            const Constraint c{replan, Constraint::Vertex, 0, 0, 0};
             const auto x = static_cast<std::size_t>(c.agent);
             const AgentConstraints constraints = constraintsFor(*child, c.agent);
             table_.remove(parent.paths[x]->cells);  // the table holds every parent path: drop the replanned one
@@ -253,13 +282,34 @@ namespace fleet
                 const std::size_t ci = chooseConflict(node);
                 const PathConflict c = node.conflicts[ci];
                 const bool cardinal = !node.cardinality.empty() && node.cardinality[ci] == Cardinal;
-                Constraint first{c.a, c.type, c.cell, c.cell2, c.t};
-                Constraint second{c.b, c.type, c.type == PathConflict::Vertex ? c.cell : c.cell2,
-                                  c.type == PathConflict::Vertex ? c.cell : c.cell, c.t};
+                std::vector<Constraint> left, right;
+                int leftAgent = c.a, rightAgent = c.b;
+                const int finished = finishedAgent(node, c);
+                if (finished >= 0)
+                {
+                    // Target conflict: the other agent is on the finished agent's goal after its arrival. Either
+                    // that arrival comes later than t, or it stays and nobody else may be there from t on.
+                    const int other = finished == c.a ? c.b : c.a;
+                    left = {{finished, Constraint::ArrivalAfter, c.cell, c.cell, c.t}};
+                    right = {{finished, Constraint::ArrivalBy, c.cell, c.cell, c.t},
+                             {other, Constraint::Barrier, c.cell, c.cell, c.t}};
+                    leftAgent = finished;
+                    rightAgent = other;
+                }
+                else if (c.type == PathConflict::Vertex)
+                {
+                    left = {{c.a, Constraint::Vertex, c.cell, c.cell, c.t}};
+                    right = {{c.b, Constraint::Vertex, c.cell, c.cell, c.t}};
+                }
+                else
+                {
+                    left = {{c.a, Constraint::Edge, c.cell, c.cell2, c.t}};
+                    right = {{c.b, Constraint::Edge, c.cell2, c.cell, c.t}};
+                }
                 addToTable(node, -1);
-                Node *children[2] = {makeChild(node, first, stop, stopped), nullptr};
+                Node *children[2] = {makeChild(node, left, leftAgent, stop, stopped), nullptr};
                 if (!stopped)
-                    children[1] = makeChild(node, second, stop, stopped);
+                    children[1] = makeChild(node, right, rightAgent, stop, stopped);
                 removeFromTable(node, -1);
                 if (stopped)
                 {
@@ -273,7 +323,7 @@ namespace fleet
                         continue;
                     if (child->g == node.g && child->conflicts.size() < node.conflicts.size())
                     {
-                        const int x = child->added.front().agent;
+                        const int x = child->replanned;
                         paths_.push_back(std::make_unique<Path>());
                         paths_.back()->cells = child->paths[static_cast<std::size_t>(x)]->cells;
                         node.paths[static_cast<std::size_t>(x)] = paths_.back().get();

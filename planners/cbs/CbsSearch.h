@@ -26,6 +26,7 @@ namespace fleet
             bool prioritizeConflicts{true};  ///< split cardinal, then semi-cardinal conflicts first (ICBS)
             bool bypass{true};               ///< adopt a child's path of equal cost and fewer conflicts (ICBS)
             bool conflictGraphHeuristic{true};  ///< CG heuristic: min vertex cover of the cardinal conflict graph
+            bool targetReasoning{true};  ///< split target conflicts on the finished agent's arrival (Li et al. 2020)
         };
 
         /** \brief The two-level search of Conflict-Based Search (Sharon, Stern, Felner, Sturtevant, AIJ 2015) with
@@ -45,8 +46,16 @@ namespace fleet
         private:
             struct Constraint
             {
+                enum Kind
+                {
+                    Vertex,        ///< not on cell at t
+                    Edge,          ///< not cell -> cell2 between t and t + 1
+                    ArrivalAfter,  ///< final arrival after t
+                    ArrivalBy,     ///< final arrival at or before t
+                    Barrier        ///< not on cell at any step >= t
+                };
                 int agent;
-                PathConflict::Type type;
+                Kind kind;
                 int cell;
                 int cell2;
                 int t;
@@ -70,6 +79,7 @@ namespace fleet
             {
                 const Node *parent{nullptr};
                 std::vector<Constraint> added;
+                int replanned{-1};  // the agent whose path this node changed
                 std::vector<Path *> paths;
                 std::vector<PathConflict> conflicts;
                 std::vector<unsigned char> cardinality;  // per conflict, once classified
@@ -86,7 +96,10 @@ namespace fleet
             const Mdd &mddOf(const Node &node, int agent);
             void evaluate(Node &node);
             std::size_t chooseConflict(const Node &node) const;
-            Node *makeChild(Node &parent, const Constraint &c, const std::function<bool()> &stop, bool &stopped);
+            Node *makeChild(Node &parent, std::vector<Constraint> added, int replan, const std::function<bool()> &stop,
+                            bool &stopped);
+            /** \brief The agent of \e c that is holding its goal (a target conflict), or -1. */
+            int finishedAgent(const Node &node, const PathConflict &c) const;
             void addToTable(const Node &node, int except);
             void removeFromTable(const Node &node, int except);
 

@@ -24,6 +24,20 @@ namespace fleet
             maxTime_ = std::max(maxTime_, t + 1);
         }
 
+        void AgentConstraints::requireArrivalAtMost(int t)
+        {
+            maxArrival_ = std::min(maxArrival_, t);
+            maxTime_ = std::max(maxTime_, t);
+        }
+
+        void AgentConstraints::addBarrier(int cell, int t)
+        {
+            auto it = barrier_.emplace(cell, t).first;
+            it->second = std::min(it->second, t);
+            barrierMask_ |= bit(cell);
+            maxTime_ = std::max(maxTime_, t);
+        }
+
         void AgentConstraints::requireArrivalAtLeast(int t)
         {
             minArrival_ = std::max(minArrival_, t);

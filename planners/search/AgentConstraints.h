@@ -24,10 +24,30 @@ namespace fleet
             void addEdge(int from, int to, int t);
             /** \brief The agent's final arrival must be at step >= \e t. */
             void requireArrivalAtLeast(int t);
+            /** \brief The agent's final arrival must be at step <= \e t (it is on its goal from t on). */
+            void requireArrivalAtMost(int t);
+            /** \brief The agent may not be on \e cell at any step >= \e t (another agent holds it from then on). */
+            void addBarrier(int cell, int t);
 
             bool vertexForbidden(int cell, int t) const
             {
+                if ((barrierMask_ & bit(cell)) != 0)
+                {
+                    const auto it = barrier_.find(cell);
+                    if (it != barrier_.end() && t >= it->second)
+                        return true;
+                }
                 return (vertexMask_ & bit(cell)) != 0 && vertex_.count(key(cell, t)) != 0;
+            }
+            /** \brief Latest step at which the agent may finish (a large number without such a constraint). */
+            int latestFinish() const
+            {
+                return maxArrival_;
+            }
+            /** \brief False when a barrier on \e goal makes finishing there impossible. */
+            bool canFinishAt(int goal) const
+            {
+                return barrier_.count(goal) == 0 && earliestFinish(goal) <= maxArrival_;
             }
             bool edgeForbidden(int from, int to, int t) const
             {
@@ -52,7 +72,8 @@ namespace fleet
             }
             bool empty() const
             {
-                return vertex_.empty() && edge_.empty() && minArrival_ == 0;
+                return vertex_.empty() && edge_.empty() && barrier_.empty() && minArrival_ == 0 &&
+                       maxArrival_ == std::numeric_limits<int>::max();
             }
             std::size_t size() const
             {
@@ -93,6 +114,9 @@ namespace fleet
             std::unordered_set<std::uint64_t> vertex_;
             std::unordered_set<EdgeKey, EdgeHash> edge_;
             std::unordered_map<int, int> lastAt_;
+            std::unordered_map<int, int> barrier_;
+            std::uint64_t barrierMask_{0};
+            int maxArrival_{std::numeric_limits<int>::max()};
             std::uint64_t vertexMask_{0};
             std::uint64_t edgeMask_{0};
             int maxTime_{-1};

@@ -161,7 +161,8 @@ namespace fleet
                 int terminalFor(int idx)
                 {
                     const Node n = nodes_[static_cast<std::size_t>(idx)];
-                    if (n.cell != q_.goal || n.t < earliestFinish())
+                    if (n.cell != q_.goal || n.t < earliestFinish() ||
+                        (q_.constraints && n.t > q_.constraints->latestFinish()))
                         return -1;
                     const int extra = q_.avoid ? q_.avoid->visitsAfter(q_.goal, n.t) : 0;
                     nodes_.push_back({n.cell, n.t, n.t, n.conflicts + extra, idx, true, false});
@@ -175,6 +176,8 @@ namespace fleet
                 {
                     const Node n = nodes_[static_cast<std::size_t>(idx)];
                     const int nt = n.t + 1;
+                    if (q_.constraints && nt > q_.constraints->latestFinish())
+                        return;  // past the latest finish: no successor can still finish in time
                     const int deg = graph_.degree(n.cell);
                     const int *nb = graph_.neighbours(n.cell);
                     for (int k = -1; k < deg; ++k)
@@ -226,7 +229,8 @@ namespace fleet
             bool unsolvableAtOnce(const SpaceTimeQuery &q)
             {
                 return (*q.distances)[static_cast<std::size_t>(q.start)] < 0 ||
-                       (q.constraints && q.constraints->vertexForbidden(q.start, 0));
+                       (q.constraints &&
+                        (q.constraints->vertexForbidden(q.start, 0) || !q.constraints->canFinishAt(q.goal)));
             }
 
             struct AStarEntry
