@@ -84,9 +84,19 @@ namespace fleet
                 }
                 /** Replans \e robot in \e node: keeps out of the robots in \e yieldTo, honours its constraints. */
                 bool planRobot(int robot, const CtNode &node, const std::vector<int> &yieldTo,
-                               std::vector<RegionVisit> &out)
+                               std::vector<RegionVisit> &out, bool holdUnplannedStarts = false)
                 {
                     RegionReservations reservations(graph_, options_.margin);
+                    // Robots not planned yet are in their start regions at least until they could have left.
+                    if (holdUnplannedStarts)
+                        for (std::size_t other = 0; other < robots_.size(); ++other)
+                            if (static_cast<int>(other) != robot && !node.plans[other])
+                            {
+                                const RegionSipp::Query q = query(static_cast<int>(other));
+                                reservations.addRobot(static_cast<int>(other),
+                                                      {{q.startRegion, q.presentFrom,
+                                                        q.earliestStart + sipp_.dwell(q.startRegion), true}});
+                            }
                     for (const auto &c : *node.constraints[static_cast<std::size_t>(robot)])
                         reservations.addConstraint(c);
                     for (int other : yieldTo)
@@ -248,12 +258,14 @@ namespace fleet
                 const auto none = std::make_shared<const std::vector<RegionConstraint>>();
                 root->constraints.assign(robots_.size(), none);
                 root->plans.assign(robots_.size(), nullptr);
-                // Root: robots in priority order, each keeping out of those planned before it where it can.
+                // Root: robots in priority order, each keeping out of those planned before it (and of the start regions of
+                // those still to come) where it can.
                 std::vector<int> planned;
                 for (int robot : order_)
                 {
                     std::vector<RegionVisit> plan;
-                    if (!(options_.avoidOthers && planRobot(robot, *root, planned, plan)) &&
+                    if (!(options_.avoidOthers && planRobot(robot, *root, planned, plan, true)) &&
+                        !(options_.avoidOthers && planRobot(robot, *root, planned, plan)) &&
                         !planRobot(robot, *root, {}, plan))
                     {
                         result.status = PmcbsStatus::Unsolvable;
