@@ -21,12 +21,12 @@ namespace fleet
             every Q-table file, so a table is always read with the encoding it was trained with. */
         struct DispatchEncoding
         {
-            int topK{3};
-            int zonesX{2};
-            int zonesY{1};
-            std::vector<double> travelThresholds{5.0, 15.0, 40.0};  ///< seconds: 0-5, 5-15, 15-40, > 40
-            std::vector<double> slackThresholds{0.0, 5.0, 20.0};    ///< seconds: < 0, 0-5, 5-20, > 20
-            std::vector<double> utilityThresholds{30.0, 50.0};      ///< u_j: < 30, 30-50, >= 50
+            int topK{2};
+            int zonesX{4};
+            int zonesY{2};
+            std::vector<double> travelThresholds{5.0, 15.0, 40.0};  ///< seconds: <= 5, 5-15, 15-40, > 40
+            std::vector<double> slackThresholds{0.0, 5.0, 20.0};    ///< seconds: < 0, 0-5, 5-20, > 20 (upper ends included)
+            std::vector<double> utilityThresholds{30.0, 50.0};      ///< u_j: <= 30, 30-50, > 50
 
             int travelBuckets() const
             {
