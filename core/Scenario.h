@@ -39,7 +39,7 @@ namespace fleet
         double kV{1.0};                 ///< v = k_v |w - x|
         double kOmega{2.5};             ///< omega = k_omega alpha
         double waypointTolerance{0.1};  ///< switch to the next waypoint within this distance (cells)
-        double arrivalTolerance{0.25};  ///< service may start within this distance of the task cell centre
+        double arrivalTolerance{0.1};   ///< service may start within this distance of the task cell centre
         bool headingScaling{true};      ///< v *= max(0, cos alpha): no driving away while turning (false = paper)
         double headingGate{0.5};        ///< |alpha| above this (rad): turn in place, v = 0 (pi = never, the paper)
         bool straightRunSpeed{true};    ///< v from the distance to the end of the straight run, not the next cell

@@ -18,6 +18,37 @@ namespace fleet
         constexpr int kParkSteps = 100000;  // a parked robot holds its cell until the next plan
         constexpr double kPlanningTimeLimit = 1.0;
 
+        /** True when the timed cell paths (one cell per step) put two robots in one cell at one step or swap two
+            robots across an edge. A robot stays on its last cell for \e hold[i] steps after its path ends. */
+        bool cellsMeet(const std::vector<std::vector<Cell>> &paths, const std::vector<int> &hold)
+        {
+            std::size_t horizon = 0;
+            for (std::size_t i = 0; i < paths.size(); ++i)
+                horizon = std::max(horizon, paths[i].size() + static_cast<std::size_t>(std::min(hold[i], 200)));
+            auto at = [&](std::size_t i, std::size_t t, Cell &c) {
+                if (t < paths[i].size())
+                    c = paths[i][t];
+                else if (t < paths[i].size() + static_cast<std::size_t>(hold[i]))
+                    c = paths[i].back();
+                else
+                    return false;
+                return true;
+            };
+            for (std::size_t t = 0; t < horizon; ++t)
+                for (std::size_t a = 0; a < paths.size(); ++a)
+                    for (std::size_t b = a + 1; b < paths.size(); ++b)
+                    {
+                        Cell ca, cb, na, nb;
+                        if (!at(a, t, ca) || !at(b, t, cb))
+                            continue;
+                        if (ca == cb)
+                            return true;
+                        if (at(a, t + 1, na) && at(b, t + 1, nb) && na == cb && nb == ca)
+                            return true;
+                    }
+            return false;
+        }
+
         /** Route = start cell followed by the cells of \e timed with consecutive repeats (waits) dropped;
             \e steps gets the planned step at which each is reached. */
         void compress(const Cell &start, const std::vector<Cell> &cells, const std::vector<int> &times,
@@ -178,22 +209,33 @@ namespace fleet
         }
         if (result.status != planners::PmcbsStatus::Solved)
             return false;
+        std::vector<std::vector<Cell>> paths(goals.size());
+        std::vector<int> hold;
         for (std::size_t i = 0; i < goals.size(); ++i)
         {
-            std::vector<Cell> cells;
+            for (const auto &tc : result.plans[i].cells)
+                paths[i].push_back(tc.cell);
+            hold.push_back(goals[i].holdSteps);
+        }
+        if (cellsMeet(paths, hold))
+        {
+            ++cellRepairs_;
+            useRegionGate_ = false;
+            return planCells("PrioritizedPlanning", goals, routes, steps) || planCells("CBS", goals, routes, steps);
+        }
+        for (std::size_t i = 0; i < goals.size(); ++i)
+        {
             std::vector<int> times;
             for (const auto &tc : result.plans[i].cells)
-            {
-                cells.push_back(tc.cell);
                 times.push_back(tc.t);
-            }
-            compress(goals[i].start, cells, times, routes[i], steps[i]);
+            compress(goals[i].start, paths[i], times, routes[i], steps[i]);
         }
+        useRegionGate_ = true;
         return true;
     }
 
-    bool CoordinatedPolicy::planCells(const std::vector<Goal> &goals, std::vector<std::vector<Cell>> &routes,
-                                      std::vector<std::vector<int>> &steps)
+    bool CoordinatedPolicy::planCells(const std::string &planner, const std::vector<Goal> &goals,
+                                      std::vector<std::vector<Cell>> &routes, std::vector<std::vector<int>> &steps)
     {
         planners::MapfProblem problem;
         problem.grid = world_->planning;
@@ -202,7 +244,15 @@ namespace fleet
             problem.starts.push_back(g.start);
             problem.goals.push_back(g.goal);
         }
-        const auto result = planners::solveMapf(plannerName_, problem, {}, kPlanningTimeLimit);
+        planners::MapfResult result;
+        try
+        {
+            result = planners::solveMapf(planner, problem, {}, kPlanningTimeLimit);
+        }
+        catch (const InputError &)
+        {
+            return false;  // shared starts or goals: this epoch plans independently
+        }
         if (result.status != planners::MapfStatus::Solved)
             return false;
         for (std::size_t i = 0; i < goals.size(); ++i)
@@ -236,8 +286,9 @@ namespace fleet
         const std::size_t n = goals.size();
         std::vector<std::vector<Cell>> routes(n);
         std::vector<std::vector<int>> steps(n);
-        const bool regionLevel = plannerName_ == "PMCBS";
-        const bool planned = regionLevel ? planRegions(snap, goals, routes, steps) : planCells(goals, routes, steps);
+        useRegionGate_ = false;
+        const bool planned = plannerName_ == "PMCBS" ? planRegions(snap, goals, routes, steps)
+                                                     : planCells(plannerName_, goals, routes, steps);
         if (!planned)
             planIndependently(goals, routes, steps);
 
@@ -256,19 +307,16 @@ namespace fleet
                 p.times.push_back(snap.time + steps[i][k] / v);
             out[i] = std::move(p);
         }
-        if (regionLevel && planned)
+        const OccupancyGrid *grid = &world_->planning;
+        cellGate_.setPlans(routes, steps, [grid](const Cell &c) { return grid->index(c); },
+                           std::vector<int>(static_cast<std::size_t>(grid->cellCount()), 1));
+        if (useRegionGate_)
         {
             std::vector<int> capacity;
             for (const auto &r : regions_->regions())
                 capacity.push_back(r.capacity);
             const planners::RegionGraph *graph = regions_.get();
-            gate_.setPlans(routes, steps, [graph](const Cell &c) { return graph->regionOf(c); }, capacity);
-        }
-        else
-        {
-            const OccupancyGrid *grid = &world_->planning;
-            gate_.setPlans(routes, steps, [grid](const Cell &c) { return grid->index(c); },
-                           std::vector<int>(static_cast<std::size_t>(grid->cellCount()), 1));
+            regionGate_.setPlans(routes, steps, [graph](const Cell &c) { return graph->regionOf(c); }, capacity);
         }
         return out;
     }
@@ -279,6 +327,12 @@ namespace fleet
         progress.reserve(snap.robots.size());
         for (const RobotView &r : snap.robots)
             progress.push_back(r.waypoint);
-        return gate_.requestEntry(robot, index, progress);
+        if (!cellGate_.admits(robot, index, progress) ||
+            (useRegionGate_ && !regionGate_.admits(robot, index, progress)))
+            return false;
+        cellGate_.grant(robot, index);
+        if (useRegionGate_)
+            regionGate_.grant(robot, index);
+        return true;
     }
 }  // namespace fleet

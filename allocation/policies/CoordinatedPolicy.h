@@ -45,6 +45,11 @@ namespace fleet
         {
             return fallbacks_;
         }
+        /** \brief Region plans whose refined cell paths met inside an open region and were re-planned on cells. */
+        int cellRepairs() const
+        {
+            return cellRepairs_;
+        }
 
     private:
         struct Goal
@@ -63,8 +68,8 @@ namespace fleet
         Cell parkingCell(const Cell &from, const std::vector<Cell> &taken) const;
         bool planRegions(const Snapshot &snapshot, const std::vector<Goal> &goals,
                          std::vector<std::vector<Cell>> &routes, std::vector<std::vector<int>> &steps);
-        bool planCells(const std::vector<Goal> &goals, std::vector<std::vector<Cell>> &routes,
-                       std::vector<std::vector<int>> &steps);
+        bool planCells(const std::string &planner, const std::vector<Goal> &goals,
+                       std::vector<std::vector<Cell>> &routes, std::vector<std::vector<int>> &steps);
         void planIndependently(const std::vector<Goal> &goals, std::vector<std::vector<Cell>> &routes,
                                std::vector<std::vector<int>> &steps);
 
@@ -72,8 +77,11 @@ namespace fleet
         const World *world_{nullptr};
         std::unique_ptr<allocation::Allocator> allocator_;
         std::unique_ptr<planners::RegionGraph> regions_;
-        ExecutionGate gate_;
+        ExecutionGate cellGate_;    ///< one robot per cell, in the plan's order
+        ExecutionGate regionGate_;  ///< region capacities, in the plan's order (when the region plan is executed)
+        bool useRegionGate_{false};
         int fallbacks_{0};
+        int cellRepairs_{0};
     };
 }  // namespace fleet
 

@@ -68,7 +68,13 @@ namespace fleet
         return visits_[static_cast<std::size_t>(q)][static_cast<std::size_t>(v)].first <= heading(q, progress);
     }
 
-    bool ExecutionGate::requestEntry(int robot, std::size_t waypoint, const std::vector<std::size_t> &progress)
+    void ExecutionGate::grant(int robot, std::size_t waypoint)
+    {
+        auto &g = granted_[static_cast<std::size_t>(robot)];
+        g = std::max(g, static_cast<long>(waypoint));
+    }
+
+    bool ExecutionGate::admits(int robot, std::size_t waypoint, const std::vector<std::size_t> &progress) const
     {
         const auto r = static_cast<std::size_t>(robot);
         if (r >= routes_.size() || waypoint + 1 >= routes_[r].size())
@@ -83,10 +89,7 @@ namespace fleet
                 return false;
         }
         const int v = visitOfEntry_[r][waypoint + 1];
-        if (v != visitOfEntry_[r][waypoint] && !zoneAdmits(robot, v, progress))
-            return false;
-        granted_[r] = std::max(granted_[r], static_cast<long>(waypoint));
-        return true;
+        return v == visitOfEntry_[r][waypoint] || zoneAdmits(robot, v, progress);
     }
 
     bool ExecutionGate::zoneAdmits(int robot, int v, const std::vector<std::size_t> &progress) const

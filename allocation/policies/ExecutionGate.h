@@ -30,7 +30,17 @@ namespace fleet
         /** \brief May robot \e robot head to its waypoint \e waypoint (route entry waypoint + 1), given every
             robot's current waypoint index \e progress (the waypoint it heads to)? A yes is recorded: from then
             on the robot occupies that cell. */
-        bool requestEntry(int robot, std::size_t waypoint, const std::vector<std::size_t> &progress);
+        bool requestEntry(int robot, std::size_t waypoint, const std::vector<std::size_t> &progress)
+        {
+            if (!admits(robot, waypoint, progress))
+                return false;
+            grant(robot, waypoint);
+            return true;
+        }
+        /** \brief The test of requestEntry() without recording anything (to combine several gates). */
+        bool admits(int robot, std::size_t waypoint, const std::vector<std::size_t> &progress) const;
+        /** \brief Records that \e robot heads to \e waypoint. */
+        void grant(int robot, std::size_t waypoint);
 
         /** \brief Per zone, the planned entry order as (robot, visit) pairs (for tests and figures). */
         const std::vector<std::vector<std::pair<int, int>>> &entryOrder() const
