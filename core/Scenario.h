@@ -27,7 +27,7 @@ namespace fleet
         double omegaMax{2.0};      ///< |omega| <= omega_max (rad/s)
         double radius{0.4};        ///< r_rob: inflation radius of eq. (2) and the disc footprint's radius
         double deltaMin{0.8};      ///< minimum robot-robot separation of eq. (19)
-        double nominalSpeed{0.8};  ///< speed the travel times tau assume (cells/s)
+        double nominalSpeed{0.65};  ///< speed the travel times tau assume (cells/s)
         FootprintShape footprint{FootprintShape::Disc};
         double boxLength{0.8};  ///< box footprint along the heading
         double boxWidth{0.6};   ///< box footprint across the heading
@@ -41,7 +41,7 @@ namespace fleet
         double waypointTolerance{0.1};  ///< switch to the next waypoint within this distance (cells)
         double arrivalTolerance{0.1};   ///< service may start within this distance of the task cell centre
         bool headingScaling{true};      ///< v *= max(0, cos alpha): no driving away while turning (false = paper)
-        double headingGate{0.5};        ///< |alpha| above this (rad): turn in place, v = 0 (pi = never, the paper)
+        double headingGate{0.25};       ///< |alpha| above this (rad): turn in place, v = 0 (pi = never, the paper)
         bool straightRunSpeed{true};    ///< v from the distance to the end of the straight run, not the next cell
     };
 
