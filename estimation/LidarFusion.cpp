@@ -15,6 +15,25 @@ namespace fleet
         {
         }
 
+        namespace
+        {
+            /** Integrals of nu^k exp(-l nu) over [a, b] for k = 0, 1, 2, from the antiderivatives. */
+            void exponentialMoments(double l, double a, double b, double out[3])
+            {
+                auto prim = [l](double v, double r[3]) {
+                    const double e = -std::exp(-l * v);
+                    r[0] = e / l;
+                    r[1] = e * (v / l + 1.0 / (l * l));
+                    r[2] = e * (v * v / l + 2.0 * v / (l * l) + 2.0 / (l * l * l));
+                };
+                double pa[3], pb[3];
+                prim(a, pa);
+                prim(b, pb);
+                for (int k = 0; k < 3; ++k)
+                    out[k] = pb[k] - pa[k];
+            }
+        }  // namespace
+
         GateMoments gatedInnovationMoments(const BeamModel &model, double h, double S, double gate)
         {
             // True returns: N(0, S) truncated to |nu| <= g sqrt(S).
@@ -23,27 +42,35 @@ namespace fleet
             const double phi = std::exp(-0.5 * gate) / std::sqrt(2.0 * M_PI);
             const double hitMass = model.weightHit() * inside;
             const double hitVariance = S * (1.0 - 2.0 * g * phi / inside);
-            // Short and random returns inside the window, by the midpoint rule (the expected range h stands in
-            // for the unknown true range).
+            // Short and random returns inside the window, integrated in closed form (the expected range h
+            // stands in for the unknown true range). In the innovation nu = z - h the short density is
+            // w_s l exp(-l h) exp(-l nu) / (1 - exp(-l h)) on [-h, 0]; the random one w_r / z_max on [-h, z_max - h).
             const double half = g * std::sqrt(S);
-            constexpr int n = 32;
-            const double dz = 2.0 * half / n;
+            const double zMax = model.params().maxRange;
             double mass = 0.0, first = 0.0, second = 0.0;
-            for (int i = 0; i < n; ++i)
+            if (h > 0.0)
             {
-                const double nu = -half + (i + 0.5) * dz;
-                const double z = h + nu;
-                const double p = (model.weightShort() * model.shortDensity(z, h) +
-                                  model.weightRand() * model.randDensity(z)) * dz;
-                mass += p;
-                first += p * nu;
-                second += p * nu * nu;
+                const double l = model.params().lambdaShort;
+                const double c = model.weightShort() * l * std::exp(-l * h) / (1.0 - std::exp(-l * h));
+                double m[3];
+                exponentialMoments(l, std::max(-half, -h), 0.0, m);
+                mass += c * m[0];
+                first += c * m[1];
+                second += c * m[2];
+            }
+            const double a = std::max(-half, -h), b = std::min(half, zMax - h);
+            if (b > a)
+            {
+                const double c = model.weightRand() / zMax;
+                mass += c * (b - a);
+                first += c * (b * b - a * a) / 2.0;
+                second += c * (b * b * b - a * a * a) / 3.0;
             }
             const double total = hitMass + mass;
-            GateMoments m;
-            m.bias = first / total;
-            m.variance = (hitMass * hitVariance + second) / total - m.bias * m.bias;
-            return m;
+            GateMoments out;
+            out.bias = first / total;
+            out.variance = (hitMass * hitVariance + second) / total - out.bias * out.bias;
+            return out;
         }
 
         bool LidarFusion::nearFaceCorner(const RayCaster &caster, const RayHit &hit, double px, double py,

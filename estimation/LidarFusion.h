@@ -20,7 +20,10 @@ namespace fleet
                 no-hit and too-close beams), a large R_lidar and the damped gain eta. */
             Paper,
             /** \brief Per-beam chi^2(1) gate on the normalised innovation, then the most informative
-                surviving beams (greedy on the covariance reduction), R_lidar = sigma_hit^2, no damping. */
+                surviving beams (greedy on the covariance reduction), R_lidar = sigma_hit^2, no damping. Beams
+                at grazing incidence or near a corner where the hit face can change are dropped first; with the
+                beam model given, the short and random returns that still fall inside the gate are accounted for
+                by matching the mean and variance of what the gate lets through (gatedInnovationMoments). */
             Gated
         };
 
@@ -30,7 +33,7 @@ namespace fleet
             int maxBeams{6};             ///< beams fused per update (paper: 3)
             double rLidar{0.04};         ///< per-beam range variance R_lidar (cells^2)
             double eta{1.0};             ///< gain damping (paper mode only)
-            double gate{6.635};          ///< chi^2(1) gate on nu^2 / S (gated mode; 6.635 = 99 %)
+            double gate{10.828};         ///< chi^2(1) gate on nu^2 / S (gated mode; 10.828 = 99.9 %)
             double minRange{0.3};        ///< readings or predictions closer than this are dropped
             double cornerMargin{0.05};   ///< gated: drop hits this close (plus 3 sigma) to a face-changing corner
             double minIncidence{0.2};    ///< gated: drop beams with |n.d| below this (grazing incidence)

@@ -2,6 +2,7 @@
 // random poses over real maps; and the gated fusion's geometric checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -169,4 +170,42 @@ TEST(LidarFusion, GatedFusionRejectsOutliersAndShrinksTheCovariance)
     const LidarFusionReport paperReport = paperFusion.fuse(other, readings);
     EXPECT_EQ(paperReport.fused, 3);
     EXPECT_EQ(paperReport.gated, 0);
+}
+
+TEST(LidarFusion, GateMomentsMatchNumericIntegrationOfTheBeamModel)
+{
+    // Oracle: the moments of nu = z - h over the gate window by a fine midpoint rule on the model's own
+    // densities (true returns as N(0, S), short and random returns from BeamModel::shortDensity/randDensity).
+    const BeamModel model{BeamModelParams{}};
+    for (const double h : {0.4, 1.0, 3.0, 7.5, 11.8})
+        for (const double S : {0.04, 0.1, 0.5})
+        {
+            const double gate = 10.828, half = std::sqrt(gate * S);
+            // Piecewise, so no midpoint straddles a jump of the densities (at z = 0, z = h and z = z_max).
+            std::vector<double> cuts{-half, half};
+            for (const double c : {-h, 0.0, model.params().maxRange - h})
+                if (c > -half && c < half)
+                    cuts.push_back(c);
+            std::sort(cuts.begin(), cuts.end());
+            double m0 = 0, m1 = 0, m2 = 0;
+            for (std::size_t s = 0; s + 1 < cuts.size(); ++s)
+            {
+                const int n = 100000;
+                const double dz = (cuts[s + 1] - cuts[s]) / n;
+                for (int i = 0; i < n; ++i)
+                {
+                    const double nu = cuts[s] + (i + 0.5) * dz;
+                    const double p = model.weightHit() * std::exp(-0.5 * nu * nu / S) / std::sqrt(2 * M_PI * S) +
+                                     model.weightShort() * model.shortDensity(h + nu, h) +
+                                     model.weightRand() * model.randDensity(h + nu);
+                    m0 += p * dz;
+                    m1 += p * nu * dz;
+                    m2 += p * nu * nu * dz;
+                }
+            }
+            const GateMoments gm = gatedInnovationMoments(model, h, S, gate);
+            EXPECT_NEAR(gm.bias, m1 / m0, 1e-6 * std::sqrt(S)) << "h " << h << " S " << S;
+            EXPECT_NEAR(gm.variance, m2 / m0 - (m1 / m0) * (m1 / m0), 1e-5 * S) << "h " << h << " S " << S;
+            EXPECT_LT(gm.bias, 0.0);  // short returns lie below the expected range
+        }
 }
