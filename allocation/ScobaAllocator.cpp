@@ -6,6 +6,7 @@
 #include <queue>
 #include <unordered_set>
 
+#include "allocation/CbbaAllocator.h"
 #include "allocation/RouteEvaluation.h"
 #include "allocation/TaskSet.h"
 #include "allocation/scoba/PolicySearch.h"
@@ -222,6 +223,10 @@ namespace fleet
                 [this] { return static_cast<double>(stateBudget_); },
                 "low-level states solved before the deterministic repair (checked between expansions)");
             params_.declareParam(
+                "state_cap", [this](double v) { stateCap_ = static_cast<std::size_t>(v); },
+                [this] { return static_cast<double>(stateCap_); },
+                "hard limit on low-level states; reached before any conflict-free allocation: CBBA fallback");
+            params_.declareParam(
                 "time_budget", [this](double v) { setTimeBudget(v); }, [this] { return timeBudget_; },
                 "seconds before the repair (0 = none; not deterministic, use node_budget for reproducible runs)");
             params_.declareParam(
@@ -239,12 +244,39 @@ namespace fleet
         AllocationResult ScobaAllocator::allocate(const AllocationProblem &problem)
         {
             const auto clockStart = std::chrono::steady_clock::now();
+            try
+            {
+                return solveEpoch(problem);
+            }
+            catch (const scoba::StateCapReached &)
+            {
+                // The exact per-robot policies are out of reach: fall back to CBBA's plan, said so.
+                CbbaAllocator fallback;
+                AllocationResult result = fallback.allocate(problem);
+                result.solver = name();
+                result.certified = false;
+                result.budgetExhausted = true;
+                result.gapBound = 0.0;
+                result.note = "state_cap (" + std::to_string(stateCap_) +
+                              " low-level states) reached before a conflict-free allocation was known: CBBA fallback "
+                              "plan, gap unknown";
+                result.lowLevelStates = stateCap_;
+                result.runtimeSeconds =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
+                return result;
+            }
+        }
+
+        AllocationResult ScobaAllocator::solveEpoch(const AllocationProblem &problem)
+        {
+            const auto clockStart = std::chrono::steady_clock::now();
             auto elapsed = [&] {
                 return std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
             };
             const std::size_t n = problem.robotCount();
             const std::size_t m = problem.taskCount();
             scoba::PolicySearch search(problem);  // one memo per planning epoch, fresh every call (defect 10)
+            search.setStateCap(stateCap_);
 
             std::vector<std::unique_ptr<SearchNode>> nodes;
             std::priority_queue<const SearchNode *, std::vector<const SearchNode *>, ByValue> open;
@@ -274,68 +306,83 @@ namespace fleet
             };
             SearchNode final;
             std::size_t expanded = 0;
+            double poppedBound = incumbent.total;  // value of the node being expanded
             Conflict conflict;
-            while (true)
+            try
             {
-                if (open.empty() || open.top()->total <= incumbent.total + 1e-9 * (1.0 + std::abs(incumbent.total)))
+                while (true)
                 {
-                    final = incumbent;  // no open node can do better
-                    result.certified = true;
-                    break;
-                }
-                const SearchNode *best = open.top();
-                open.pop();
-                if (!findConflict(*best, m, conflict))
-                {
-                    final = *best;
-                    result.certified = true;
-                    break;
-                }
-                const bool outOfTime = timeBudget_ > 0.0 && elapsed() > timeBudget_;
-                if (expanded >= nodeBudget_ || search.statesSolved() >= stateBudget_ || outOfTime)
-                {
-                    if (!outOfTime)  // a last repair, unless the clock says stop now
+                    if (open.empty() || open.top()->total <= incumbent.total + 1e-9 * (1.0 + std::abs(incumbent.total)))
+                    {
+                        final = incumbent;  // no open node can do better
+                        result.certified = true;
+                        break;
+                    }
+                    const SearchNode *best = open.top();
+                    open.pop();
+                    poppedBound = best->total;
+                    if (!findConflict(*best, m, conflict))
+                    {
+                        final = *best;
+                        result.certified = true;
+                        break;
+                    }
+                    const bool outOfTime = timeBudget_ > 0.0 && elapsed() > timeBudget_;
+                    if (expanded >= nodeBudget_ || search.statesSolved() >= stateBudget_ || outOfTime)
+                    {
+                        if (!outOfTime)  // a last repair, unless the clock says stop now
+                        {
+                            SearchNode repaired = *best;
+                            repair(repaired, m, search);
+                            offer(repaired);
+                        }
+                        final = incumbent;
+                        result.budgetExhausted = true;
+                        result.gapBound = std::max(0.0, best->total - final.total);
+                        result.note = "budget exhausted after " + std::to_string(expanded) + " high-level nodes and " +
+                                      std::to_string(search.statesSolved()) +
+                                      " low-level states: best conflict-free repair returned, not certified optimal";
+                        break;
+                    }
+                    if ((expanded & (expanded - 1)) == 0)  // 0, 1, 2, 4, 8, ...
                     {
                         SearchNode repaired = *best;
                         repair(repaired, m, search);
                         offer(repaired);
                     }
-                    final = incumbent;
-                    result.budgetExhausted = true;
-                    result.gapBound = std::max(0.0, best->total - final.total);
-                    result.note = "budget exhausted after " + std::to_string(expanded) + " high-level nodes and " +
-                                  std::to_string(search.statesSolved()) +
-                                  " low-level states: best conflict-free repair returned, not certified optimal";
-                    break;
+                    ++expanded;
+                    if (strongBranching_)
+                        chooseStrongConflict(*best, m, search, conflict);
+                    for (std::size_t keeper : conflict.robots)  // ascending robot index = ascending id
+                    {
+                        auto child = std::make_unique<SearchNode>(*best);
+                        child->serial = nodes.size();
+                        for (std::size_t i : conflict.robots)
+                            if (i != keeper)
+                                child->allowed[i].reset(conflict.task);
+                        if (!generated.insert(child->allowed).second)
+                            continue;  // reached before through another branching order
+                        for (std::size_t i : conflict.robots)
+                            if (i != keeper)
+                                replan(*child, i, search);
+                        child->total = sum(child->values);
+                        child->conflicts = countConflicts(*child, m);
+                        if (child->conflicts == 0)
+                            offer(*child);
+                        open.push(child.get());
+                        nodes.push_back(std::move(child));
+                    }
                 }
-                if ((expanded & (expanded - 1)) == 0)  // 0, 1, 2, 4, 8, ...
-                {
-                    SearchNode repaired = *best;
-                    repair(repaired, m, search);
-                    offer(repaired);
-                }
-                ++expanded;
-                if (strongBranching_)
-                    chooseStrongConflict(*best, m, search, conflict);
-                for (std::size_t keeper : conflict.robots)  // ascending robot index = ascending id
-                {
-                    auto child = std::make_unique<SearchNode>(*best);
-                    child->serial = nodes.size();
-                    for (std::size_t i : conflict.robots)
-                        if (i != keeper)
-                            child->allowed[i].reset(conflict.task);
-                    if (!generated.insert(child->allowed).second)
-                        continue;  // reached before through another branching order
-                    for (std::size_t i : conflict.robots)
-                        if (i != keeper)
-                            replan(*child, i, search);
-                    child->total = sum(child->values);
-                    child->conflicts = countConflicts(*child, m);
-                    if (child->conflicts == 0)
-                        offer(*child);
-                    open.push(child.get());
-                    nodes.push_back(std::move(child));
-                }
+            }
+            catch (const scoba::StateCapReached &)
+            {
+                final = incumbent;
+                result.certified = false;
+                result.budgetExhausted = true;
+                const double bound = open.empty() ? poppedBound : std::max(poppedBound, open.top()->total);
+                result.gapBound = std::max(0.0, bound - final.total);
+                result.note = "state_cap reached after " + std::to_string(expanded) +
+                              " high-level nodes: best conflict-free incumbent returned, not certified optimal";
             }
 
             for (std::size_t i = 0; i < n; ++i)

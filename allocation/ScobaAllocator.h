@@ -65,7 +65,10 @@ namespace fleet
             }
 
         private:
+            AllocationResult solveEpoch(const AllocationProblem &problem);
+
             std::size_t nodeBudget_{20000};
+            std::size_t stateCap_{400000};
             std::size_t stateBudget_{40000};
             double timeBudget_{0.0};  ///< seconds, 0 = none
             bool policyTrees_{false};

@@ -185,6 +185,8 @@ namespace fleet
                 const auto found = memo_.find(k);
                 if (found != memo_.end())
                     return found->second;
+                if (memo_.size() >= stateCap_)
+                    throw StateCapReached();
                 struct Candidate
                 {
                     double bound;

@@ -25,10 +25,22 @@ namespace fleet
                 Actions are STOP (value 0) and "travel to j and attempt it" for j in R on time in some travel
                 outcome with p_ij u_j > 0 (zero-gain attempts are not actions, defect 9). Ties: value within a
                 tolerance, then earlier start, then smaller id. */
+            /** \brief Thrown by PolicySearch when it would solve more states than its cap. */
+            struct StateCapReached
+            {
+            };
+
             class PolicySearch
             {
             public:
                 explicit PolicySearch(const AllocationProblem &problem);
+
+                /** \brief Hard limit on the states solved; beyond it a query throws StateCapReached (the memo
+                    stays valid, so queries answered from it still work). */
+                void setStateCap(std::size_t cap)
+                {
+                    stateCap_ = cap;
+                }
 
                 /** \brief V_i*(allowed): the optimal expected utility of robot \e robot limited to \e allowed. */
                 double value(std::size_t robot, const TaskSet &allowed);
@@ -97,6 +109,7 @@ namespace fleet
                 const AllocationProblem &problem_;
                 std::unordered_map<Key, Entry, KeyHash> memo_;
                 std::size_t boundViolations_{0};
+                std::size_t stateCap_{static_cast<std::size_t>(-1)};
                 std::vector<double> latestDeparture_;  ///< [(loc + robots) * tasks + j]
                 std::vector<std::vector<double>> sortedLatest_;
                 std::vector<std::vector<TaskSet>> prefixSets_;

@@ -1,6 +1,7 @@
 // `fleet allocate-bench`: runtime and expected utility of every allocator on generated warehouse epochs
 // (allocation/InstanceGenerator.h), from 4 robots x 10 tasks up; the table of docs/allocation.md.
 #include <algorithm>
+#include <ctime>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -61,12 +62,20 @@ namespace
         throw fleet::InputError("--models", "expected deterministic or discrete, got '" + name + "'");
     }
 
+    /** CPU time of this thread, seconds: robust to other processes sharing the machine. */
+    double threadCpuSeconds()
+    {
+        timespec ts{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+        return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+    }
+
     struct Row
     {
         std::string model, solver;
         Size size;
         int runs{0}, certified{0};
-        double timeSum{0}, timeMax{0}, utilitySum{0}, ratioToScobaSum{0}, gapSum{0};
+        double timeSum{0}, timeMax{0}, cpuSum{0}, cpuMax{0}, utilitySum{0}, ratioToScobaSum{0}, gapSum{0};
         int ratioRuns{0}, gapRuns{0};
         std::size_t nodesMax{0};
     };
@@ -117,6 +126,7 @@ namespace
                     const AllocationProblem problem = generateInstance(grid, travel, o, modelNamed(modelName));
                     double scobaValue = -1.0, exactValue = -1.0;
                     std::vector<AllocationResult> results(block.size());
+                    std::vector<double> cpu(block.size(), 0.0);
                     std::vector<bool> ran(block.size(), false);
                     for (std::size_t b = 0; b < block.size(); ++b)
                     {
@@ -129,7 +139,9 @@ namespace
                             allocator->params().set("time_budget", std::to_string(scobaTimeBudget));
                         if (solver == "exact")
                             allocator->params().set("max_tasks", std::to_string(exactMaxTasks));
+                        const double cpuStart = threadCpuSeconds();
                         results[b] = allocator->allocate(problem);
+                        cpu[b] = threadCpuSeconds() - cpuStart;
                         ran[b] = true;
                         if (solver == "scoba")
                             scobaValue = results[b].expectedUtility;
@@ -146,6 +158,8 @@ namespace
                         row.certified += r.certified ? 1 : 0;
                         row.timeSum += r.runtimeSeconds;
                         row.timeMax = std::max(row.timeMax, r.runtimeSeconds);
+                        row.cpuSum += cpu[b];
+                        row.cpuMax = std::max(row.cpuMax, cpu[b]);
                         row.utilitySum += r.expectedUtility;
                         row.nodesMax = std::max(row.nodesMax, r.nodesExpanded);
                         if (scobaValue > 0.0)
@@ -165,6 +179,9 @@ namespace
                                         {"solver", r.solver},
                                         {"expected_utility", r.expectedUtility},
                                         {"runtime_s", r.runtimeSeconds},
+                                        {"cpu_s", cpu[b]},
+                                        {"low_level_states", r.lowLevelStates},
+                                        {"gap_bound", r.gapBound},
                                         {"nodes_expanded", r.nodesExpanded},
                                         {"certified", r.certified},
                                         {"budget_exhausted", r.budgetExhausted}});
@@ -173,17 +190,17 @@ namespace
                 rows.insert(rows.end(), block.begin(), block.end());
             }
 
-        std::cout << "| model | robots x tasks | solver | runs | mean time (ms) | max time (ms) | mean E[U] | "
+        std::cout << "| model | robots x tasks | solver | runs | mean CPU (ms) | max CPU (ms) | max wall (ms) | mean E[U] | "
                      "E[U] / SCoBA | gap to exact | certified |\n"
-                  << "|---|---|---|---|---|---|---|---|---|---|\n";
+                  << "|---|---|---|---|---|---|---|---|---|---|---|\n";
         std::cout << std::fixed;
         for (const Row &r : rows)
         {
             if (r.runs == 0)
                 continue;
             std::cout << "| " << r.model << " | " << r.size.robots << " x " << r.size.tasks << " | " << r.solver
-                      << " | " << r.runs << " | " << std::setprecision(3) << 1000.0 * r.timeSum / r.runs << " | "
-                      << 1000.0 * r.timeMax << " | " << std::setprecision(3) << r.utilitySum / r.runs << " | ";
+                      << " | " << r.runs << " | " << std::setprecision(3) << 1000.0 * r.cpuSum / r.runs << " | "
+                      << 1000.0 * r.cpuMax << " | " << 1000.0 * r.timeMax << " | " << r.utilitySum / r.runs << " | ";
             if (r.ratioRuns > 0)
                 std::cout << std::setprecision(3) << r.ratioToScobaSum / r.ratioRuns;
             else
