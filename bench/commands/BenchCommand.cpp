@@ -1,0 +1,162 @@
+// `fleet bench`: every policy on the same episodes through OMPL's benchmark log, Table I as Markdown, box plots
+// (issue 6, items 4-5; paper Table I).
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "allocation/policies/Policy.h"
+#include "bench/cli/Command.h"
+#include "bench/cli/Parse.h"
+#include "bench/cli/ScenarioOptions.h"
+#include "bench/report/BoxPlot.h"
+#include "bench/report/PolicyBenchmark.h"
+#include "bench/report/Table.h"
+#include "core/Error.h"
+
+namespace fleet
+{
+    namespace
+    {
+        std::vector<std::string> splitList(const std::string &text)
+        {
+            std::vector<std::string> items;
+            std::istringstream in(text);
+            std::string item;
+            while (std::getline(in, item, ','))
+            {
+                const auto b = item.find_first_not_of(' '), e = item.find_last_not_of(' ');
+                if (b == std::string::npos)
+                    throw InputError("--policies", "empty name in '" + text + "'");
+                items.push_back(item.substr(b, e - b + 1));
+            }
+            if (items.empty())
+                throw InputError("--policies", "empty list");
+            return items;
+        }
+
+        /** The policies to run: the registered ones by name (unknown names fail here, before any episode). */
+        std::vector<BenchmarkPolicy> selectPolicies(const std::string &list, const PolicyOptions &options)
+        {
+            std::vector<std::string> names;
+            if (list.empty())
+                for (const auto &p : policies())
+                    names.push_back(p.name);
+            else
+                names = splitList(list);
+            std::vector<BenchmarkPolicy> selected;
+            for (const std::string &name : names)
+            {
+                bool known = false;
+                for (const auto &p : policies())
+                    known = known || p.name == name;
+                if (!known)
+                    throw InputError("--policies", "unknown policy '" + name + "' (known: " + policyNames() + ")");
+                BenchmarkPolicy bp;
+                bp.name = name;
+                bp.make = [name, options](const World &world) { return makePolicy(name, world, options); };
+                if (!options.planner.empty())
+                    bp.settings.push_back({"planner", options.planner});
+                selected.push_back(std::move(bp));
+            }
+            return selected;
+        }
+
+        /** With the default list (every registered policy), a policy that cannot be built in this installation
+            (e.g. `rl` without its Q-table) is left out with a warning instead of failing the whole benchmark; a
+            policy asked for by name fails with exit code 2. */
+        std::vector<BenchmarkPolicy> dropUnavailable(std::vector<BenchmarkPolicy> selected, const Scenario &scenario,
+                                                     std::uint64_t seed)
+        {
+            const World world = buildWorld(scenario, seed);
+            std::vector<BenchmarkPolicy> available;
+            for (BenchmarkPolicy &p : selected)
+                try
+                {
+                    p.make(world);
+                    available.push_back(std::move(p));
+                }
+                catch (const InputError &e)
+                {
+                    std::cerr << "fleet bench: leaving out policy " << p.name << ": " << e.what() << '\n';
+                }
+            return available;
+        }
+
+        void writeText(const std::string &path, const std::string &text)
+        {
+            std::ofstream out(path);
+            if (!out)
+                throw InputError(path, "cannot open the table file for writing");
+            out << text;
+        }
+
+        int benchCommand(const std::vector<std::string> &args)
+        {
+            CLI::App app("Benchmark policies on the same episodes: OMPL benchmark log, Table I, box plots.",
+                         "fleet bench");
+            cli::ScenarioOptions scenarioOptions;
+            scenarioOptions.add(app);
+            PolicyBenchmarkOptions options;
+            std::string policyList, log, table, plots, shard = "0/1";
+            PolicyOptions policyOptions;
+            bool timing = false, quiet = false;
+            app.add_option("--episodes", options.episodes, "number of episodes (all shards together)")
+                ->capture_default_str();
+            app.add_option("--policies", policyList, "comma-separated policies (default: all: " + policyNames() + ")");
+            app.add_option("--seed", options.seed, "episode e uses seed S + e for world, tasks, starts and noise")
+                ->capture_default_str();
+            app.add_option("--log", log, "write the OMPL benchmark log (for ompl_benchmark_statistics) to FILE");
+            app.add_option("--table", table, "also write the Markdown table to FILE");
+            app.add_option("--plots", plots, "write one box plot PNG per metric into DIR");
+            app.add_option("--shard", shard, "run only episodes e with e mod N = I (I/N, 0 <= I < N)")
+                ->capture_default_str();
+            app.add_option("--episode-time-limit", options.episodeTimeLimit,
+                           "wall-clock seconds per run before it is recorded as a timeout")
+                ->capture_default_str();
+            app.add_option("--planner", policyOptions.planner, "MAPF planner for the coordinated policies");
+            app.add_flag("--timing", timing, "add the planning-time row (wall clock, not reproducible) to the table");
+            app.add_flag("--quiet", quiet, "no progress lines on stderr");
+            if (const int rc = cli::parse(app, args); rc >= 0)
+                return rc;
+            if (options.episodes < 1)
+                throw InputError("--episodes", "must be at least 1, got " + std::to_string(options.episodes));
+            options.shard = parseShard(shard);
+            if (!(options.episodeTimeLimit > 0))
+                throw InputError("--episode-time-limit", "must be positive");
+
+            const Scenario scenario = scenarioOptions.load();
+            std::vector<BenchmarkPolicy> selected = selectPolicies(policyList, policyOptions);
+            if (policyList.empty())
+                selected = dropUnavailable(std::move(selected), scenario, options.seed);
+            options.localizer = [&scenarioOptions](const World &world) { return scenarioOptions.localizer(world); };
+            options.progress = quiet ? nullptr : &std::cerr;
+            options.logPath = log;
+            options.experimentProperties.push_back(
+                {"estimation TEXT", scenarioOptions.estimation.empty() ? "scenario" : scenarioOptions.estimation});
+            if (!policyOptions.planner.empty())
+                options.experimentProperties.push_back({"mapf_planner TEXT", policyOptions.planner});
+            PolicyBenchmark benchmark(scenario, std::move(selected), options);
+            benchmark.run();
+            if (!log.empty())
+                benchmark.saveLog(log);
+
+            std::ostringstream title;
+            title << "### Table I - " << scenario.name << ": " << options.episodes << " episodes, seeds " << options.seed
+                  << ".." << options.seed + static_cast<std::uint64_t>(options.episodes - 1);
+            if (options.shard.count > 1)
+                title << ", shard " << options.shard.index << '/' << options.shard.count;
+            const auto names = benchmark.policyNames();
+            const std::string text = benchmarkTable(title.str(), names, benchmark.runs(), timing);
+            std::cout << text;
+            if (!table.empty())
+                writeText(table, text);
+            if (!plots.empty())
+                writeBoxPlots(plots, names, tableRows(names, benchmark.runs(), timing), scenario.name);
+            return 0;
+        }
+    }  // namespace
+
+    FLEET_REGISTER_COMMAND(bench, "bench",
+                           "benchmark policies on the same episodes: OMPL log (--log), Table I, box plots (--plots)",
+                           benchCommand);
+}  // namespace fleet

@@ -1,0 +1,358 @@
+#include "bench/report/PolicyBenchmark.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include <ompl/base/PlannerStatus.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/tools/benchmark/MachineSpecs.h>
+
+#include "core/Episode.h"
+#include "core/Error.h"
+#include "fleet/Version.h"
+
+namespace fleet
+{
+    namespace
+    {
+        namespace ob = ompl::base;
+        namespace og = ompl::geometric;
+        namespace ot = ompl::tools;
+
+        /** Thrown from the per-step hook when a run passes its wall-clock limit; never escapes the driver. */
+        struct EpisodeTimeout
+        {
+        };
+
+        /** ompl::tools::Benchmark wants a SimpleSetup to describe; policies have none, so the log owns a trivial
+            one. Declared as the first base so that it exists before Benchmark's constructor stores it. */
+        struct SetupHolder
+        {
+            og::SimpleSetup setup_{std::make_shared<ob::RealVectorStateSpace>(1)};
+        };
+
+        /** \brief The stock benchmark as a container and writer: fleet fills exp_ with the policy runs and
+            reuses OMPL's log writer, with line 1 rewritten to `fleet version X` (Debian's OMPL_VERSION is
+            empty, notes/ompl-fcl.md pitfall 4). */
+        class PolicyBenchmarkLog : private SetupHolder, public ot::Benchmark
+        {
+        public:
+            explicit PolicyBenchmarkLog(const std::string &name) : SetupHolder(), ot::Benchmark(setup_, name)
+            {
+            }
+
+            ot::Benchmark::CompleteExperiment &experiment()
+            {
+                return exp_;
+            }
+
+            bool saveResultsToStream(std::ostream &out) const override
+            {
+                std::ostringstream buf;
+                if (!ot::Benchmark::saveResultsToStream(buf))
+                    return false;
+                const std::string s = buf.str();
+                out << "fleet version " << FLEET_VERSION << s.substr(s.find('\n'));
+                return true;
+            }
+        };
+
+        /** Shortest decimal text that reads back as the same double (so logs are bit-exact and short). */
+        std::string real(double v)
+        {
+            if (!std::isfinite(v))
+                return "";  // the converter stores an empty value as NULL
+            for (int precision = 15; precision <= 17; ++precision)
+            {
+                std::ostringstream s;
+                s << std::setprecision(precision) << v;
+                if (precision == 17 || std::strtod(s.str().c_str(), nullptr) == v)
+                    return s.str();
+            }
+            return "";
+        }
+
+        int statusCode(RunStatus s)
+        {
+            switch (s)
+            {
+                case RunStatus::Completed:
+                    return static_cast<int>(ob::PlannerStatus::EXACT_SOLUTION);
+                case RunStatus::Crashed:
+                    return static_cast<int>(ob::PlannerStatus::CRASH);
+                case RunStatus::TimedOut:
+                    return static_cast<int>(ob::PlannerStatus::TIMEOUT);
+            }
+            return static_cast<int>(ob::PlannerStatus::UNKNOWN);
+        }
+
+        /** One run as OMPL run properties. Keys are "name TYPE" with letters, digits, spaces and '_' only
+            (pitfall 11); metrics are empty (NULL) unless the run completed. */
+        ot::Benchmark::RunProperties properties(const BenchmarkRun &r)
+        {
+            ot::Benchmark::RunProperties p;
+            const bool ok = r.status == RunStatus::Completed;
+            const EpisodeMetrics &m = r.metrics;
+            auto integer = [ok](int v) { return ok ? std::to_string(v) : std::string(); };
+            auto number = [ok](double v) { return ok ? real(v) : std::string(); };
+            p["time REAL"] = real(r.wallTime);
+            p["memory REAL"] = real(r.memory);
+            p["status ENUM"] = std::to_string(statusCode(r.status));
+            p["solved BOOLEAN"] = ok ? "1" : "0";
+            p["episode INTEGER"] = std::to_string(r.episode);
+            p["seed INTEGER"] = std::to_string(r.seed);
+            p["tasks_completed INTEGER"] = integer(m.tasksCompleted);
+            p["total_utility REAL"] = number(m.totalUtility);
+            p["distance REAL"] = number(m.distance);
+            p["collision_events INTEGER"] = integer(m.collisionEvents);
+            p["collision_steps INTEGER"] = integer(m.collisionSteps);
+            p["utility_per_distance REAL"] = number(m.utilityPerDistance);
+            p["utility_per_step REAL"] = number(m.utilityPerStep);
+            p["steps INTEGER"] = integer(m.steps);
+            // -1 (some task unresolved at the last step) has no meaning as a step: NULL, and all_resolved says why
+            p["finish_step INTEGER"] = ok && m.finishStep >= 0 ? std::to_string(m.finishStep) : "";
+            p["all_resolved BOOLEAN"] = ok ? (m.finishStep >= 0 ? "1" : "0") : "";
+            p["planning_time REAL"] = number(m.planningTime);
+            p["deadline_misses INTEGER"] = integer(m.deadlineMisses);
+            p["tasks_failed INTEGER"] = integer(m.tasksFailed);
+            p["obstacle_hits INTEGER"] = integer(m.obstacleHits);
+            p["replans INTEGER"] = integer(m.replans);
+            p["position_rmse REAL"] = number(m.positionRmse);
+            p["heading_rmse REAL"] = number(m.headingRmse);
+            p["mean_nees REAL"] = number(m.meanNees);
+            return p;
+        }
+
+        double secondsSince(std::chrono::steady_clock::time_point t0)
+        {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
+
+        double processMemoryMb()
+        {
+            return static_cast<double>(ompl::machine::getProcessMemoryUsage()) / (1024.0 * 1024.0);
+        }
+    }  // namespace
+
+    const char *toString(RunStatus s)
+    {
+        switch (s)
+        {
+            case RunStatus::Completed:
+                return "completed";
+            case RunStatus::Crashed:
+                return "crash";
+            case RunStatus::TimedOut:
+                return "timeout";
+        }
+        return "unknown";
+    }
+
+    Shard parseShard(const std::string &text, const std::string &where)
+    {
+        const auto slash = text.find('/');
+        auto digits = [](const std::string &s) {
+            return !s.empty() && s.size() < 9 && s.find_first_not_of("0123456789") == std::string::npos;
+        };
+        if (slash == std::string::npos || !digits(text.substr(0, slash)) || !digits(text.substr(slash + 1)))
+            throw InputError(where, "expected I/N with 0 <= I < N (e.g. 0/4), got '" + text + "'");
+        Shard s{std::stoi(text.substr(0, slash)), std::stoi(text.substr(slash + 1))};
+        if (s.count < 1 || s.index >= s.count)
+            throw InputError(where, "shard index must satisfy 0 <= I < N, got '" + text + "'");
+        return s;
+    }
+
+    PolicyBenchmark::PolicyBenchmark(Scenario scenario, std::vector<BenchmarkPolicy> policies,
+                                     PolicyBenchmarkOptions options)
+      : scenario_(std::move(scenario)), policies_(std::move(policies)), options_(std::move(options))
+    {
+        if (options_.episodes < 1)
+            throw InputError("--episodes", "must be at least 1, got " + std::to_string(options_.episodes));
+        if (policies_.empty())
+            throw InputError("--policies", "no policy to benchmark");
+        if (!(options_.episodeTimeLimit > 0))
+            throw InputError("--episode-time-limit", "must be positive");
+        if (options_.shard.count < 1 || options_.shard.index < 0 || options_.shard.index >= options_.shard.count)
+            throw InputError("--shard", "shard index must satisfy 0 <= I < N");
+        for (std::size_t i = 0; i < policies_.size(); ++i)
+            for (std::size_t j = 0; j < i; ++j)
+                if (policies_[i].name == policies_[j].name)
+                    throw InputError("--policies", "policy '" + policies_[i].name + "' is listed twice");
+    }
+
+    std::vector<std::string> PolicyBenchmark::policyNames() const
+    {
+        std::vector<std::string> names;
+        for (const auto &p : policies_)
+            names.push_back(p.name);
+        return names;
+    }
+
+    std::string PolicyBenchmark::experimentName() const
+    {
+        return scenario_.name;
+    }
+
+    BenchmarkRun PolicyBenchmark::runOne(const BenchmarkPolicy &policy, int episode) const
+    {
+        BenchmarkRun r;
+        r.policy = policy.name;
+        r.episode = episode;
+        r.seed = options_.seed + static_cast<std::uint64_t>(episode);
+        // The world is built per run (not shared between policies), so that caches filled by one policy do not
+        // speed up the next one's planning time. A world that cannot be built is the scenario's fault:
+        // InputError propagates.
+        const World world = buildWorld(scenario_, r.seed);
+        const auto t0 = std::chrono::steady_clock::now();
+        const double limit = options_.episodeTimeLimit;
+        try
+        {
+            std::unique_ptr<Coordinator> coordinator = policy.make(world);
+            EpisodeOptions episodeOptions;
+            if (options_.localizer)
+                episodeOptions.localizer = options_.localizer(world);
+            episodeOptions.record = false;
+            // The episode loop calls the trace hook for every robot at every step: the cooperative point where
+            // the wall-clock limit is checked (a single planning call is not interrupted).
+            episodeOptions.trace = [t0, limit](const TraceRow &) {
+                if (secondsSince(t0) > limit)
+                    throw EpisodeTimeout{};
+            };
+            r.metrics = runEpisode(world, *coordinator, episodeOptions).metrics;
+            r.status = secondsSince(t0) > limit ? RunStatus::TimedOut : RunStatus::Completed;
+        }
+        catch (const EpisodeTimeout &)
+        {
+            r.status = RunStatus::TimedOut;
+        }
+        catch (const InputError &)
+        {
+            throw;
+        }
+        catch (const std::exception &e)
+        {
+            r.status = RunStatus::Crashed;
+            r.error = e.what();
+        }
+        if (r.status != RunStatus::Completed)
+            r.metrics = EpisodeMetrics{};
+        r.wallTime = secondsSince(t0);
+        r.memory = processMemoryMb();
+        return r;
+    }
+
+    void PolicyBenchmark::report(const BenchmarkRun &r, std::size_t done, std::size_t total) const
+    {
+        if (!options_.progress)
+            return;
+        std::ostream &out = *options_.progress;
+        out << '[' << done << '/' << total << "] " << r.policy << " seed " << r.seed << ": ";
+        if (r.status == RunStatus::Completed)
+        {
+            const EpisodeMetrics &m = r.metrics;
+            out << m.tasksCompleted << " tasks, utility " << std::fixed << std::setprecision(1) << m.totalUtility
+                << ", distance " << m.distance << ", collisions " << m.collisionEvents << '/' << m.collisionSteps
+                << ", " << std::setprecision(2) << r.wallTime << " s";
+        }
+        else
+            out << toString(r.status) << " after " << std::fixed << std::setprecision(2) << r.wallTime << " s"
+                << (r.error.empty() ? "" : ": " + r.error);
+        out.unsetf(std::ios::floatfield);
+        out << std::endl;
+    }
+
+    void PolicyBenchmark::run()
+    {
+        runs_.clear();
+        startTime_ = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+        const auto t0 = std::chrono::steady_clock::now();
+        std::vector<int> episodes;
+        for (int e = 0; e < options_.episodes; ++e)
+            if (options_.shard.contains(e))
+                episodes.push_back(e);
+        const std::size_t total = episodes.size() * policies_.size();
+        for (int e : episodes)
+            for (const BenchmarkPolicy &policy : policies_)
+            {
+                runs_.push_back(runOne(policy, e));
+                totalDuration_ = secondsSince(t0);
+                report(runs_.back(), runs_.size(), total);
+                if (!options_.logPath.empty())
+                    saveLog(options_.logPath);
+            }
+        totalDuration_ = secondsSince(t0);
+    }
+
+    void PolicyBenchmark::writeLog(std::ostream &out) const
+    {
+        PolicyBenchmarkLog log(experimentName());
+        auto &exp = log.experiment();
+        int shardEpisodes = 0;
+        for (int e = 0; e < options_.episodes; ++e)
+            shardEpisodes += options_.shard.contains(e) ? 1 : 0;
+        exp.maxTime = options_.episodeTimeLimit;
+        exp.maxMem = 0.0;  // no memory limit is enforced
+        exp.runCount = static_cast<unsigned int>(shardEpisodes);
+        exp.startTime = ompl::time::point(std::chrono::duration_cast<ompl::time::point::duration>(
+            std::chrono::duration<double>(startTime_)));
+        exp.totalDuration = totalDuration_;
+        exp.seed = static_cast<std::uint_fast32_t>(options_.seed);
+        exp.host = ompl::machine::getHostname();
+        exp.cpuInfo = ompl::machine::getCPUInfo();
+        std::ostringstream setup;
+        setup << "fleet " << FLEET_VERSION << " policy benchmark\n"
+              << "scenario " << scenario_.name << " (" << scenario_.source << ")\n"
+              << "episodes 0.." << options_.episodes - 1 << ", seeds " << options_.seed << ".."
+              << options_.seed + static_cast<std::uint64_t>(options_.episodes - 1) << "\n"
+              << "shard " << options_.shard.index << '/' << options_.shard.count << " (episode e in shard e mod "
+              << options_.shard.count << ")\n";
+        exp.setupInfo = setup.str();
+        exp.parameters["episodes INTEGER"] = std::to_string(options_.episodes);
+        exp.parameters["base_seed INTEGER"] = std::to_string(options_.seed);
+        exp.parameters["robots INTEGER"] = std::to_string(scenario_.robotStarts.empty()
+                                                              ? scenario_.robotCount
+                                                              : static_cast<int>(scenario_.robotStarts.size()));
+        exp.parameters["tasks INTEGER"] = std::to_string(
+            scenario_.tasks.empty() ? scenario_.taskGenerator.count : static_cast<int>(scenario_.tasks.size()));
+        exp.parameters["max_steps INTEGER"] = std::to_string(scenario_.maxSteps);
+        exp.parameters["dt REAL"] = real(scenario_.dt);
+        for (const auto &p : options_.experimentProperties)
+            exp.parameters[p.first] = p.second;
+        for (const BenchmarkPolicy &policy : policies_)
+        {
+            ot::Benchmark::PlannerExperiment pe;
+            pe.name = policy.name;
+            pe.common["policy"] = policy.name;
+            for (const auto &s : policy.settings)
+                pe.common[s.first] = s.second;
+            for (const BenchmarkRun &r : runs_)
+                if (r.policy == policy.name)
+                    pe.runs.push_back(properties(r));
+            exp.planners.push_back(std::move(pe));
+        }
+        if (!log.saveResultsToStream(out))
+            throw RuntimeFailure("the OMPL benchmark writer refused the log");
+    }
+
+    void PolicyBenchmark::saveLog(const std::string &path) const
+    {
+        // Written to a temporary name and renamed, so a reader never sees half a log.
+        const std::string tmp = path + ".partial";
+        {
+            std::ofstream out(tmp);
+            if (!out)
+                throw InputError(path, "cannot open the benchmark log for writing");
+            writeLog(out);
+            if (!out)
+                throw InputError(path, "write failed");
+        }
+        if (std::rename(tmp.c_str(), path.c_str()) != 0)
+            throw InputError(path, "cannot rename " + tmp + " to it");
+    }
+}  // namespace fleet

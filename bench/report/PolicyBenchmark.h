@@ -1,0 +1,131 @@
+#ifndef FLEET_BENCH_REPORT_POLICYBENCHMARK_
+#define FLEET_BENCH_REPORT_POLICYBENCHMARK_
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "core/Coordinator.h"
+#include "core/Localizer.h"
+#include "core/Metrics.h"
+#include "core/Scenario.h"
+#include "core/World.h"
+
+namespace fleet
+{
+    /** \brief How one (policy, episode) run ended. */
+    enum class RunStatus
+    {
+        Completed,  ///< the episode ran to its end; metrics are valid
+        Crashed,    ///< the policy or the episode loop threw (e.g. RuntimeFailure); no metrics
+        TimedOut    ///< the wall-clock limit per episode passed; no metrics
+    };
+
+    const char *toString(RunStatus s);
+
+    /** \brief One policy of a benchmark: the planner configuration's name in the log and how to build the
+        coordinator for one episode's world. */
+    struct BenchmarkPolicy
+    {
+        std::string name;
+        std::function<std::unique_ptr<Coordinator>(const World &)> make;
+        /** \brief Untyped "key = value" settings written as the configuration's common properties. */
+        std::vector<std::pair<std::string, std::string>> settings;
+    };
+
+    /** \brief A deterministic slice of the episodes: episode e belongs to shard e mod count. */
+    struct Shard
+    {
+        int index{0};
+        int count{1};
+
+        bool contains(int episode) const
+        {
+            return episode % count == index;
+        }
+    };
+
+    /** \brief Parses "I/N" with 0 <= I < N; throws InputError naming \e where otherwise. */
+    Shard parseShard(const std::string &text, const std::string &where = "--shard");
+
+    struct PolicyBenchmarkOptions
+    {
+        int episodes{10};             ///< episodes 0..episodes-1 (over all shards)
+        std::uint64_t seed{1};        ///< episode e uses seed + e for world, tasks, starts and noise
+        Shard shard;                  ///< which episodes this process runs
+        double episodeTimeLimit{60};  ///< wall-clock seconds per run before it is recorded as a timeout
+        /** \brief Each robot's localizer for a world (empty: steer by the truth). */
+        std::function<LocalizerFactory(const World &)> localizer;
+        /** \brief Progress lines ("[3/40] greedy seed 2: ...") go here when set. */
+        std::ostream *progress{nullptr};
+        /** \brief When set, the log is rewritten to this file after every run, so that an abort (a signal, an
+            out-of-memory kill) keeps every finished run. */
+        std::string logPath;
+        /** \brief Extra typed experiment properties ("name TYPE", value) for the log, identical across shards. */
+        std::vector<std::pair<std::string, std::string>> experimentProperties;
+    };
+
+    /** \brief The record of one run: which policy, which episode, how it ended, and its metrics. */
+    struct BenchmarkRun
+    {
+        std::string policy;
+        int episode{0};
+        std::uint64_t seed{0};
+        RunStatus status{RunStatus::Completed};
+        EpisodeMetrics metrics;  ///< valid only when status == Completed
+        double wallTime{0.0};    ///< seconds for building the coordinator and running the episode
+        double memory{0.0};      ///< process resident memory (MB) at the end of the run
+        std::string error;       ///< what() of the exception of a crashed run
+    };
+
+    /** \brief The benchmark of policies behind `fleet bench` (issue 6, Table I of the paper): every policy runs
+        on the same episodes (episode e is the world built from seed S + e: the same map, tasks, starts and
+        noise draws for every policy), one run per (episode, policy), and the runs are written as an OMPL
+        benchmark log through ompl::tools::Benchmark's writer, one planner configuration per policy, so that
+        `ompl_benchmark_statistics` turns the log into a Planner Arena database. A run that throws or passes the
+        wall-clock limit is recorded with status crash or timeout and empty metrics; the other runs are kept. */
+    class PolicyBenchmark
+    {
+    public:
+        PolicyBenchmark(Scenario scenario, std::vector<BenchmarkPolicy> policies, PolicyBenchmarkOptions options);
+
+        /** \brief Runs every episode of the shard with every policy (episode-major order). InputError (bad
+            scenario, unknown planner) propagates; any other exception of a run is recorded as a crash. */
+        void run();
+
+        const std::vector<BenchmarkRun> &runs() const
+        {
+            return runs_;
+        }
+        const std::vector<BenchmarkPolicy> &policies() const
+        {
+            return policies_;
+        }
+        /** \brief The policy names in the order given. */
+        std::vector<std::string> policyNames() const;
+
+        /** \brief Writes the OMPL benchmark log (first line `fleet version X`). */
+        void writeLog(std::ostream &out) const;
+        /** \brief Writes the log to \e path; throws InputError when the file cannot be written. */
+        void saveLog(const std::string &path) const;
+
+        /** \brief The experiment's name in the log: the scenario's name. */
+        std::string experimentName() const;
+
+    private:
+        BenchmarkRun runOne(const BenchmarkPolicy &policy, int episode) const;
+        void report(const BenchmarkRun &run, std::size_t done, std::size_t total) const;
+
+        Scenario scenario_;
+        std::vector<BenchmarkPolicy> policies_;
+        PolicyBenchmarkOptions options_;
+        std::vector<BenchmarkRun> runs_;
+        double startTime_{0.0};     ///< seconds since the epoch when run() began
+        double totalDuration_{0.0}; ///< seconds run() has taken so far
+    };
+}  // namespace fleet
+
+#endif

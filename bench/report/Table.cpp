@@ -1,0 +1,218 @@
+#include "bench/report/Table.h"
+
+#include <cmath>
+#include <functional>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace fleet
+{
+    namespace
+    {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+
+        /** Continued fraction of I_x(a, b) (the even/odd terms d_2m, d_2m+1), evaluated by modified Lentz. */
+        double betaContinuedFraction(double a, double b, double x)
+        {
+            const double tiny = 1e-300;
+            double c = 1.0, d = 1.0 - (a + b) * x / (a + 1.0);
+            d = 1.0 / (std::fabs(d) < tiny ? tiny : d);
+            double f = d;
+            for (int m = 1; m <= 10000; ++m)
+            {
+                const double even = m * (b - m) * x / ((a + 2.0 * m - 1.0) * (a + 2.0 * m));
+                const double odd = -(a + m) * (a + b + m) * x / ((a + 2.0 * m) * (a + 2.0 * m + 1.0));
+                for (const double coefficient : {even, odd})
+                {
+                    d = 1.0 + coefficient * d;
+                    d = 1.0 / (std::fabs(d) < tiny ? tiny : d);
+                    c = 1.0 + coefficient / c;
+                    c = std::fabs(c) < tiny ? tiny : c;
+                    f *= c * d;
+                }
+                if (std::fabs(c * d - 1.0) < 1e-16)
+                    break;
+            }
+            return f;
+        }
+
+        std::string fixed(double v, int decimals)
+        {
+            std::ostringstream s;
+            s << std::fixed << std::setprecision(decimals) << v;
+            return s.str();
+        }
+    }  // namespace
+
+    double incompleteBeta(double a, double b, double x)
+    {
+        if (x <= 0.0)
+            return 0.0;
+        if (x >= 1.0)
+            return 1.0;
+        // The fraction converges fast for x < (a + 1) / (a + b + 2); use the symmetry I_x(a,b) = 1 - I_1-x(b,a)
+        // beyond.
+        if (x > (a + 1.0) / (a + b + 2.0))
+            return 1.0 - incompleteBeta(b, a, 1.0 - x);
+        const double logFront =
+            std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
+        return std::exp(logFront) / a * betaContinuedFraction(a, b, x);
+    }
+
+    double studentTCdf(double t, double dof)
+    {
+        // P(|T| > |t|) = I_{dof / (dof + t^2)}(dof / 2, 1 / 2)
+        const double tail = 0.5 * incompleteBeta(0.5 * dof, 0.5, dof / (dof + t * t));
+        return t >= 0 ? 1.0 - tail : tail;
+    }
+
+    double studentTQuantile(double p, double dof)
+    {
+        if (!(p > 0.0 && p < 1.0) || !(dof > 0.0))
+            return nan;
+        if (p < 0.5)
+            return -studentTQuantile(1.0 - p, dof);
+        double lo = 0.0, hi = 1.0;
+        while (studentTCdf(hi, dof) < p && hi < 1e12)
+            hi *= 2.0;
+        for (int i = 0; i < 200 && hi - lo > 1e-14 * hi; ++i)
+        {
+            const double mid = 0.5 * (lo + hi);
+            (studentTCdf(mid, dof) < p ? lo : hi) = mid;
+        }
+        return 0.5 * (lo + hi);
+    }
+
+    Summary summarize(const std::vector<double> &values)
+    {
+        Summary s;
+        s.n = static_cast<int>(values.size());
+        if (s.n == 0)
+            return {0, nan, nan, nan, nan};
+        double sum = 0.0;
+        for (double v : values)
+            sum += v;
+        s.mean = sum / s.n;
+        if (s.n < 2)
+        {
+            s.sd = s.lo = s.hi = nan;
+            return s;
+        }
+        double squares = 0.0;  // two-pass: no cancellation from sum of squares minus square of sums
+        for (double v : values)
+            squares += (v - s.mean) * (v - s.mean);
+        s.sd = std::sqrt(squares / (s.n - 1));
+        const double half = studentTQuantile(0.975, s.n - 1) * s.sd / std::sqrt(static_cast<double>(s.n));
+        s.lo = s.mean - half;
+        s.hi = s.mean + half;
+        return s;
+    }
+
+    std::string formatCell(const Summary &s, int decimals)
+    {
+        if (s.n == 0)
+            return "-";
+        if (s.n < 2)
+            return fixed(s.mean, decimals) + " ± n/a";
+        return fixed(s.mean, decimals) + " ± " + fixed(s.sd, decimals) + " [" + fixed(s.lo, decimals) + ", " +
+               fixed(s.hi, decimals) + "]";
+    }
+
+    std::vector<MetricSamples> tableRows(const std::vector<std::string> &policies,
+                                         const std::vector<BenchmarkRun> &runs, bool timing)
+    {
+        using Get = std::function<bool(const EpisodeMetrics &, double &)>;
+        struct Row
+        {
+            MetricSamples samples;
+            Get get;
+        };
+        auto always = [](double EpisodeMetrics::*field) {
+            return Get([field](const EpisodeMetrics &m, double &v) { return v = m.*field, true; });
+        };
+        auto count = [](int EpisodeMetrics::*field) {
+            return Get([field](const EpisodeMetrics &m, double &v) { return v = m.*field, true; });
+        };
+        std::vector<Row> rows = {
+            {{"Tasks Completed", "tasks_completed", "tasks", 2, {}}, count(&EpisodeMetrics::tasksCompleted)},
+            {{"Total Utility", "total_utility", "utility", 1, {}}, always(&EpisodeMetrics::totalUtility)},
+            {{"Total Distance", "distance", "cells", 1, {}}, always(&EpisodeMetrics::distance)},
+            {{"Collisions (events)", "collision_events", "events", 2, {}}, count(&EpisodeMetrics::collisionEvents)},
+            {{"Collisions (steps)", "collision_steps", "robot pairs x steps", 2, {}},
+             count(&EpisodeMetrics::collisionSteps)},
+            {{"Utility/Distance", "utility_per_distance", "utility per cell", 3, {}},
+             always(&EpisodeMetrics::utilityPerDistance)},
+            {{"Utility/Step", "utility_per_step", "utility per step", 4, {}}, always(&EpisodeMetrics::utilityPerStep)},
+            {{"Finish step", "finish_step", "step", 1, {}},
+             Get([](const EpisodeMetrics &m, double &v) { return v = m.finishStep, m.finishStep >= 0; })},
+            {{"Deadline misses", "deadline_misses", "tasks", 2, {}}, count(&EpisodeMetrics::deadlineMisses)},
+        };
+        if (timing)
+            rows.push_back({{"Planning time (s)", "planning_time", "s", 4, {}}, always(&EpisodeMetrics::planningTime)});
+        std::vector<MetricSamples> out;
+        for (Row &row : rows)
+        {
+            row.samples.perPolicy.assign(policies.size(), {});
+            for (std::size_t p = 0; p < policies.size(); ++p)
+                for (const BenchmarkRun &r : runs)
+                {
+                    double v = 0.0;
+                    if (r.policy == policies[p] && r.status == RunStatus::Completed && row.get(r.metrics, v))
+                        row.samples.perPolicy[p].push_back(v);
+                }
+            out.push_back(std::move(row.samples));
+        }
+        return out;
+    }
+
+    std::string markdownTable(const std::vector<std::string> &policies, const std::vector<MetricSamples> &rows,
+                              const std::vector<int> &runsPerPolicy)
+    {
+        std::ostringstream out;
+        out << "| Metric |";
+        for (const auto &p : policies)
+            out << ' ' << p << " |";
+        out << "\n| --- |";
+        for (std::size_t p = 0; p < policies.size(); ++p)
+            out << " --- |";
+        out << '\n';
+        for (const MetricSamples &row : rows)
+        {
+            out << "| " << row.label << " |";
+            for (std::size_t p = 0; p < policies.size(); ++p)
+            {
+                const Summary s = summarize(row.perPolicy[p]);
+                out << ' ' << formatCell(s, row.decimals);
+                if (p < runsPerPolicy.size() && s.n < runsPerPolicy[p])
+                    out << " (n=" << s.n << ')';
+                out << " |";
+            }
+            out << '\n';
+        }
+        return out.str();
+    }
+
+    std::string benchmarkTable(const std::string &title, const std::vector<std::string> &policies,
+                               const std::vector<BenchmarkRun> &runs, bool timing)
+    {
+        std::vector<int> perPolicy(policies.size(), 0), crashed(policies.size(), 0), timedOut(policies.size(), 0);
+        for (const BenchmarkRun &r : runs)
+            for (std::size_t p = 0; p < policies.size(); ++p)
+                if (r.policy == policies[p])
+                {
+                    ++perPolicy[p];
+                    crashed[p] += r.status == RunStatus::Crashed ? 1 : 0;
+                    timedOut[p] += r.status == RunStatus::TimedOut ? 1 : 0;
+                }
+        std::ostringstream out;
+        out << title << "\n\n" << markdownTable(policies, tableRows(policies, runs, timing), perPolicy);
+        out << "\nCells: mean ± sample standard deviation [95% confidence interval of the mean, Student t with "
+               "n-1 degrees of freedom]; Finish step over the episodes that resolved every task.\n";
+        for (std::size_t p = 0; p < policies.size(); ++p)
+            if (crashed[p] + timedOut[p] > 0)
+                out << "\n" << policies[p] << ": " << crashed[p] << " crashed and " << timedOut[p] << " timed out of "
+                    << perPolicy[p] << " runs (not in the table).\n";
+        return out.str();
+    }
+}  // namespace fleet

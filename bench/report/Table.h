@@ -1,0 +1,63 @@
+#ifndef FLEET_BENCH_REPORT_TABLE_
+#define FLEET_BENCH_REPORT_TABLE_
+
+#include <string>
+#include <vector>
+
+#include "bench/report/PolicyBenchmark.h"
+
+namespace fleet
+{
+    /** \brief Sample statistics of one metric for one policy: mean, sample standard deviation (n - 1 in the
+        denominator) and the two-sided 95% confidence interval of the mean from Student's t distribution,
+        mean +- t_{0.975, n-1} s / sqrt(n). sd and the interval are NaN when n < 2; everything is NaN for n = 0. */
+    struct Summary
+    {
+        int n{0};
+        double mean{0.0};
+        double sd{0.0};
+        double lo{0.0};
+        double hi{0.0};
+    };
+
+    Summary summarize(const std::vector<double> &values);
+
+    /** \brief Regularized incomplete beta function I_x(a, b) (continued fraction, modified Lentz). */
+    double incompleteBeta(double a, double b, double x);
+    /** \brief CDF of Student's t distribution with \e dof degrees of freedom. */
+    double studentTCdf(double t, double dof);
+    /** \brief Quantile of Student's t: the t with studentTCdf(t, dof) = p (bisection on the CDF). */
+    double studentTQuantile(double p, double dof);
+
+    /** \brief One row of Table I: a label and, per policy, the values of the completed runs. */
+    struct MetricSamples
+    {
+        std::string label;  ///< "Total Utility"
+        std::string key;    ///< file-name and log key: "total_utility"
+        std::string unit;   ///< axis label unit, may be empty
+        int decimals{2};
+        std::vector<std::vector<double>> perPolicy;
+    };
+
+    /** \brief The rows of Table I from benchmark runs: Tasks Completed, Total Utility, Total Distance,
+        Collision events, Collision steps, Utility/Distance, Utility/Step, Finish step (episodes that resolved
+        every task), Deadline misses; with \e timing also the coordinator's planning time (wall clock, so not
+        reproducible). Only completed runs contribute. */
+    std::vector<MetricSamples> tableRows(const std::vector<std::string> &policies,
+                                         const std::vector<BenchmarkRun> &runs, bool timing);
+
+    /** \brief "mean ± sd [lo, hi]" with \e decimals digits; "n/a" parts for n < 2, "-" for n = 0. */
+    std::string formatCell(const Summary &s, int decimals);
+
+    /** \brief Table I as Markdown: one row per metric, one column per policy, each cell formatCell() of the
+        completed runs, with "(n=k)" when a cell has fewer samples than the policy had runs. */
+    std::string markdownTable(const std::vector<std::string> &policies, const std::vector<MetricSamples> &rows,
+                              const std::vector<int> &runsPerPolicy);
+
+    /** \brief The whole `fleet bench` table: a heading line, the Markdown table of tableRows(), and a line per
+        policy whose runs crashed or timed out. */
+    std::string benchmarkTable(const std::string &title, const std::vector<std::string> &policies,
+                               const std::vector<BenchmarkRun> &runs, bool timing);
+}  // namespace fleet
+
+#endif

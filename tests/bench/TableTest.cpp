@@ -1,0 +1,146 @@
+// Table I statistics against hand computations and closed forms: Student t CDF for 1 and 2 degrees of freedom
+// (Cauchy and the closed form), tabulated 97.5% quantiles, mean / sample sd / interval of given numbers, the
+// Markdown layout, and the box-plot five numbers.
+#include <gtest/gtest.h>
+
+#include <cairo.h>
+#include <cmath>
+#include <fstream>
+
+#include "bench/report/BoxPlot.h"
+#include "bench/report/Table.h"
+#include "tests/support/TestData.h"
+
+using namespace fleet;
+
+TEST(Table, StudentTCdfMatchesClosedForms)
+{
+    for (double t : {-30.0, -3.0, -1.0, -0.2, 0.0, 0.5, 1.0, 2.5, 12.0, 300.0})
+    {
+        EXPECT_NEAR(studentTCdf(t, 1.0), 0.5 + std::atan(t) / M_PI, 1e-12) << t;       // Cauchy
+        EXPECT_NEAR(studentTCdf(t, 2.0), 0.5 + t / (2.0 * std::sqrt(2.0 + t * t)), 1e-12) << t;
+    }
+    // Large dof: the standard normal
+    EXPECT_NEAR(studentTCdf(1.959963984540054, 1e7), 0.975, 1e-6);
+}
+
+TEST(Table, StudentTQuantilesMatchTheTables)
+{
+    // t_{0.975, dof} from standard tables (4 decimals) and the closed forms for 1 and 2 dof
+    EXPECT_NEAR(studentTQuantile(0.975, 1), std::tan(M_PI * (0.975 - 0.5)), 1e-9);
+    EXPECT_NEAR(studentTQuantile(0.975, 2), 4.302652729749463, 1e-9);  // (2p-1) sqrt(2 / (1 - (2p-1)^2))
+    EXPECT_NEAR(studentTQuantile(0.975, 4), 2.7764, 5e-5);
+    EXPECT_NEAR(studentTQuantile(0.975, 7), 2.3646, 5e-5);
+    EXPECT_NEAR(studentTQuantile(0.975, 9), 2.2622, 5e-5);
+    EXPECT_NEAR(studentTQuantile(0.975, 29), 2.0452, 5e-5);
+    EXPECT_NEAR(studentTQuantile(0.975, 99), 1.9842, 5e-5);
+    EXPECT_NEAR(studentTQuantile(0.025, 9), -2.2622, 5e-5);
+    EXPECT_NEAR(studentTQuantile(0.5, 3), 0.0, 1e-12);
+    EXPECT_TRUE(std::isnan(studentTQuantile(1.0, 3)));
+}
+
+TEST(Table, SummaryOfGivenNumbersMatchesHandComputation)
+{
+    // 2 4 4 4 5 5 7 9: mean 5, squared deviations sum to 32, s = sqrt(32 / 7); t_{0.975,7} = 2.364624251592785
+    const Summary s = summarize({2, 4, 4, 4, 5, 5, 7, 9});
+    EXPECT_EQ(s.n, 8);
+    EXPECT_DOUBLE_EQ(s.mean, 5.0);
+    EXPECT_NEAR(s.sd, std::sqrt(32.0 / 7.0), 1e-12);
+    const double half = 2.364624251592785 * std::sqrt(32.0 / 7.0) / std::sqrt(8.0);
+    EXPECT_NEAR(s.lo, 5.0 - half, 1e-9);
+    EXPECT_NEAR(s.hi, 5.0 + half, 1e-9);
+    EXPECT_EQ(formatCell(s, 2), "5.00 ± 2.14 [3.21, 6.79]");
+
+    const Summary one = summarize({3.5});
+    EXPECT_EQ(one.n, 1);
+    EXPECT_EQ(one.mean, 3.5);
+    EXPECT_TRUE(std::isnan(one.sd));
+    EXPECT_EQ(formatCell(one, 1), "3.5 ± n/a");
+    EXPECT_EQ(formatCell(summarize({}), 1), "-");
+    const Summary constant = summarize({4, 4, 4});
+    EXPECT_EQ(constant.sd, 0.0);
+    EXPECT_EQ(constant.lo, 4.0);
+}
+
+TEST(Table, MarkdownHasOneRowPerMetricAndOneColumnPerPolicy)
+{
+    BenchmarkRun a, b, c, crashed;
+    a.policy = b.policy = "p1";
+    c.policy = crashed.policy = "p2";
+    a.metrics.tasksCompleted = 2;
+    b.metrics.tasksCompleted = 4;
+    c.metrics.tasksCompleted = 5;
+    a.metrics.totalUtility = 10;
+    b.metrics.totalUtility = 30;
+    c.metrics.totalUtility = 7;
+    a.metrics.finishStep = 120;
+    b.metrics.finishStep = -1;  // not all tasks resolved: left out of the finish-step row
+    c.metrics.finishStep = 80;
+    crashed.status = RunStatus::Crashed;
+    crashed.metrics.tasksCompleted = 99;  // must not count
+    const std::vector<std::string> policies = {"p1", "p2"};
+    const auto rows = tableRows(policies, {a, b, c, crashed}, false);
+    ASSERT_EQ(rows.size(), 9u);
+    EXPECT_EQ(rows[0].label, "Tasks Completed");
+    EXPECT_EQ(rows[0].perPolicy[0], (std::vector<double>{2, 4}));
+    EXPECT_EQ(rows[0].perPolicy[1], (std::vector<double>{5}));
+    EXPECT_EQ(rows[7].label, "Finish step");
+    EXPECT_EQ(rows[7].perPolicy[0], (std::vector<double>{120}));
+    EXPECT_EQ(tableRows(policies, {a}, true).size(), 10u);
+
+    const std::string md = benchmarkTable("T", policies, {a, b, c, crashed}, false);
+    // mean 3, s = sqrt(2), half = 12.7062047 * sqrt(2) / sqrt(2) = 12.706
+    EXPECT_NE(md.find("| Metric | p1 | p2 |\n| --- | --- | --- |\n"), std::string::npos) << md;
+    EXPECT_NE(md.find("| Tasks Completed | 3.00 ± 1.41 [-9.71, 15.71] | 5.00 ± n/a (n=1) |"), std::string::npos)
+        << md;
+    EXPECT_NE(md.find("| Total Utility | 20.0 ± 14.1 [-107.1, 147.1] | 7.0 ± n/a (n=1) |"), std::string::npos) << md;
+    EXPECT_NE(md.find("| Finish step | 120.0 ± n/a (n=1) |"), std::string::npos) << md;
+    EXPECT_NE(md.find("p2: 1 crashed and 0 timed out of 2 runs"), std::string::npos) << md;
+}
+
+TEST(BoxPlot, FiveNumbersAndOutliers)
+{
+    // 1..9 and 100: ranks p (n-1) = 2.25, 4.5, 6.75 -> 3.25, 5.5, 7.75; IQR 4.5, fences -3.5 and 14.5
+    const BoxStats b = boxStats({9, 1, 100, 2, 3, 4, 5, 6, 7, 8});
+    EXPECT_EQ(b.n, 10);
+    EXPECT_DOUBLE_EQ(b.q1, 3.25);
+    EXPECT_DOUBLE_EQ(b.median, 5.5);
+    EXPECT_DOUBLE_EQ(b.q3, 7.75);
+    EXPECT_EQ(b.whiskerLow, 1.0);
+    EXPECT_EQ(b.whiskerHigh, 9.0);
+    EXPECT_EQ(b.outliers, (std::vector<double>{100.0}));
+    EXPECT_DOUBLE_EQ(b.mean, 14.5);
+    const BoxStats single = boxStats({4});
+    EXPECT_EQ(single.median, 4.0);
+    EXPECT_EQ(single.whiskerLow, 4.0);
+    EXPECT_EQ(boxStats({}).n, 0);
+}
+
+TEST(BoxPlot, WritesOnePngPerMetric)
+{
+    const std::string dir = test::tempDir("boxplots") + "/plots";
+    MetricSamples row{"Total Utility", "total_utility", "utility", 1, {{10, 20, 30, 25}, {5, 6}, {}}};
+    MetricSamples flat{"Collisions (events)", "collision_events", "events", 2, {{0, 0}, {0, 0}, {0}}};
+    const auto paths = writeBoxPlots(dir, {"a", "b", "c"}, {row, flat}, "test");
+    ASSERT_EQ(paths.size(), 2u);
+    EXPECT_EQ(paths[0], dir + "/total_utility.png");
+    for (const std::string &p : paths)
+    {
+        cairo_surface_t *s = cairo_image_surface_create_from_png(p.c_str());
+        ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS) << p;
+        EXPECT_EQ(cairo_image_surface_get_width(s), 760);
+        EXPECT_EQ(cairo_image_surface_get_height(s), 480);
+        // Something besides the white background was drawn inside the plot area.
+        const unsigned char *data = cairo_image_surface_get_data(s);
+        const int stride = cairo_image_surface_get_stride(s);
+        int coloured = 0;
+        for (int y = 60; y < 410; ++y)
+            for (int x = 90; x < 730; ++x)
+            {
+                const unsigned char *px = data + y * stride + 4 * x;
+                coloured += (px[0] != px[1] || px[1] != px[2]) ? 1 : 0;
+            }
+        EXPECT_GT(coloured, 100) << p;
+        cairo_surface_destroy(s);
+    }
+}
