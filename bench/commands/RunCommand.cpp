@@ -3,12 +3,14 @@
 #include <iostream>
 #include <memory>
 
+#include "allocation/policies/CoordinatedPolicy.h"
 #include "allocation/policies/Policy.h"
 #include "bench/cli/Command.h"
 #include "bench/cli/Parse.h"
 #include "bench/cli/ScenarioOptions.h"
 #include "bench/report/EpisodeReport.h"
 #include "bench/report/Figure.h"
+#include "bench/report/RegionOverlay.h"
 #include "bench/report/TraceWriter.h"
 #include "core/Error.h"
 
@@ -78,8 +80,15 @@ namespace fleet
             if (!json.empty())
                 writeJson(json, episodeJson(world, policy, result, timing));
             if (!figure.empty())
+            {
+                // Policies that plan on regions show their region graph under the paths (the paper's Fig. 2).
+                const auto *coordinated = dynamic_cast<const CoordinatedPolicy *>(coordinator.get());
+                const FigureOverlay overlay = coordinated && coordinated->regionGraph()
+                                                  ? regionGraphOverlay(*coordinated->regionGraph())
+                                                  : FigureOverlay{};
                 drawEpisodeFigure(figure, world, result,
-                                  policy + " - " + scenario.name + " - seed " + std::to_string(world.seed));
+                                  policy + " - " + scenario.name + " - seed " + std::to_string(world.seed), overlay);
+            }
             return 0;
         }
     }  // namespace

@@ -1,0 +1,60 @@
+#include "bench/report/RegionOverlay.h"
+
+#include <cairo.h>
+
+namespace fleet
+{
+    FigureOverlay regionGraphOverlay(const planners::RegionGraph &graph)
+    {
+        return [&graph](cairo_t *cr) {
+            for (int y = 0; y < graph.height(); ++y)
+                for (int x = 0; x < graph.width(); ++x)
+                {
+                    const int r = graph.regionOf({x, y});
+                    if (r < 0)
+                        continue;
+                    const auto kind = graph.region(r).kind;
+                    const double shade = 0.10 + 0.08 * ((r * 7) % 4);  // neighbours differ in brightness
+                    if (kind == planners::RegionKind::Aisle)
+                        cairo_set_source_rgba(cr, 0.95, 0.75, 0.20, shade + 0.05);
+                    else if (kind == planners::RegionKind::Open)
+                        cairo_set_source_rgba(cr, 0.30, 0.65, 0.95, shade);
+                    else
+                        cairo_set_source_rgba(cr, 0.65, 0.35, 0.85, shade + 0.1);
+                    cairo_rectangle(cr, x, y, 1, 1);
+                    cairo_fill(cr);
+                    // Border where the right or lower neighbour belongs to another region.
+                    cairo_set_source_rgba(cr, 0.2, 0.2, 0.5, 0.6);
+                    cairo_set_line_width(cr, 0.05);
+                    if (graph.regionOf({x + 1, y}) >= 0 && graph.regionOf({x + 1, y}) != r)
+                    {
+                        cairo_move_to(cr, x + 1, y);
+                        cairo_line_to(cr, x + 1, y + 1);
+                        cairo_stroke(cr);
+                    }
+                    if (graph.regionOf({x, y + 1}) >= 0 && graph.regionOf({x, y + 1}) != r)
+                    {
+                        cairo_move_to(cr, x, y + 1);
+                        cairo_line_to(cr, x + 1, y + 1);
+                        cairo_stroke(cr);
+                    }
+                }
+            cairo_set_source_rgba(cr, 0.15, 0.15, 0.45, 0.5);
+            cairo_set_line_width(cr, 0.06);
+            for (int r = 0; r < graph.regionCount(); ++r)
+            {
+                const Vec2 a = cellCentre(graph.region(r).representative);
+                for (const auto &e : graph.neighbours(r))
+                    if (e.to > r)
+                    {
+                        const Vec2 b = cellCentre(graph.region(e.to).representative);
+                        cairo_move_to(cr, a.x, a.y);
+                        cairo_line_to(cr, b.x, b.y);
+                        cairo_stroke(cr);
+                    }
+                cairo_arc(cr, a.x, a.y, 0.15, 0, 2 * M_PI);
+                cairo_fill(cr);
+            }
+        };
+    }
+}  // namespace fleet
