@@ -12,6 +12,7 @@
 #include "bench/report/PolicyBenchmark.h"
 #include "bench/report/Table.h"
 #include "core/Error.h"
+#include "estimation/EstimationConfig.h"
 
 namespace fleet
 {
@@ -82,6 +83,18 @@ namespace fleet
             return available;
         }
 
+        /** The localization mode the runs use: the scenario's `estimation:` section with --estimation applied
+            (validated here, before any episode). */
+        std::string estimationMode(const Scenario &sc, const cli::ScenarioOptions &o)
+        {
+            estimation::EstimationConfig config = sc.estimation
+                                                      ? estimation::fromYaml(sc.estimation, sc.source + ": estimation")
+                                                      : estimation::EstimationConfig{};
+            if (!o.estimation.empty())
+                config.mode = estimation::parseMode(o.estimation, "--estimation");
+            return estimation::modeName(config.mode);
+        }
+
         void writeText(const std::string &path, const std::string &text)
         {
             std::ofstream out(path);
@@ -131,8 +144,7 @@ namespace fleet
             options.localizer = [&scenarioOptions](const World &world) { return scenarioOptions.localizer(world); };
             options.progress = quiet ? nullptr : &std::cerr;
             options.logPath = log;
-            options.experimentProperties.push_back(
-                {"estimation TEXT", scenarioOptions.estimation.empty() ? "scenario" : scenarioOptions.estimation});
+            options.experimentProperties.push_back({"estimation TEXT", estimationMode(scenario, scenarioOptions)});
             if (!policyOptions.planner.empty())
                 options.experimentProperties.push_back({"mapf_planner TEXT", policyOptions.planner});
             PolicyBenchmark benchmark(scenario, std::move(selected), options);
