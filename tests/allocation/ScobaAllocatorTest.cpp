@@ -526,3 +526,29 @@ TEST(ScobaAllocator, IndependentOfInputOrderAndDeterministic)
         }
     }
 }
+
+TEST(ScobaAllocator, StateCapStillGivesAConflictFreeFlaggedResult)
+{
+    std::mt19937_64 rng(1201);
+    for (int k = 0; k < 50; ++k)
+    {
+        const auto in = test::randomInstance(rng, 3, 7, Model::DiscreteTravel);
+        const AllocationProblem problem = test::toProblem(in);
+        ScobaAllocator a;
+        a.params().set("state_cap", std::to_string(k % 10));
+        const auto r = a.allocate(problem);
+        std::vector<int> seen;
+        for (const auto &as : r.assignments)
+            for (const auto &e : as.plan)
+            {
+                EXPECT_EQ(std::count(seen.begin(), seen.end(), e.task), 0);
+                seen.push_back(e.task);
+            }
+        EXPECT_LE(r.expectedUtility, test::brutePartitionValue(in) + 1e-9);
+        if (!r.certified)
+        {
+            EXPECT_TRUE(r.budgetExhausted);
+            EXPECT_FALSE(r.note.empty());
+        }
+    }
+}
