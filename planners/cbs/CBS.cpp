@@ -15,14 +15,15 @@ namespace fleet
                                &CBS::getPrioritizeConflicts, "0,1");
             declareParam<bool>("bypass", this, &CBS::setBypass, &CBS::getBypass, "0,1");
             declareParam<bool>("target_reasoning", this, &CBS::setTargetReasoning, &CBS::getTargetReasoning, "0,1");
-            declareParam<int>("heuristic", this, &CBS::setHeuristic, &CBS::getHeuristic, "0:1:1");
+            declareParam<int>("heuristic", this, &CBS::setHeuristic, &CBS::getHeuristic, "0:1:2");
         }
 
         void CBS::setHeuristic(int h)
         {
-            if (h < 0 || h > 1)
-                throw ompl::Exception(getName(), "heuristic must be 0 (none) or 1 (CG)");
-            options_.conflictGraphHeuristic = h == 1;
+            if (h < 0 || h > 2)
+                throw ompl::Exception(getName(), "heuristic must be 0 (none), 1 (CG) or 2 (DG)");
+            options_.conflictGraphHeuristic = h >= 1;
+            options_.dependencyGraph = h == 2;
         }
 
         JointSearchResult CBS::solveInstance(const MapfInstance &instance, const std::function<bool()> &stop)

@@ -23,7 +23,7 @@ namespace fleet
            With the ICBS improvements (MDD-based conflict classification, cardinal conflicts first, bypassing)
            the CG heuristic and target reasoning (Li et al., ICAPS 2020: a conflict with an agent that holds its goal is split
            into "it arrives after t" and "it arrives by t, and the other agent may not be there from t on").
-           Parameters: `prioritize_conflicts`, `bypass`, `heuristic` (0 none, 1 CG), `target_reasoning`.
+           Parameters: `prioritize_conflicts`, `bypass`, `heuristic` (0 none, 1 CG, 2 DG), `target_reasoning`.
            @par External documentation
            G. Sharon, R. Stern, A. Felner, N. Sturtevant, Conflict-based search for optimal multi-agent
            pathfinding, Artificial Intelligence 219, 2015. DOI: 10.1016/j.artint.2014.11.006 \n
@@ -61,11 +61,12 @@ namespace fleet
             {
                 return options_.targetReasoning;
             }
-            /** \brief 0: no high-level heuristic; 1: CG (minimum vertex cover of the cardinal conflict graph). */
+            /** \brief 0: no high-level heuristic; 1: CG (minimum vertex cover of the cardinal conflict graph); 2: DG
+                (also pairs whose MDDs admit no conflict-free combination, Li et al. IJCAI 2019). */
             void setHeuristic(int h);
             int getHeuristic() const
             {
-                return options_.conflictGraphHeuristic ? 1 : 0;
+                return options_.conflictGraphHeuristic ? (options_.dependencyGraph ? 2 : 1) : 0;
             }
 
         protected:

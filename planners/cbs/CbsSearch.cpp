@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <queue>
+#include <set>
 #include <tuple>
 
 #include "planners/cbs/ConflictGraph.h"
@@ -128,8 +129,73 @@ namespace fleet
                 if (ca && cb)
                     cardinalEdges.emplace_back(c.a, c.b);
             }
+            if (options_.conflictGraphHeuristic && options_.dependencyGraph)
+            {
+                std::set<std::pair<int, int>> joined(cardinalEdges.begin(), cardinalEdges.end());
+                std::set<std::pair<int, int>> tried;
+                for (const PathConflict &c : node.conflicts)
+                {
+                    const auto pair = std::make_pair(c.a, c.b);
+                    if (joined.count(pair) == 0 && tried.insert(pair).second && dependent(node, c.a, c.b))
+                        cardinalEdges.push_back(pair);
+                }
+            }
             if (options_.conflictGraphHeuristic)
                 node.h = std::max(node.h, static_cast<long>(minimumVertexCover(cardinalEdges)));
+        }
+
+        bool CbsSearch::dependent(const Node &node, int a, int b)
+        {
+            const Path *pa = node.paths[static_cast<std::size_t>(a)];
+            const Path *pb = node.paths[static_cast<std::size_t>(b)];
+            const auto key = std::make_pair(pa, pb);
+            const auto hit = dependentCache_.find(key);
+            if (hit != dependentCache_.end())
+                return hit->second;
+            const Mdd &ma = mddOf(node, a);
+            const Mdd &mb = mddOf(node, b);
+            const GridGraph &graph = *instance_.graph;
+            const int horizon = std::max(ma.cost(), mb.cost());
+            constexpr long kMaxJointStates = 20000;
+            auto successors = [&](const Mdd &m, int u, int t, std::vector<int> &out) {
+                out.clear();
+                const std::vector<int> &next = m.level(t + 1);
+                if (std::binary_search(next.begin(), next.end(), u))
+                    out.push_back(u);
+                for (int k = 0; k < graph.degree(u); ++k)
+                    if (std::binary_search(next.begin(), next.end(), graph.neighbours(u)[k]))
+                        out.push_back(graph.neighbours(u)[k]);
+            };
+            std::vector<std::pair<int, int>> layer = {{instance_.starts[static_cast<std::size_t>(a)],
+                                                       instance_.starts[static_cast<std::size_t>(b)]}};
+            std::vector<int> sa, sb;
+            long generated = 0;
+            bool result = false;
+            for (int t = 0; t < horizon && !layer.empty(); ++t)
+            {
+                std::vector<std::pair<int, int>> next;
+                for (const auto &uv : layer)
+                {
+                    successors(ma, uv.first, t, sa);
+                    successors(mb, uv.second, t, sb);
+                    for (int va : sa)
+                        for (int vb : sb)
+                            if (va != vb && !(va == uv.second && vb == uv.first))
+                                next.emplace_back(va, vb);
+                }
+                std::sort(next.begin(), next.end());
+                next.erase(std::unique(next.begin(), next.end()), next.end());
+                generated += static_cast<long>(next.size());
+                if (generated > kMaxJointStates)
+                {
+                    layer = {{0, 0}};  // too big to decide: call them independent (keeps h admissible)
+                    break;
+                }
+                layer.swap(next);
+            }
+            result = layer.empty();
+            dependentCache_[key] = result;
+            return result;
         }
 
         std::size_t CbsSearch::chooseConflict(const Node &node) const

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <deque>
+#include <map>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -26,6 +27,7 @@ namespace fleet
             bool prioritizeConflicts{true};  ///< split cardinal, then semi-cardinal conflicts first (ICBS)
             bool bypass{true};               ///< adopt a child's path of equal cost and fewer conflicts (ICBS)
             bool conflictGraphHeuristic{true};  ///< CG heuristic: min vertex cover of the cardinal conflict graph
+            bool dependencyGraph{false};  ///< DG: also join conflicting agents whose MDDs admit no conflict-free pair
             bool targetReasoning{true};  ///< split target conflicts on the finished agent's arrival (Li et al. 2020)
         };
 
@@ -98,6 +100,10 @@ namespace fleet
             std::size_t chooseConflict(const Node &node) const;
             Node *makeChild(Node &parent, std::vector<Constraint> added, int replan, const std::function<bool()> &stop,
                             bool &stopped);
+            /** \brief True when no pair of paths from the two agents' MDDs is free of vertex and swap conflicts (the
+                DG edge of Li et al., IJCAI 2019). Edge constraints are ignored (more pairs considered, so a
+                "dependent" answer is always right); gives up (false) after a fixed number of joint states. */
+            bool dependent(const Node &node, int a, int b);
             /** \brief The agent of \e c that is holding its goal (a target conflict), or -1. */
             int finishedAgent(const Node &node, const PathConflict &c) const;
             void addToTable(const Node &node, int except);
@@ -111,6 +117,7 @@ namespace fleet
             SpaceTimeWorkspace workspace_;
             std::deque<std::unique_ptr<Node>> nodes_;
             std::deque<std::unique_ptr<Path>> paths_;
+            std::map<std::pair<const Path *, const Path *>, bool> dependentCache_;
         };
     }  // namespace planners
 }  // namespace fleet

@@ -153,6 +153,9 @@ TEST(CBS, EqualsBruteForceOnRandomTinyInstances)
         }
         ASSERT_TRUE(r.solved()) << "trial " << trial << ": " << r.message;
         EXPECT_EQ(r.sumOfCosts, *oracle) << "trial " << trial;
+        const MapfResult dg = solveChecked("CBS", p, {{"heuristic", "2"}, {"target_reasoning", "0"}});
+        ASSERT_TRUE(dg.solved());
+        EXPECT_EQ(dg.sumOfCosts, *oracle) << "trial " << trial << " with the DG heuristic";
         ++solved;
         (void)reachable;
     }
