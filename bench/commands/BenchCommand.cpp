@@ -103,6 +103,24 @@ namespace fleet
             out << text;
         }
 
+        /** `--from-logs`: Table I and box plots of runs already recorded (the merged shards of a campaign). */
+        int tableFromLogs(const std::vector<std::string> &logs, const std::string &table, const std::string &plots,
+                          bool timing)
+        {
+            const BenchmarkLogContents contents = readBenchmarkLogs(logs);
+            std::ostringstream title;
+            title << "### Table I - " << contents.experiment << ": " << contents.runs.size() << " runs from "
+                  << logs.size() << (logs.size() == 1 ? " log" : " logs");
+            const std::string text = benchmarkTable(title.str(), contents.policies, contents.runs, timing);
+            std::cout << text;
+            if (!table.empty())
+                writeText(table, text);
+            if (!plots.empty())
+                writeBoxPlots(plots, contents.policies, tableRows(contents.policies, contents.runs, timing),
+                              contents.experiment);
+            return 0;
+        }
+
         int benchCommand(const std::vector<std::string> &args)
         {
             CLI::App app("Benchmark policies on the same episodes: OMPL benchmark log, Table I, box plots.",
@@ -112,6 +130,7 @@ namespace fleet
             PolicyBenchmarkOptions options;
             std::string policyList, log, table, plots, shard = "0/1";
             PolicyOptions policyOptions;
+            std::vector<std::string> fromLogs;
             bool timing = false, quiet = false;
             app.add_option("--episodes", options.episodes, "number of episodes (all shards together)")
                 ->capture_default_str();
@@ -127,10 +146,15 @@ namespace fleet
                            "wall-clock seconds per run before it is recorded as a timeout")
                 ->capture_default_str();
             app.add_option("--planner", policyOptions.planner, "MAPF planner for the coordinated policies");
+            app.add_option("--from-logs", fromLogs,
+                           "run nothing: the table (and --plots) of the runs in these logs, e.g. a campaign's shards")
+                ->check(CLI::ExistingFile);
             app.add_flag("--timing", timing, "add the planning-time row (wall clock, not reproducible) to the table");
             app.add_flag("--quiet", quiet, "no progress lines on stderr");
             if (const int rc = cli::parse(app, args); rc >= 0)
                 return rc;
+            if (!fromLogs.empty())
+                return tableFromLogs(fromLogs, table, plots, timing);
             if (options.episodes < 1)
                 throw InputError("--episodes", "must be at least 1, got " + std::to_string(options.episodes));
             options.shard = parseShard(shard);

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <algorithm>
 #include <iomanip>
+#include <limits>
+#include <map>
 #include <sstream>
 
 #include <ompl/base/PlannerStatus.h>
@@ -354,5 +357,167 @@ namespace fleet
         }
         if (std::rename(tmp.c_str(), path.c_str()) != 0)
             throw InputError(path, "cannot rename " + tmp + " to it");
+    }
+}  // namespace fleet
+
+namespace fleet
+{
+    namespace
+    {
+        /** Line-by-line reader of one log with file:line errors. */
+        class LogReader
+        {
+        public:
+            explicit LogReader(const std::string &path) : path_(path), in_(path)
+            {
+                if (!in_)
+                    throw InputError(path, "cannot open the benchmark log");
+            }
+
+            std::string next()
+            {
+                if (!std::getline(in_, line_))
+                    fail("the log ends early");
+                ++number_;
+                return line_;
+            }
+
+            /** "<n> suffix" -> n */
+            int count(const std::string &suffix)
+            {
+                const std::string l = next();
+                const auto space = l.find(' ');
+                if (space == std::string::npos || l.substr(space) != suffix ||
+                    l.find_first_not_of("0123456789") != space)
+                    fail("expected '<n>" + suffix + "', got '" + l + "'");
+                return std::stoi(l.substr(0, space));
+            }
+
+            [[noreturn]] void fail(const std::string &what) const
+            {
+                throw InputError(path_ + ":" + std::to_string(number_), what);
+            }
+
+        private:
+            std::string path_;
+            std::ifstream in_;
+            std::string line_;
+            int number_{0};
+        };
+
+        /** Fills one run from its "name TYPE" keys and values. */
+        BenchmarkRun runFromValues(const std::string &policy, const std::vector<std::string> &keys,
+                                   const std::vector<std::string> &values, LogReader &reader)
+        {
+            BenchmarkRun r;
+            r.policy = policy;
+            EpisodeMetrics &m = r.metrics;
+            const std::map<std::string, int *> integers = {
+                {"episode INTEGER", &r.episode},           {"tasks_completed INTEGER", &m.tasksCompleted},
+                {"collision_events INTEGER", &m.collisionEvents}, {"collision_steps INTEGER", &m.collisionSteps},
+                {"steps INTEGER", &m.steps},               {"finish_step INTEGER", &m.finishStep},
+                {"deadline_misses INTEGER", &m.deadlineMisses}, {"tasks_failed INTEGER", &m.tasksFailed},
+                {"obstacle_hits INTEGER", &m.obstacleHits}, {"replans INTEGER", &m.replans}};
+            const std::map<std::string, double *> reals = {
+                {"time REAL", &r.wallTime},
+                {"memory REAL", &r.memory},
+                {"total_utility REAL", &m.totalUtility},
+                {"distance REAL", &m.distance},
+                {"utility_per_distance REAL", &m.utilityPerDistance},
+                {"utility_per_step REAL", &m.utilityPerStep},
+                {"planning_time REAL", &m.planningTime},
+                {"position_rmse REAL", &m.positionRmse},
+                {"heading_rmse REAL", &m.headingRmse},
+                {"mean_nees REAL", &m.meanNees}};
+            m.finishStep = -1;  // NULL in the log: some task was unresolved
+            m.meanNees = std::numeric_limits<double>::quiet_NaN();
+            try
+            {
+                for (std::size_t k = 0; k < keys.size(); ++k)
+                {
+                    const std::string &v = values[k];
+                    if (v.empty())
+                        continue;
+                    if (keys[k] == "status ENUM")
+                    {
+                        const int code = std::stoi(v);
+                        r.status = code == static_cast<int>(ob::PlannerStatus::EXACT_SOLUTION) ? RunStatus::Completed
+                                   : code == static_cast<int>(ob::PlannerStatus::TIMEOUT)      ? RunStatus::TimedOut
+                                                                                                : RunStatus::Crashed;
+                    }
+                    else if (keys[k] == "seed INTEGER")
+                        r.seed = std::stoull(v);
+                    else if (const auto i = integers.find(keys[k]); i != integers.end())
+                        *i->second = std::stoi(v);
+                    else if (const auto d = reals.find(keys[k]); d != reals.end())
+                        *d->second = std::stod(v);
+                }
+            }
+            catch (const std::logic_error &)
+            {
+                reader.fail("bad value in a run line");
+            }
+            return r;
+        }
+    }  // namespace
+
+    BenchmarkLogContents readBenchmarkLogs(const std::vector<std::string> &paths)
+    {
+        BenchmarkLogContents contents;
+        for (const std::string &path : paths)
+        {
+            LogReader reader(path);
+            if (reader.next().rfind("fleet version ", 0) != 0)
+                reader.fail("not a fleet benchmark log (line 1 is not 'fleet version X')");
+            const std::string experiment = reader.next();
+            if (experiment.rfind("Experiment ", 0) != 0)
+                reader.fail("expected 'Experiment NAME'");
+            if (contents.experiment.empty())
+                contents.experiment = experiment.substr(11);
+            for (int i = reader.count(" experiment properties"); i > 0; --i)
+                reader.next();
+            reader.next();  // Running on
+            reader.next();  // Starting at
+            for (int block = 0; block < 2; ++block)
+            {
+                if (reader.next() != "<<<|")
+                    reader.fail("expected '<<<|'");
+                while (reader.next().find("|>>>") == std::string::npos)
+                {
+                }
+            }
+            for (int i = 0; i < 5; ++i)
+                reader.next();  // seed, time limit, memory limit, runs per planner, total time
+            for (int i = reader.count(" enum type"); i > 0; --i)
+                reader.next();
+            for (int p = reader.count(" planners"); p > 0; --p)
+            {
+                const std::string policy = reader.next();
+                if (std::find(contents.policies.begin(), contents.policies.end(), policy) == contents.policies.end())
+                    contents.policies.push_back(policy);
+                for (int i = reader.count(" common properties"); i > 0; --i)
+                    reader.next();
+                std::vector<std::string> keys;
+                for (int i = reader.count(" properties for each run"); i > 0; --i)
+                    keys.push_back(reader.next());
+                for (int i = reader.count(" runs"); i > 0; --i)
+                {
+                    std::vector<std::string> values;
+                    std::string rest = reader.next();
+                    for (auto pos = rest.find("; "); pos != std::string::npos; pos = rest.find("; "))
+                    {
+                        values.push_back(rest.substr(0, pos));
+                        rest.erase(0, pos + 2);
+                    }
+                    if (values.size() != keys.size())
+                        reader.fail("a run line with " + std::to_string(values.size()) + " values for " +
+                                    std::to_string(keys.size()) + " properties");
+                    contents.runs.push_back(runFromValues(policy, keys, values, reader));
+                }
+                if (reader.next() != ".")  // fleet's policies report no progress properties
+                    reader.fail("expected '.' after the runs of " + policy);
+            }
+        }
+        return contents;
     }
 }  // namespace fleet

@@ -81,6 +81,19 @@ namespace fleet
         std::string error;       ///< what() of the exception of a crashed run
     };
 
+    /** \brief Runs read back from policy benchmark logs (several logs: the shards of one campaign). */
+    struct BenchmarkLogContents
+    {
+        std::string experiment;            ///< experiment name of the first log
+        std::vector<std::string> policies; ///< planner configurations in order of first appearance
+        std::vector<BenchmarkRun> runs;    ///< in file order
+    };
+
+    /** \brief Reads logs written by PolicyBenchmark::writeLog (the OMPL grammar, notes/ompl-fcl.md §5) back
+        into runs, so that the table and plots of a sharded campaign come from its shards' logs. Throws
+        InputError naming the file and line on anything else. */
+    BenchmarkLogContents readBenchmarkLogs(const std::vector<std::string> &paths);
+
     /** \brief The benchmark of policies behind `fleet bench` (issue 6, Table I of the paper): every policy runs
         on the same episodes (episode e is the world built from seed S + e: the same map, tasks, starts and
         noise draws for every policy), one run per (episode, policy), and the runs are written as an OMPL

@@ -299,6 +299,52 @@ TEST(PolicyBenchmark, SameSeedSameLogApartFromWallClock)
     EXPECT_NE(a.planners[0].value(0, "distance REAL"), c.planners[0].value(0, "distance REAL"));
 }
 
+TEST(PolicyBenchmark, LogsReadBackIntoTheSameRuns)
+{
+    const std::string dir = test::tempDir("bench-readback");
+    const std::vector<BenchmarkPolicy> policies = {
+        registered("greedy"),
+        {"throwing", [](const World &w) { return std::make_unique<ThrowingCoordinator>(w, 41); }, {}}};
+    std::vector<BenchmarkRun> written;
+    std::vector<std::string> logs;
+    for (int i = 0; i < 2; ++i)
+    {
+        PolicyBenchmark shard(smallScenario(), policies, options(3, 40, {i, 2}));
+        shard.run();
+        written.insert(written.end(), shard.runs().begin(), shard.runs().end());
+        logs.push_back(dir + "/s" + std::to_string(i) + ".log");
+        shard.saveLog(logs.back());
+    }
+    const BenchmarkLogContents read = readBenchmarkLogs(logs);
+    EXPECT_EQ(read.experiment, "default-warehouse");
+    EXPECT_EQ(read.policies, (std::vector<std::string>{"greedy", "throwing"}));
+    ASSERT_EQ(read.runs.size(), written.size());
+    for (const BenchmarkRun &w : written)
+    {
+        const auto r = std::find_if(read.runs.begin(), read.runs.end(), [&](const BenchmarkRun &x) {
+            return x.policy == w.policy && x.episode == w.episode;
+        });
+        ASSERT_NE(r, read.runs.end());
+        EXPECT_EQ(r->seed, w.seed);
+        EXPECT_EQ(r->status, w.status);
+        EXPECT_EQ(r->wallTime, w.wallTime);  // shortest round-trip text: bit for bit
+        if (w.status != RunStatus::Completed)
+            continue;
+        EXPECT_EQ(r->metrics.tasksCompleted, w.metrics.tasksCompleted);
+        EXPECT_EQ(r->metrics.totalUtility, w.metrics.totalUtility);
+        EXPECT_EQ(r->metrics.distance, w.metrics.distance);
+        EXPECT_EQ(r->metrics.utilityPerDistance, w.metrics.utilityPerDistance);
+        EXPECT_EQ(r->metrics.finishStep, w.metrics.finishStep);
+        EXPECT_EQ(r->metrics.collisionSteps, w.metrics.collisionSteps);
+        EXPECT_EQ(r->metrics.positionRmse, w.metrics.positionRmse);
+    }
+    EXPECT_EQ(std::count_if(read.runs.begin(), read.runs.end(),
+                            [](const BenchmarkRun &r) { return r.status == RunStatus::Crashed; }),
+              1);
+    EXPECT_THROW(readBenchmarkLogs({test::writeFile(dir + "/bad.log", "OMPL version 1.5.2\nExperiment x\n")}),
+                 InputError);
+}
+
 TEST(PolicyBenchmark, ParseShardAcceptsOnlyIndexOverCount)
 {
     const Shard s = parseShard("2/5");
