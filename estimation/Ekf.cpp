@@ -53,6 +53,19 @@ namespace fleet
             requireFinite("predict");
         }
 
+        double Ekf::positionNis(const Eigen::Vector2d &z, double sigma) const
+        {
+            const Eigen::Vector2d y = z - mean_.head<2>();
+            const Eigen::Matrix2d S = covariance_.topLeftCorner<2, 2>() + Eigen::Matrix2d::Identity() * sigma * sigma;
+            return y.dot(S.ldlt().solve(y));
+        }
+
+        void Ekf::inflate(const Eigen::Matrix3d &Q)
+        {
+            covariance_ += 0.5 * (Q + Q.transpose());
+            requireFinite("inflate");
+        }
+
         double Ekf::updatePosition(const Eigen::Vector2d &z, double sigma)
         {
             Eigen::MatrixXd H = Eigen::MatrixXd::Zero(2, 3);

@@ -39,6 +39,11 @@ namespace fleet
                 for that step. */
             void predict(const Control &u, double dt, const ActuationNoise &noise);
 
+            /** \brief NIS y^T S^-1 y a GPS fix \e z would have, without updating. */
+            double positionNis(const Eigen::Vector2d &z, double sigma) const;
+            /** \brief P += \e Q (symmetric PSD): widens the belief, e.g. after divergence is detected. */
+            void inflate(const Eigen::Matrix3d &Q);
+
             /** \brief GPS fix z = (x, y) + N(0, sigma^2 I), H = [I2 0]; returns the NIS y^T S^-1 y. */
             double updatePosition(const Eigen::Vector2d &z, double sigma);
 

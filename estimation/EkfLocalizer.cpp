@@ -76,7 +76,10 @@ namespace fleet
         {
             const double zx = truePose.x + gaussian(rng, config_.gpsSigma);
             const double zy = truePose.y + gaussian(rng, config_.gpsSigma);
-            stats_.gpsNisSum += ekf_.updatePosition(Eigen::Vector2d(zx, zy), config_.gpsSigma);
+            const Eigen::Vector2d z(zx, zy);
+            if (recovers() && ekf_.positionNis(z, config_.gpsSigma) > config_.recoveryGpsNis)
+                widen();
+            stats_.gpsNisSum += ekf_.updatePosition(z, config_.gpsSigma);
             ++stats_.gpsUpdates;
         }
 
@@ -98,6 +101,13 @@ namespace fleet
             const LidarFusionReport report = fusion_->fuse(ekf_, readings_);
             ++stats_.lidarScans;
             stats_.beamsGated += report.gated;
+            // Most usable beams rejected, scan after scan: the belief has left the truth behind.
+            suspectScans_ = (report.usable >= 4 && 2 * report.gated >= report.usable) ? suspectScans_ + 1 : 0;
+            if (recovers() && suspectScans_ >= config_.recoveryScans)
+            {
+                widen();
+                suspectScans_ = 0;
+            }
             if (report.fused > 0)
             {
                 ++stats_.lidarUpdates;
@@ -105,6 +115,13 @@ namespace fleet
                 stats_.lidarNisSum += report.nis;
                 stats_.lidarNisDof += report.fused;
             }
+        }
+
+        void EkfLocalizer::widen()
+        {
+            const double g = config_.gpsSigma * config_.gpsSigma;
+            ekf_.inflate(Eigen::Vector3d(g, g, config_.recoveryHeadingVariance).asDiagonal());
+            ++stats_.recoveries;
         }
 
         LocalizerFactory makeLocalizerFactory(const EstimationConfig &config, const OccupancyGrid &planningGrid,

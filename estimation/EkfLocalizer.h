@@ -27,6 +27,7 @@ namespace fleet
             double gpsNisSum{0.0};    ///< sum of the GPS NIS values (chi^2(2) each when consistent)
             double lidarNisSum{0.0};  ///< sum of the LiDAR batch NIS values
             long lidarNisDof{0};      ///< degrees of freedom behind lidarNisSum (beams fused)
+            int recoveries{0};        ///< times the covariance was widened after divergence was detected
         };
 
         /** \brief The sensors and map a localizer shares with the others of its episode: the ray caster on the
@@ -79,6 +80,11 @@ namespace fleet
         private:
             void senseGps(const Pose &truePose, std::mt19937_64 &rng);
             void senseLidar(const Pose &truePose, std::mt19937_64 &rng);
+            bool recovers() const
+            {
+                return config_.recovery && config_.mode != EstimationMode::Paper;
+            }
+            void widen();
 
             EstimationConfig config_;
             SensorSuite sensors_;
@@ -90,6 +96,7 @@ namespace fleet
             std::vector<double> readings_;
             std::vector<Vec2> endpoints_;
             LocalizerStats stats_;
+            int suspectScans_{0};
         };
 
         /** \brief The factory the episode loop calls per robot: TruthLocalizer for mode off, else an

@@ -95,6 +95,9 @@ namespace fleet
             nonNegative(c.cornerMargin, where, "gated.corner_margin");
             if (!(c.minIncidence >= 0.0 && c.minIncidence < 1.0))
                 throw InputError(field(where, "gated.min_incidence"), "must lie in [0, 1)");
+            positive(c.recoveryGpsNis, where, "recovery.gps_nis");
+            positiveInt(c.recoveryScans, where, "recovery.lidar_scans");
+            nonNegative(c.recoveryHeadingVariance, where, "recovery.heading_variance");
             const Eigen::Matrix3d &P = c.initialCovariance;
             if (!P.allFinite() || (P - P.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + P.cwiseAbs().maxCoeff()))
                 throw InputError(field(where, "initial_covariance"), "must be a finite symmetric matrix");
@@ -171,6 +174,21 @@ namespace fleet
                     }
                 }
 
+                void flag(const std::string &key, bool &out) const
+                {
+                    if (!has(key))
+                        return;
+                    const YAML::Node n = node_[key];
+                    try
+                    {
+                        out = n.as<bool>();
+                    }
+                    catch (const YAML::Exception &)
+                    {
+                        throw InputError(at(n, key), "must be true or false");
+                    }
+                }
+
                 std::vector<double> numbers(const std::string &key) const
                 {
                     const YAML::Node n = node_[key];
@@ -227,7 +245,7 @@ namespace fleet
             if (!node.IsDefined() || node.IsNull())
                 return c;
             const Reader r(node, where);
-            r.onlyKeys({"mode", "initial_covariance", "gps", "lidar", "paper", "gated"});
+            r.onlyKeys({"mode", "initial_covariance", "gps", "lidar", "paper", "gated", "recovery"});
             if (r.has("mode"))
                 c.mode = parseMode(r.text("mode"), field(where, "mode"));
             if (r.has("initial_covariance"))
@@ -279,6 +297,15 @@ namespace fleet
                 g.number("gate", c.gatedGate);
                 g.number("corner_margin", c.cornerMargin);
                 g.number("min_incidence", c.minIncidence);
+            }
+            if (r.has("recovery"))
+            {
+                const Reader v = r.sub("recovery");
+                v.onlyKeys({"enabled", "gps_nis", "lidar_scans", "heading_variance"});
+                v.flag("enabled", c.recovery);
+                v.number("gps_nis", c.recoveryGpsNis);
+                v.integer("lidar_scans", c.recoveryScans);
+                v.number("heading_variance", c.recoveryHeadingVariance);
             }
             validate(c, where);
             return c;

@@ -54,6 +54,17 @@ namespace fleet
             double cornerMargin{0.05};   ///< extra distance to a face-changing corner (cells)
             double minIncidence{0.2};    ///< smallest |cos| between beam and face normal
 
+            /** \brief Divergence recovery (gps and gated modes; never in paper mode, which stays as written).
+                A pose revert after a collision is invisible to the motion model, so the belief can run ahead
+                of a robot stuck at a wall while its covariance stays small, and the chi^2 gate then rejects the
+                very readings that would correct it. The filter widens P by (sigma_gps^2, sigma_gps^2,
+                recoveryHeadingVariance) when a GPS fix's NIS exceeds recoveryGpsNis (chi^2(2) 99.9 %) or when
+                at least half of the usable beams are gated out in recoveryScans consecutive scans. */
+            bool recovery{true};
+            double recoveryGpsNis{13.816};
+            int recoveryScans{3};
+            double recoveryHeadingVariance{0.01};
+
             /** \brief Initial covariance P0 around the known start pose (eq. 11). */
             Eigen::Matrix3d initialCovariance{Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal()};
 

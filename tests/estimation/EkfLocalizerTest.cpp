@@ -106,3 +106,30 @@ TEST(EkfLocalizer, SameSeedSameBeliefBitForBit)
     const auto c2 = factory(2, {4.5, 4.5, 0.2});
     EXPECT_NE(drive(*c2, 120, 10).mean, ba.mean);
 }
+
+TEST(EkfLocalizer, RecoversWhenTheTruthStopsUnseen)
+{
+    // A robot pinned at a wall (every step reverted) while commanded forward: the belief runs ahead. Recovery
+    // widens P once the gate rejects most beams, so the LiDAR pulls the belief back; without it, it stays off.
+    const fleet::OccupancyGrid g = box();
+    auto finalError = [&](bool recovery, int &recoveries) {
+        EstimationConfig c;
+        c.recovery = recovery;
+        EkfLocalizer loc({4.5, 4.5, 0.0}, c, makeSensorSuite(c, g), {0.03, 0.03});
+        std::mt19937_64 rng(4);
+        const fleet::Pose stuck{4.5, 4.5, 0.0};
+        for (int i = 0; i < 20; ++i)
+            loc.step(i, stuck, {1.0, 0.0}, 0.1, rng);  // belief moves 2 cells, truth does not
+        for (int i = 20; i < 120; ++i)
+            loc.step(i, stuck, {0.0, 0.0}, 0.1, rng);
+        recoveries = loc.stats().recoveries;
+        return std::hypot(loc.belief().mean.x() - stuck.x, loc.belief().mean.y() - stuck.y);
+    };
+    int with = 0, without = 0;
+    const double recovered = finalError(true, with);
+    const double lost = finalError(false, without);
+    EXPECT_GT(with, 0);
+    EXPECT_EQ(without, 0);
+    EXPECT_LT(recovered, 0.2);
+    EXPECT_GT(lost, 0.5);
+}
