@@ -81,6 +81,21 @@ namespace fleet
             line("rl (trained table)", uTrained, cTrained);
             line("rl (untrained, Q = 0)", uZero, cZero);
             line("greedy", uGreedy, cGreedy);
+            // Paired over the same seeds: the difference trained - greedy per episode.
+            std::vector<double> diff;
+            int wins = 0, losses = 0;
+            for (std::size_t k = 0; k < uTrained.size(); ++k)
+            {
+                diff.push_back(uTrained[k] - uGreedy[k]);
+                wins += diff.back() > 0 ? 1 : 0;
+                losses += diff.back() < 0 ? 1 : 0;
+            }
+            const Summary sd = summarise(diff);
+            std::fprintf(stderr,
+                         "  paired utility difference rl - greedy: %.1f (standard error %.1f); rl better on %d, "
+                         "worse on %d, equal on %d seeds\n",
+                         sd.mean, sd.sd / std::sqrt(static_cast<double>(diff.size())), wins, losses,
+                         static_cast<int>(diff.size()) - wins - losses);
             std::fprintf(stderr, "  trained rl met %lld of %lld decision states never visited in training\n", unknown,
                          decisions);
         }

@@ -51,13 +51,14 @@ namespace
         return "";
     }
 
-    /** A free 9 x 3 room, robots and tasks given. */
+    /** A free 9 x 3 room, robots and tasks given, travel times at 0.8 cells/s. */
     fleet::World room(const std::vector<fleet::Pose> &starts, const std::vector<fleet::Task> &tasks)
     {
         fleet::World w;
         w.seed = 5;
         w.grid = fleet::OccupancyGrid(9, 3);
         w.planning = w.grid;
+        w.scenario.limits.nominalSpeed = 0.8;  // the hand computations below assume 0.8 cells/s
         w.travel = std::make_unique<fleet::TravelTimes>(w.planning, w.scenario.limits.nominalSpeed);
         w.starts = starts;
         w.tasks = tasks;
