@@ -189,10 +189,9 @@ namespace fleet
         return from;
     }
 
-    bool CoordinatedPolicy::planRegions(const Snapshot &snap, const std::vector<Goal> &goals,
-                                        std::vector<std::vector<Cell>> &routes, std::vector<std::vector<int>> &steps)
+    bool CoordinatedPolicy::planRegions(const std::vector<Goal> &goals, std::vector<std::vector<Cell>> &routes,
+                                        std::vector<std::vector<int>> &steps)
     {
-        (void)snap;
         std::vector<planners::PmcbsRobot> robots;
         for (const Goal &g : goals)
             robots.push_back({g.start, g.goal, 0, std::max(1, g.holdSteps), g.deadline, g.utility});
@@ -287,7 +286,7 @@ namespace fleet
         std::vector<std::vector<Cell>> routes(n);
         std::vector<std::vector<int>> steps(n);
         useRegionGate_ = false;
-        const bool planned = plannerName_ == "PMCBS" ? planRegions(snap, goals, routes, steps)
+        const bool planned = plannerName_ == "PMCBS" ? planRegions(goals, routes, steps)
                                                      : planCells(plannerName_, goals, routes, steps);
         if (!planned)
             planIndependently(goals, routes, steps);

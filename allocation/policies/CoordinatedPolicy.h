@@ -66,8 +66,8 @@ namespace fleet
         std::vector<Goal> chooseGoals(const Snapshot &snapshot);
         void allocateOpenTasks(const Snapshot &snapshot, std::vector<Goal> &goals);
         Cell parkingCell(const Cell &from, const std::vector<Cell> &taken) const;
-        bool planRegions(const Snapshot &snapshot, const std::vector<Goal> &goals,
-                         std::vector<std::vector<Cell>> &routes, std::vector<std::vector<int>> &steps);
+        bool planRegions(const std::vector<Goal> &goals, std::vector<std::vector<Cell>> &routes,
+                         std::vector<std::vector<int>> &steps);
         bool planCells(const std::string &planner, const std::vector<Goal> &goals,
                        std::vector<std::vector<Cell>> &routes, std::vector<std::vector<int>> &steps);
         void planIndependently(const std::vector<Goal> &goals, std::vector<std::vector<Cell>> &routes,

@@ -10,24 +10,10 @@
 using fleet::InputError;
 using fleet::OccupancyGrid;
 
+using fleet::test::expectInputError;
+
 namespace
 {
-    /** Runs \e fn, expecting an InputError whose message contains every string in \e parts. */
-    template <typename Fn>
-    void expectInputError(Fn fn, std::initializer_list<const char *> parts)
-    {
-        try
-        {
-            fn();
-            ADD_FAILURE() << "expected an InputError";
-        }
-        catch (const InputError &e)
-        {
-            for (const char *p : parts)
-                EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << "message: " << e.what() << " lacks " << p;
-        }
-    }
-
     std::string dir()
     {
         static const std::string d = fleet::test::tempDir("mapio");

@@ -6,23 +6,10 @@
 #include "core/io/MapIO.h"
 #include "tests/support/TestData.h"
 
+using fleet::test::expectInputError;
+
 namespace
 {
-    template <typename Fn>
-    void expectInputError(Fn fn, std::initializer_list<const char *> parts)
-    {
-        try
-        {
-            fn();
-            ADD_FAILURE() << "expected an InputError";
-        }
-        catch (const fleet::InputError &e)
-        {
-            for (const char *p : parts)
-                EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << "message: " << e.what() << " lacks " << p;
-        }
-    }
-
     fleet::Scenario parse(const std::string &text)
     {
         return fleet::parseScenario(text, "s.yaml", fleet::test::sourcePath("data"));

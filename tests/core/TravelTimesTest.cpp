@@ -73,7 +73,9 @@ TEST(TravelTimes, BfsDistancesEqualAStarOnRealMaps)
             const int expected = referenceAStar(g, a, b);
             ASSERT_EQ(tt.steps(a, b), expected) << name;
             if (expected >= 0)
+            {
                 ASSERT_DOUBLE_EQ(*tt.seconds(a, b), expected / 2.0);
+            }
         }
     }
 }

@@ -1,7 +1,12 @@
 #ifndef FLEET_TESTS_SUPPORT_TESTDATA_
 #define FLEET_TESTS_SUPPORT_TESTDATA_
 
+#include <gtest/gtest.h>
+
+#include <initializer_list>
 #include <string>
+
+#include "core/Error.h"
 
 namespace fleet
 {
@@ -16,6 +21,23 @@ namespace fleet
         std::string tempDir(const std::string &tag);
         /** \brief Writes \e text to \e path (creating or truncating it); returns \e path. */
         std::string writeFile(const std::string &path, const std::string &text);
+
+        /** \brief Runs \e fn, expecting a fleet::InputError whose message contains every string in \e parts. */
+        template <typename Fn>
+        void expectInputError(Fn fn, std::initializer_list<const char *> parts)
+        {
+            try
+            {
+                fn();
+                ADD_FAILURE() << "expected an InputError";
+            }
+            catch (const InputError &e)
+            {
+                for (const char *p : parts)
+                    EXPECT_NE(std::string(e.what()).find(p), std::string::npos)
+                        << "message: " << e.what() << " lacks " << p;
+            }
+        }
     }  // namespace test
 }  // namespace fleet
 
