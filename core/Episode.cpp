@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <chrono>
 #include <limits>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 
@@ -61,7 +62,12 @@ namespace fleet
             double gateWait{0.0};
             bool gateReported{false};
             bool deviationReported{false};
+            int blockedSteps{0};        // consecutive steps whose translation was reverted
+            std::optional<Vec2> backOff;  // cell centre the robot retreats to after bumping into an obstacle
         };
+
+        /** Reverted steps in a row after which a robot backs off to the centre of its cell. */
+        constexpr int kBumpSteps = 3;
 
         /** The state of one episode and the rules of §III-F/J that advance it. */
         class EpisodeRun
@@ -265,28 +271,72 @@ namespace fleet
                 if (wps.empty() || atEnd(r, belief))
                     return arrive(i, t);
                 if (r.view.waypoint == 0 && !gateOpen(i, 0, step, t))
-                    return {};
+                    return holdInStartCell(r, belief);
                 r.view.activity = RobotActivity::Moving;
+                if (const auto c = backOff(i, belief))
+                    return *c;
                 checkDeviation(r, belief);
                 const Vec2 speedTarget = sc_.controller.straightRunSpeed ? wps[straightRunEnd(r)] : wps[r.view.waypoint];
                 return steerTowards(belief, wps[r.view.waypoint], speedTarget, sc_.controller, sc_.limits);
             }
 
-            /** Last waypoint of the straight run through the current one: the robot need not slow down before. */
+            /** A robot held at the gate of its first waypoint may be anywhere in its start cell (a new plan
+                arrives while it is between cells); it waits at the cell's centre, which is where the plan puts it
+                and what keeps it delta_min away from robots passing through the neighbouring cells. */
+            Control holdInStartCell(const RobotState &r, const Pose &belief) const
+            {
+                const Vec2 c = cellCentre(nearestFreeCell(world_.planning, r.segmentStart));
+                if (std::hypot(c.x - belief.x, c.y - belief.y) < sc_.controller.waypointTolerance)
+                    return {};
+                return steerTowards(belief, c, c, sc_.controller, sc_.limits);
+            }
+
+            /** A robot pressed against an obstacle corner (odometry reports its translation blocked) would keep
+                pushing along the same line towards its waypoint; it first returns to the centre of its cell, from
+                which the plan's moves between cell centres are clear. */
+            std::optional<Control> backOff(int i, const Pose &belief)
+            {
+                RobotState &r = robots_[static_cast<std::size_t>(i)];
+                if (!r.backOff && r.blockedSteps >= kBumpSteps)
+                {
+                    r.backOff = cellCentre(nearestFreeCell(world_.planning, {belief.x, belief.y}));
+                    r.blockedSteps = 0;
+                }
+                if (!r.backOff)
+                    return std::nullopt;
+                const Vec2 c = *r.backOff;
+                if (std::hypot(c.x - belief.x, c.y - belief.y) < sc_.controller.waypointTolerance ||
+                    r.blockedSteps >= kBumpSteps)
+                {
+                    r.backOff.reset();  // back at the centre, or blocked again: resume the plan
+                    r.blockedSteps = 0;
+                    r.segmentStart = {belief.x, belief.y};
+                    return std::nullopt;
+                }
+                return steerTowards(belief, c, c, sc_.controller, sc_.limits);
+            }
+
+            /** Last waypoint of the straight run through the current one: the robot need not slow down before.
+                The run's direction is the next plan edge when there is one (waypoints are cell centres, so edges
+                are exact); approaching the first waypoint from the belief, a lateral offset of a few hundredths
+                must not end the run, so the approach only has to point roughly the same way (within about 24 deg). */
             static std::size_t straightRunEnd(const RobotState &r)
             {
                 const auto &wps = r.plan.waypoints;
                 const std::size_t k = r.view.waypoint;
                 const Vec2 from = k > 0 ? wps[k - 1] : r.segmentStart;
-                const double dx = wps[k].x - from.x, dy = wps[k].y - from.y;
-                std::size_t m = k;
-                while (m + 1 < wps.size())
-                {
-                    const double ex = wps[m + 1].x - wps[m].x, ey = wps[m + 1].y - wps[m].y;
-                    if (std::abs(dx * ey - dy * ex) > 1e-9 || dx * ex + dy * ey <= 0)
-                        break;
+                const auto parallel = [](double dx, double dy, double ex, double ey, double slack) {
+                    const double norm = std::hypot(dx, dy) * std::hypot(ex, ey);
+                    return norm > 0 && dx * ex + dy * ey > 0 && std::abs(dx * ey - dy * ex) <= slack * norm;
+                };
+                if (k + 1 >= wps.size() ||
+                    !parallel(wps[k].x - from.x, wps[k].y - from.y, wps[k + 1].x - wps[k].x, wps[k + 1].y - wps[k].y,
+                              k > 0 ? 1e-9 : 0.4))
+                    return k;
+                const double dx = wps[k + 1].x - wps[k].x, dy = wps[k + 1].y - wps[k].y;
+                std::size_t m = k + 1;
+                while (m + 1 < wps.size() && parallel(dx, dy, wps[m + 1].x - wps[m].x, wps[m + 1].y - wps[m].y, 1e-9))
                     ++m;
-                }
                 return m;
             }
 
@@ -390,6 +440,7 @@ namespace fleet
                 {
                     result_.metrics.distance += std::abs(executed.v) * sc_.dt;
                     r.truth = next;
+                    r.blockedSteps = 0;
                 }
                 else
                 {
@@ -401,6 +452,8 @@ namespace fleet
                     if (rotated)
                         r.truth = turned;
                     odometry = {0.0, rotated ? command.omega : 0.0};
+                    if (command.v != 0.0)
+                        ++r.blockedSteps;
                 }
                 r.localizer->step(step, r.truth, odometry, sc_.dt, sensorRng_);
                 r.view.belief = r.localizer->belief();
