@@ -76,6 +76,8 @@ namespace fleet
         world_ = &world;
         regions_ = std::make_unique<planners::RegionGraph>(world.planning);
         fallbacks_ = 0;
+        cellRepairs_ = 0;
+        regionPaths_.assign(world.starts.size(), {});
     }
 
     std::vector<CoordinatedPolicy::Goal> CoordinatedPolicy::chooseGoals(const Snapshot &snap)
@@ -228,6 +230,11 @@ namespace fleet
             for (const auto &tc : result.plans[i].cells)
                 times.push_back(tc.t);
             compress(goals[i].start, paths[i], times, routes[i], steps[i]);
+            std::vector<int> regionPath;
+            for (const auto &visit : result.plans[i].regions)
+                regionPath.push_back(visit.region);
+            if (i < regionPaths_.size() && regionPath.size() > 1)
+                regionPaths_[i].push_back(std::move(regionPath));
         }
         useRegionGate_ = true;
         return true;

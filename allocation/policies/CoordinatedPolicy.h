@@ -40,6 +40,11 @@ namespace fleet
         {
             return regions_.get();
         }
+        /** \brief Per robot, the region path of every PM-CBS plan it was given, in order (for figures). */
+        const std::vector<std::vector<std::vector<int>>> &regionPaths() const
+        {
+            return regionPaths_;
+        }
         /** \brief Planning failures that fell back to independent paths. */
         int fallbacks() const
         {
@@ -82,6 +87,7 @@ namespace fleet
         bool useRegionGate_{false};
         int fallbacks_{0};
         int cellRepairs_{0};
+        std::vector<std::vector<std::vector<int>>> regionPaths_;
     };
 }  // namespace fleet
 

@@ -84,7 +84,8 @@ namespace fleet
                 // Policies that plan on regions show their region graph under the paths (the paper's Fig. 2).
                 const auto *coordinated = dynamic_cast<const CoordinatedPolicy *>(coordinator.get());
                 const FigureOverlay overlay = coordinated && coordinated->regionGraph()
-                                                  ? regionGraphOverlay(*coordinated->regionGraph())
+                                                  ? regionGraphOverlay(*coordinated->regionGraph(),
+                                                                       coordinated->regionPaths())
                                                   : FigureOverlay{};
                 drawEpisodeFigure(figure, world, result,
                                   policy + " - " + scenario.name + " - seed " + std::to_string(world.seed), overlay);

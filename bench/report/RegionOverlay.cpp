@@ -1,12 +1,44 @@
 #include "bench/report/RegionOverlay.h"
 
 #include <cairo.h>
+#include <cmath>
 
 namespace fleet
 {
-    FigureOverlay regionGraphOverlay(const planners::RegionGraph &graph)
+    namespace
     {
-        return [&graph](cairo_t *cr) {
+        void drawRegionPaths(cairo_t *cr, const planners::RegionGraph &graph,
+                             const std::vector<std::vector<std::vector<int>>> &regionPaths)
+        {
+            cairo_set_line_width(cr, 0.45);
+            cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+            cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+            for (std::size_t i = 0; i < regionPaths.size(); ++i)
+            {
+                double r, g, b;
+                robotColour(static_cast<int>(i), r, g, b);
+                cairo_set_source_rgba(cr, r, g, b, 0.22);
+                for (const auto &path : regionPaths[i])
+                {
+                    for (std::size_t k = 0; k < path.size(); ++k)
+                    {
+                        const Vec2 p = cellCentre(graph.region(path[k]).representative);
+                        if (k == 0)
+                            cairo_move_to(cr, p.x, p.y);
+                        else
+                            cairo_line_to(cr, p.x, p.y);
+                    }
+                    cairo_stroke(cr);
+                }
+            }
+            cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+        }
+    }  // namespace
+
+    FigureOverlay regionGraphOverlay(const planners::RegionGraph &graph,
+                                     std::vector<std::vector<std::vector<int>>> regionPaths)
+    {
+        return [&graph, regionPaths = std::move(regionPaths)](cairo_t *cr) {
             for (int y = 0; y < graph.height(); ++y)
                 for (int x = 0; x < graph.width(); ++x)
                 {
@@ -55,6 +87,7 @@ namespace fleet
                 cairo_arc(cr, a.x, a.y, 0.15, 0, 2 * M_PI);
                 cairo_fill(cr);
             }
+            drawRegionPaths(cr, graph, regionPaths);
         };
     }
 }  // namespace fleet
