@@ -16,6 +16,7 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/tools/benchmark/MachineSpecs.h>
 
+#include "bench/report/OfflineOptimum.h"
 #include "core/Episode.h"
 #include "core/Error.h"
 #include "fleet/Version.h"
@@ -129,6 +130,8 @@ namespace fleet
             p["position_rmse REAL"] = number(m.positionRmse);
             p["heading_rmse REAL"] = number(m.headingRmse);
             p["mean_nees REAL"] = number(m.meanNees);
+            p["offline_optimum REAL"] = real(r.offlineOptimum);
+            p["fraction_of_optimum REAL"] = real(r.fractionOfOptimum());
             return p;
         }
 
@@ -212,6 +215,8 @@ namespace fleet
         // speed up the next one's planning time. A world that cannot be built is the scenario's fault:
         // InputError propagates.
         const World world = buildWorld(scenario_, r.seed);
+        if (const auto optimum = offlineOptimum(world))
+            r.offlineOptimum = *optimum;
         const auto t0 = std::chrono::steady_clock::now();
         const double limit = options_.episodeTimeLimit;
         try
@@ -428,7 +433,8 @@ namespace fleet
                 {"planning_time REAL", &m.planningTime},
                 {"position_rmse REAL", &m.positionRmse},
                 {"heading_rmse REAL", &m.headingRmse},
-                {"mean_nees REAL", &m.meanNees}};
+                {"mean_nees REAL", &m.meanNees},
+                {"offline_optimum REAL", &r.offlineOptimum}};
             m.finishStep = -1;  // NULL in the log: some task was unresolved
             m.meanNees = std::numeric_limits<double>::quiet_NaN();
             try

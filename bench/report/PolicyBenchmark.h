@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 #include <ostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,14 @@ namespace fleet
         double wallTime{0.0};    ///< seconds for building the coordinator and running the episode
         double memory{0.0};      ///< process resident memory (MB) at the end of the run
         std::string error;       ///< what() of the exception of a crashed run
+        /** \brief offlineOptimum() of the episode's world (the same for every policy); NaN when not computed. */
+        double offlineOptimum{std::numeric_limits<double>::quiet_NaN()};
+        /** \brief total utility / offline optimum of a completed run; NaN without a positive optimum. */
+        double fractionOfOptimum() const
+        {
+            return status == RunStatus::Completed && offlineOptimum > 0 ? metrics.totalUtility / offlineOptimum
+                                                                        : std::numeric_limits<double>::quiet_NaN();
+        }
     };
 
     /** \brief Runs read back from policy benchmark logs (several logs: the shards of one campaign). */

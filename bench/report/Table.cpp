@@ -122,17 +122,20 @@ namespace fleet
     std::vector<MetricSamples> tableRows(const std::vector<std::string> &policies,
                                          const std::vector<BenchmarkRun> &runs, bool timing)
     {
-        using Get = std::function<bool(const EpisodeMetrics &, double &)>;
+        using Get = std::function<bool(const BenchmarkRun &, double &)>;
         struct Row
         {
             MetricSamples samples;
             Get get;
         };
         auto always = [](double EpisodeMetrics::*field) {
-            return Get([field](const EpisodeMetrics &m, double &v) { return v = m.*field, true; });
+            return Get([field](const BenchmarkRun &r, double &v) { return v = r.metrics.*field, true; });
         };
         auto count = [](int EpisodeMetrics::*field) {
-            return Get([field](const EpisodeMetrics &m, double &v) { return v = m.*field, true; });
+            return Get([field](const BenchmarkRun &r, double &v) { return v = r.metrics.*field, true; });
+        };
+        auto finite = [](double (*of)(const BenchmarkRun &)) {
+            return Get([of](const BenchmarkRun &r, double &v) { return v = of(r), std::isfinite(v); });
         };
         std::vector<Row> rows = {
             {{"Tasks Completed", "tasks_completed", "tasks", 2, {}}, count(&EpisodeMetrics::tasksCompleted)},
@@ -145,8 +148,12 @@ namespace fleet
              always(&EpisodeMetrics::utilityPerDistance)},
             {{"Utility/Step", "utility_per_step", "utility per step", 4, {}}, always(&EpisodeMetrics::utilityPerStep)},
             {{"Finish step", "finish_step", "step", 1, {}},
-             Get([](const EpisodeMetrics &m, double &v) { return v = m.finishStep, m.finishStep >= 0; })},
+             Get([](const BenchmarkRun &r, double &v) { return v = r.metrics.finishStep, r.metrics.finishStep >= 0; })},
             {{"Deadline misses", "deadline_misses", "tasks", 2, {}}, count(&EpisodeMetrics::deadlineMisses)},
+            {{"Offline optimum", "offline_optimum", "expected utility", 1, {}},
+             finite([](const BenchmarkRun &r) { return r.offlineOptimum; })},
+            {{"Fraction of optimum", "fraction_of_optimum", "utility / offline optimum", 3, {}},
+             finite([](const BenchmarkRun &r) { return r.fractionOfOptimum(); })},
         };
         if (timing)
             rows.push_back({{"Planning time (s)", "planning_time", "s", 4, {}}, always(&EpisodeMetrics::planningTime)});
@@ -158,7 +165,7 @@ namespace fleet
                 for (const BenchmarkRun &r : runs)
                 {
                     double v = 0.0;
-                    if (r.policy == policies[p] && r.status == RunStatus::Completed && row.get(r.metrics, v))
+                    if (r.policy == policies[p] && r.status == RunStatus::Completed && row.get(r, v))
                         row.samples.perPolicy[p].push_back(v);
                 }
             out.push_back(std::move(row.samples));

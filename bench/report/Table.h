@@ -41,7 +41,7 @@ namespace fleet
 
     /** \brief The rows of Table I from benchmark runs: Tasks Completed, Total Utility, Total Distance,
         Collision events, Collision steps, Utility/Distance, Utility/Step, Finish step (episodes that resolved
-        every task), Deadline misses; with \e timing also the coordinator's planning time (wall clock, so not
+        every task), Deadline misses, Offline optimum and Fraction of optimum (episodes with an optimum); with \e timing also the coordinator's planning time (wall clock, so not
         reproducible). Only completed runs contribute. */
     std::vector<MetricSamples> tableRows(const std::vector<std::string> &policies,
                                          const std::vector<BenchmarkRun> &runs, bool timing);

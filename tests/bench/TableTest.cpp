@@ -76,17 +76,26 @@ TEST(Table, MarkdownHasOneRowPerMetricAndOneColumnPerPolicy)
     a.metrics.finishStep = 120;
     b.metrics.finishStep = -1;  // not all tasks resolved: left out of the finish-step row
     c.metrics.finishStep = 80;
+    a.offlineOptimum = 20;  // fraction 10 / 20
+    b.offlineOptimum = 40;  // fraction 30 / 40; c has no optimum: left out of both optimum rows
     crashed.status = RunStatus::Crashed;
     crashed.metrics.tasksCompleted = 99;  // must not count
+    crashed.offlineOptimum = 5;
     const std::vector<std::string> policies = {"p1", "p2"};
     const auto rows = tableRows(policies, {a, b, c, crashed}, false);
-    ASSERT_EQ(rows.size(), 9u);
+    ASSERT_EQ(rows.size(), 11u);
     EXPECT_EQ(rows[0].label, "Tasks Completed");
     EXPECT_EQ(rows[0].perPolicy[0], (std::vector<double>{2, 4}));
     EXPECT_EQ(rows[0].perPolicy[1], (std::vector<double>{5}));
     EXPECT_EQ(rows[7].label, "Finish step");
     EXPECT_EQ(rows[7].perPolicy[0], (std::vector<double>{120}));
-    EXPECT_EQ(tableRows(policies, {a}, true).size(), 10u);
+    EXPECT_EQ(rows[9].label, "Offline optimum");
+    EXPECT_EQ(rows[9].perPolicy[0], (std::vector<double>{20, 40}));
+    EXPECT_TRUE(rows[9].perPolicy[1].empty());
+    EXPECT_EQ(rows[10].label, "Fraction of optimum");
+    EXPECT_EQ(rows[10].perPolicy[0], (std::vector<double>{0.5, 0.75}));
+    EXPECT_TRUE(rows[10].perPolicy[1].empty());
+    EXPECT_EQ(tableRows(policies, {a}, true).size(), 12u);
 
     const std::string md = benchmarkTable("T", policies, {a, b, c, crashed}, false);
     // mean 3, s = sqrt(2), half = 12.7062047 * sqrt(2) / sqrt(2) = 12.706
