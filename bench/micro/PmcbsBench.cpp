@@ -63,10 +63,8 @@ namespace
     }
 
     void run(benchmark::State &state, const fleet::OccupancyGrid &grid, const std::vector<PmcbsRobot> &robots,
-             int cellsPerRobot = 4)
+             const fleet::planners::RegionGraphOptions &go = {})
     {
-        fleet::planners::RegionGraphOptions go;
-        go.cellsPerRobot = cellsPerRobot;
         const fleet::planners::RegionGraph graph(grid, go);
         fleet::planners::PmcbsOptions opt;
         opt.timeLimit = 1.0;
@@ -79,6 +77,8 @@ namespace
         state.counters["solved"] = result.status == fleet::planners::PmcbsStatus::Solved;
         state.counters["robots"] = static_cast<double>(robots.size());
         state.counters["regions"] = graph.regionCount();
+        state.counters["capacity"] = graph.capacitySum();
+        state.counters["cells_per_robot"] = graph.options().cellsPerRobot;
         state.counters["hl_expanded"] = static_cast<double>(result.highLevelExpanded);
         state.counters["ll_expanded"] = static_cast<double>(result.lowLevelExpanded);
         state.counters["makespan"] = result.makespan;
@@ -88,13 +88,26 @@ namespace
 static void BM_PmcbsDefaultWarehouse(benchmark::State &state)
 {
     static const auto grid = defaultWarehouse();
-    run(state, grid, randomRobots(grid, static_cast<int>(state.range(0)), 1), static_cast<int>(state.range(1)));
+    fleet::planners::RegionGraphOptions go;
+    go.cellsPerRobot = static_cast<int>(state.range(1));
+    run(state, grid, randomRobots(grid, static_cast<int>(state.range(0)), 1), go);
 }
 // Second argument: cells per robot of an open region's capacity (4 = the default; the default warehouse has only
-// 542 free cells, so 200 robots need denser regions).
+// 542 free cells, so 100 and 200 robots need denser regions: with 4, 200 robots exceed the capacity sum 128 and are
+// refused at once).
 BENCHMARK(BM_PmcbsDefaultWarehouse)
     ->ArgsProduct({{50, 100, 200}, {4, 2, 1}})
     ->Unit(benchmark::kMillisecond);
+
+// The default region options with the capacities sized for the fleet (RegionGraphOptions::fleetSize = K).
+static void BM_PmcbsDefaultWarehouseFleetSized(benchmark::State &state)
+{
+    static const auto grid = defaultWarehouse();
+    fleet::planners::RegionGraphOptions go;
+    go.fleetSize = static_cast<int>(state.range(0));
+    run(state, grid, randomRobots(grid, go.fleetSize, 1), go);
+}
+BENCHMARK(BM_PmcbsDefaultWarehouseFleetSized)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond);
 
 static void BM_PmcbsWarehouse10_20(benchmark::State &state)
 {

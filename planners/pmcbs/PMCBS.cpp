@@ -24,6 +24,7 @@ namespace fleet
             declareParam<int>("tile_size", this, &PMCBS::setTileSize, &PMCBS::getTileSize, "1:1:16");
             declareParam<int>("max_aisle_cells", this, &PMCBS::setMaxAisleCells, &PMCBS::getMaxAisleCells, "1:1:64");
             declareParam<int>("cells_per_robot", this, &PMCBS::setCellsPerRobot, &PMCBS::getCellsPerRobot, "1:1:16");
+            declareParam<bool>("fleet_sized", this, &PMCBS::setFleetSized, &PMCBS::getFleetSized, "0,1");
             declareParam<int>("margin", this, &PMCBS::setMargin, &PMCBS::getMargin, "0:1:4");
             declareParam<double>("focal_weight", this, &PMCBS::setFocalWeight, &PMCBS::getFocalWeight, "1.:0.1:10.");
             declareParam<bool>("interval_constraints", this, &PMCBS::setIntervalConstraints,
@@ -94,6 +95,8 @@ namespace fleet
             if (!goals || goals->size() != starts.size())
                 return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
             RegionGraphOptions ro = regionOptions_;
+            if (fleetSized_)
+                ro.fleetSize = static_cast<int>(starts.size());
             if (cellExact_)
                 ro = RegionGraphOptions{1, 1, 0, 1};  // every cell its own region of capacity 1
             auto graph = std::make_shared<const RegionGraph>(space.grid(), ro);
@@ -127,6 +130,9 @@ namespace fleet
                 case PmcbsStatus::Exhausted:
                     OMPL_INFORM("%s: %s", getName().c_str(), last_.message.c_str());
                     return ob::PlannerStatus::ABORT;
+                case PmcbsStatus::OverCapacity:
+                    OMPL_INFORM("%s: %s", getName().c_str(), last_.message.c_str());
+                    return ob::PlannerStatus::INVALID_START;
                 case PmcbsStatus::Solved:
                     break;
             }

@@ -65,6 +65,16 @@ namespace fleet
             {
                 return regionOptions_.cellsPerRobot;
             }
+            /** \brief Topometric graph (cell_exact = 0): size the open-region capacities for the fleet being planned
+                (RegionGraphOptions::fleetSize). */
+            void setFleetSized(bool v)
+            {
+                fleetSized_ = v;
+            }
+            bool getFleetSized() const
+            {
+                return fleetSized_;
+            }
             void setMargin(int v);
             int getMargin() const
             {
@@ -105,6 +115,7 @@ namespace fleet
 
         private:
             bool cellExact_{true};
+            bool fleetSized_{false};
             RegionGraphOptions regionOptions_;
             PmcbsOptions options_;
             PmcbsResult last_;

@@ -140,6 +140,16 @@ namespace fleet
                     return false;
                 }
                 bool preCheck(PmcbsResult &result);
+                /** Why a search may be slow: the fleet fills the regions beyond the fleet-sized headroom. */
+                std::string crowdingNote() const
+                {
+                    const int capacity = graph_.capacitySum();
+                    if (capacity >= graph_.options().capacityHeadroom * static_cast<double>(robots_.size()))
+                        return "";
+                    return " (" + std::to_string(robots_.size()) + " robots in regions holding " +
+                           std::to_string(capacity) + ": a graph sized for the fleet, RegionGraphOptions::fleetSize, "
+                           "leaves more room)";
+                }
                 void finish(const CtNode &node, PmcbsResult &result) const;
 
                 const RegionGraph &graph_;
@@ -219,6 +229,16 @@ namespace fleet
                         }
                     }
                 }
+                const int capacity = graph_.capacitySum();
+                if (static_cast<int>(robots_.size()) > capacity)
+                {
+                    result.status = PmcbsStatus::OverCapacity;
+                    result.message = std::to_string(robots_.size()) + " robots exceed the capacity sum " +
+                                     std::to_string(capacity) + " of the region graph (cells per robot " +
+                                     std::to_string(graph_.options().cellsPerRobot) +
+                                     "); size it for the fleet (RegionGraphOptions::fleetSize)";
+                    return false;
+                }
                 return true;
             }
 
@@ -292,7 +312,7 @@ namespace fleet
                     if (outOfTime())
                     {
                         result.status = PmcbsStatus::Timeout;
-                        result.message = "time limit reached";
+                        result.message = "time limit reached" + crowdingNote();
                         break;
                     }
                     const int oldMin = open.begin()->first;
@@ -355,6 +375,8 @@ namespace fleet
                     return "unsolvable";
                 case PmcbsStatus::Exhausted:
                     return "exhausted";
+                case PmcbsStatus::OverCapacity:
+                    return "over capacity";
             }
             return "?";
         }

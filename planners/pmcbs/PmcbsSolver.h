@@ -59,7 +59,11 @@ namespace fleet
             Solved,
             Timeout,     ///< the time limit or the termination condition fired first
             Unsolvable,  ///< proved: a goal cannot be reached, or goals held forever overfill a region
-            Exhausted    ///< no node left; with intervalConstraints this is no proof of unsolvability
+            Exhausted,   ///< no node left; with intervalConstraints this is no proof of unsolvability
+            /** \brief Not searched: more robots than the regions hold at once (RegionGraph::capacitySum()), so the
+                start configuration already overfills them; size the graph for the fleet
+                (RegionGraphOptions::fleetSize) or lower its cellsPerRobot. */
+            OverCapacity
         };
 
         const char *pmcbsStatusName(PmcbsStatus status);
@@ -99,7 +103,8 @@ namespace fleet
             the planning grid), with a safe-interval low level that honours the constraints, a priority order that
             orders the root plans and the branching, and the grid refinement of each robot's region sequence into
             timed cells. \e stop, when given, is polled between high-level expansions (an OMPL termination
-            condition). Throws InputError for starts or goals that are blocked or outside the grid, and for two
+            condition). A fleet larger than the graph's capacity sum is refused at once (OverCapacity). Throws
+            InputError for starts or goals that are blocked or outside the grid, and for two
             robots that start on the same cell. */
         PmcbsResult solvePmcbs(const RegionGraph &graph, const std::vector<PmcbsRobot> &robots,
                                const PmcbsOptions &options = {}, const std::function<bool()> &stop = {});

@@ -93,11 +93,12 @@ namespace fleet
           : width_(grid.width()), height_(grid.height()), options_(options)
         {
             if (options.tileSize < 1 || options.maxAisleCells < 1 || options.junctionMaxCells < 0 ||
-                options.cellsPerRobot < 1)
+                options.cellsPerRobot < 1 || options.fleetSize < 0 || !(options.capacityHeadroom > 0.0))
                 throw InputError("region graph options", "tileSize, maxAisleCells and cellsPerRobot must be >= 1, "
-                                                         "junctionMaxCells >= 0");
+                                                         "junctionMaxCells and fleetSize >= 0, capacityHeadroom > 0");
             classifyAndLabel(grid);
             finishRegions(grid);
+            sizeCapacities();
             buildEdges(grid);
         }
 
@@ -183,13 +184,35 @@ namespace fleet
                         reg.representative = grid.cellAt(c);
                     }
                 }
-                const int size = static_cast<int>(reg.cells.size());
-                reg.capacity = reg.kind == RegionKind::Open ? std::max(1, size / options_.cellsPerRobot) : 1;
                 reg.span = 0;
                 for (int c : reg.cells)
                     reg.span = std::max(reg.span, eccentricity(c, static_cast<int>(r), width_, height_, label_,
                                                                dist, queue));
             }
+        }
+
+        void RegionGraph::sizeCapacities()
+        {
+            auto capacityAt = [this](int cellsPerRobot) {
+                for (auto &reg : regions_)
+                    reg.capacity = reg.kind == RegionKind::Open
+                                       ? std::max(1, static_cast<int>(reg.cells.size()) / cellsPerRobot)
+                                       : 1;
+                return capacitySum();
+            };
+            const double needed = options_.capacityHeadroom * options_.fleetSize;
+            int c = options_.cellsPerRobot;
+            while (capacityAt(c) < needed && c > 1)
+                --c;
+            options_.cellsPerRobot = c;
+        }
+
+        int RegionGraph::capacitySum() const
+        {
+            int sum = 0;
+            for (const auto &r : regions_)
+                sum += r.capacity;
+            return sum;
         }
 
         void RegionGraph::buildEdges(const OccupancyGrid &grid)

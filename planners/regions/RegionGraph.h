@@ -35,6 +35,13 @@ namespace fleet
             int junctionMaxCells{4};
             /** \brief Capacity of an open region = max(1, cells / cellsPerRobot). */
             int cellsPerRobot{4};
+            /** \brief Fleet the capacities are sized for (0 = none: cellsPerRobot as given). When > 0, the graph uses
+                the largest cells-per-robot c <= cellsPerRobot at which the capacities sum to at least
+                capacityHeadroom x fleetSize (c = 1 when none does), so a dense fleet gets denser open regions;
+                options() then reports c as cellsPerRobot. The segmentation does not depend on it. */
+            int fleetSize{0};
+            /** \brief How many times the fleet the fleet-sized capacities hold together (see fleetSize). */
+            double capacityHeadroom{2.0};
         };
 
         /** \brief One region of the topometric map of paper §III-C. */
@@ -108,6 +115,8 @@ namespace fleet
             /** \brief The edge r -> s, or nullptr when they are not adjacent. */
             const RegionEdge *edge(int r, int s) const;
             std::size_t edgeCount() const;
+            /** \brief Sum of the region capacities: at most this many robots fit in the regions at once. */
+            int capacitySum() const;
             int width() const
             {
                 return width_;
@@ -126,6 +135,7 @@ namespace fleet
         private:
             void classifyAndLabel(const OccupancyGrid &grid);
             void finishRegions(const OccupancyGrid &grid);
+            void sizeCapacities();
             void buildEdges(const OccupancyGrid &grid);
 
             int width_{0};

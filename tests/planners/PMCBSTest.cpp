@@ -2,11 +2,15 @@
 // (tests/planners/support/RegionChecks), constraint honouring of the low level, priorities, determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <random>
 #include <set>
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/Inflation.h"
+#include "core/WarehouseGenerator.h"
 #include "core/io/MapIO.h"
 #include "planners/pmcbs/PmcbsSolver.h"
 #include "planners/pmcbs/RegionSipp.h"
@@ -66,8 +70,12 @@ namespace
                 ASSERT_EQ(p.cells[k].t, p.cells[k - 1].t + 1) << "one cell per step";
             // The robot does not leave its start cell before its earliest start.
             for (const auto &c : p.cells)
+            {
                 if (c.t <= robots[i].earliestStart)
+                {
                     EXPECT_EQ(c.cell, robots[i].start);
+                }
+            }
             // The cells agree with the region plan: at every step the robot is in the region the plan says.
             for (const auto &c : p.cells)
             {
@@ -113,6 +121,27 @@ namespace
                 last = t;
             }
         }
+    }
+
+    /** \e k robots on distinct random free cells (starts and goals shuffled separately, fixed seed). */
+    std::vector<PmcbsRobot> randomRobots(const OccupancyGrid &grid, int k, unsigned seed)
+    {
+        std::vector<Cell> cells;
+        for (int y = 0; y < grid.height(); ++y)
+            for (int x = 0; x < grid.width(); ++x)
+                if (grid.free(x, y))
+                    cells.push_back({x, y});
+        std::mt19937 rng(seed);
+        auto starts = cells, goals = cells;
+        std::shuffle(starts.begin(), starts.end(), rng);
+        std::shuffle(goals.begin(), goals.end(), rng);
+        std::vector<PmcbsRobot> out(static_cast<std::size_t>(k));
+        for (std::size_t i = 0; i < out.size(); ++i)
+        {
+            out[i].start = starts[i];
+            out[i].goal = goals[i];
+        }
+        return out;
     }
 
     // Two rooms joined by a one-wide corridor (an aisle of capacity 1).
@@ -214,7 +243,9 @@ TEST(PMCBS, LowLevelHonoursConstraints)
             EXPECT_TRUE(crossed);
             // With the aisle closed until `until`, the earliest arrival is bounded below by it.
             if (until > 5)
+            {
                 EXPECT_GE(plan.back().tIn, until);
+            }
         }
 }
 
@@ -324,6 +355,86 @@ TEST(PMCBS, ReportsUnsolvableInstancesQuickly)
     PmcbsOptions opt;
     opt.holdGoalForever = true;
     EXPECT_EQ(solvePmcbs(line, two, opt).status, PmcbsStatus::Unsolvable);
+}
+
+TEST(PMCBS, DenseFleetsOnFleetSizedGraphsAreRegionTimeConflictFree)
+{
+    // A small warehouse floor (80 free cells): shelf blocks between 2-wide aisles (open regions) and one-wide rows
+    // (aisles of capacity 1), filled up to one robot per 2 free cells, with services, staggered starts and
+    // deadlines.
+    const auto grid = fromRows({"@@@@@@@@@@@@@@@@",
+                                "@..............@",
+                                "@..@@@..@@@..@@@",
+                                "@..@@@..@@@..@@@",
+                                "@..............@",
+                                "@..............@",
+                                "@@@..@@@..@@@..@",
+                                "@@@..@@@..@@@..@",
+                                "@..............@",
+                                "@@@@@@@@@@@@@@@@"});
+    for (int k : {10, 30, 40})
+    {
+        RegionGraphOptions go;
+        go.fleetSize = k;
+        const RegionGraph graph(grid, go);
+        auto robots = randomRobots(grid, k, 5);
+        for (std::size_t i = 0; i < robots.size(); ++i)
+        {
+            robots[i].service = static_cast<int>(i % 3);
+            robots[i].earliestStart = static_cast<int>(i % 4);
+            robots[i].deadline = 50.0 + static_cast<double>((i * 7) % 11);
+        }
+        PmcbsOptions opt;
+        opt.timeLimit = 30.0;
+        SCOPED_TRACE("robots " + std::to_string(k));
+        expectConflictFree(grid, graph, robots, solvePmcbs(graph, robots, opt), opt.margin);
+    }
+}
+
+TEST(PMCBS, TwoHundredRobotsOnTheDefaultWarehouse)
+{
+    fleet::WarehouseParams p;  // data/default.yaml's generator, inflated by r_rob = 0.4 as the episode loop does
+    p.seed = 7;
+    const auto grid = inflate(generateWarehouse(p).grid, 0.4);
+    for (int k : {100, 200})
+    {
+        RegionGraphOptions go;
+        go.fleetSize = k;
+        const RegionGraph graph(grid, go);
+        const auto robots = randomRobots(grid, k, 1);
+        PmcbsOptions opt;
+        opt.timeLimit = 30.0;
+        SCOPED_TRACE("robots " + std::to_string(k));
+        expectConflictFree(grid, graph, robots, solvePmcbs(graph, robots, opt), opt.margin);
+    }
+}
+
+TEST(PMCBS, FleetBeyondTheCapacitySumIsRefusedAtOnce)
+{
+    const auto grid = fromRows(kRooms);
+    RegionGraphOptions go;
+    go.tileSize = 3;
+    const RegionGraph graph(grid, go);
+    int capacity = 0;
+    for (const auto &r : graph.regions())
+        capacity += r.capacity;
+    ASSERT_LT(capacity, grid.freeCount());
+    // One robot more than the regions hold: refused before any search (the stop would end a search at once).
+    const auto over = randomRobots(grid, capacity + 1, 3);
+    const auto refused = solvePmcbs(graph, over, {}, [] { return true; });
+    EXPECT_EQ(refused.status, PmcbsStatus::OverCapacity);
+    EXPECT_NE(refused.message.find("capacity sum " + std::to_string(capacity)), std::string::npos) << refused.message;
+    EXPECT_EQ(refused.highLevelExpanded, 0u);
+    EXPECT_TRUE(refused.plans.empty());
+    // As many robots as the regions hold are searched (here stopped at once).
+    const auto full = randomRobots(grid, capacity, 3);
+    EXPECT_EQ(solvePmcbs(graph, full, {}, [] { return true; }).status, PmcbsStatus::Timeout);
+    // The same fleet on a graph sized for it is planned.
+    go.fleetSize = capacity + 1;
+    const RegionGraph sized(grid, go);
+    PmcbsOptions opt;
+    opt.timeLimit = 30.0;
+    expectConflictFree(grid, sized, over, solvePmcbs(sized, over, opt), opt.margin);
 }
 
 TEST(PMCBS, TimesOutOnRequest)
@@ -441,4 +552,50 @@ TEST(PMCBS, PlannerKeepsRegionPathsOverTheRegionTimeSpace)
         timed.push_back(tc);
     }
     EXPECT_TRUE(test::regionTimeConflicts(p.grid, graph, timed, 1).empty());
+}
+
+TEST(PMCBS, PlannerSizesTheTopometricGraphForTheFleetOnRequest)
+{
+    // 20 agents on 8 x 8 open floor: four 4 x 4 regions of capacity 4 cannot keep these goals forever (more than 4
+    // in one region), so without fleet sizing the planner refuses the problem; sized for 20 robots the regions hold
+    // one robot per cell.
+    MapfProblem p;
+    p.grid = readMovingAiMap(test::sharedPath("benchmarks/movingai/maps/empty-8-8.map"));
+    for (const auto &r : scenRobots("empty-8-8-even-10.scen", 20))
+    {
+        p.starts.push_back(r.start);
+        p.goals.push_back(r.goal);
+    }
+    ASSERT_EQ(p.starts.size(), 20u);
+    for (bool sized : {false, true})
+    {
+        const auto problem = makeOmplProblem(p, PlannerSpace::Joint);
+        auto planner = std::make_shared<PMCBS>(problem.si);
+        ASSERT_TRUE(planner->params().setParam("cell_exact", "0"));
+        ASSERT_TRUE(planner->params().setParam("fleet_sized", sized ? "1" : "0"));
+        planner->setProblemDefinition(problem.pdef);
+        planner->setup();
+        const auto status = planner->solve(ob::timedPlannerTerminationCondition(30.0));
+        if (!sized)
+        {
+            EXPECT_EQ(status, ob::PlannerStatus::INVALID_GOAL);
+            EXPECT_EQ(planner->getLastResult().status, PmcbsStatus::Unsolvable);
+            EXPECT_EQ(planner->getLastResult().highLevelExpanded, 0u);
+            continue;
+        }
+        ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+        RegionGraphOptions go;
+        go.cellsPerRobot = 1;
+        const RegionGraph graph(p.grid, go);
+        std::vector<test::TimedCells> timed;
+        for (const auto &plan : planner->getLastResult().plans)
+        {
+            test::TimedCells tc;
+            for (const auto &c : plan.cells)
+                tc.cells.push_back(c.cell);
+            tc.hold = 1000;  // goals held "forever"
+            timed.push_back(tc);
+        }
+        EXPECT_TRUE(test::regionTimeConflicts(p.grid, graph, timed, 1).empty());
+    }
 }

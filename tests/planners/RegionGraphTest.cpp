@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "core/Error.h"
 #include "core/Inflation.h"
 #include "core/WarehouseGenerator.h"
 #include "core/io/MapIO.h"
@@ -183,4 +184,88 @@ TEST(RegionGraph, InvariantsOnGeneratedWarehouses)
                 }
             }
         }
+}
+
+namespace
+{
+    /** Capacity sum at \e cellsPerRobot, recomputed from the regions' kinds and sizes (the definition in
+        docs/planners-regions.md: open regions max(1, cells / cellsPerRobot), the others 1). */
+    int capacityAt(const RegionGraph &graph, int cellsPerRobot)
+    {
+        int sum = 0;
+        for (const auto &r : graph.regions())
+            sum += r.kind == RegionKind::Open ? std::max(1, static_cast<int>(r.cells.size()) / cellsPerRobot) : 1;
+        return sum;
+    }
+}  // namespace
+
+TEST(RegionGraph, FleetSizedCapacitiesOnOpenFloor)
+{
+    // 10 x 7 open floor in 4 x 4 tiles: tiles of 16, 16, 8 cells (rows 0..3) and 12, 12, 6 (rows 4..6).
+    // Capacity sums by hand: 4 cells per robot 17, 3 -> 22, 2 -> 35, 1 -> 70.
+    const OccupancyGrid grid(10, 7);
+    const std::vector<std::pair<int, int>> fleetToCellsPerRobot = {{0, 4}, {8, 4}, {9, 3}, {11, 3}, {12, 2},
+                                                                   {17, 2}, {18, 1}, {35, 1}, {60, 1}};
+    for (const auto &c : fleetToCellsPerRobot)
+    {
+        RegionGraphOptions opt;
+        opt.fleetSize = c.first;
+        const RegionGraph graph(grid, opt);
+        expectValid(grid, graph, "fleet " + std::to_string(c.first));
+        EXPECT_EQ(graph.options().cellsPerRobot, c.second) << "fleet " << c.first;
+        EXPECT_EQ(graph.regionCount(), 6);
+    }
+    const std::vector<std::pair<int, int>> sums = {{4, 17}, {3, 22}, {2, 35}, {1, 70}};
+    for (const auto &c : sums)
+    {
+        RegionGraphOptions opt;
+        opt.cellsPerRobot = c.first;
+        EXPECT_EQ(RegionGraph(grid, opt).capacitySum(), c.second) << c.first << " cells per robot";
+    }
+    // Headroom 1: the capacities only have to hold the fleet itself.
+    RegionGraphOptions opt;
+    opt.capacityHeadroom = 1.0;
+    opt.fleetSize = 17;
+    EXPECT_EQ(RegionGraph(grid, opt).options().cellsPerRobot, 4);
+    opt.fleetSize = 18;
+    EXPECT_EQ(RegionGraph(grid, opt).options().cellsPerRobot, 3);
+}
+
+TEST(RegionGraph, FleetSizedCapacitiesOnTheDefaultWarehouse)
+{
+    fleet::WarehouseParams p;
+    p.seed = 7;
+    const auto grid = fleet::inflate(fleet::generateWarehouse(p).grid, 0.4);
+    const RegionGraph plain(grid);
+    for (int fleet : {1, 30, 64, 65, 100, 150, 200, 300, 542})
+    {
+        RegionGraphOptions opt;
+        opt.fleetSize = fleet;
+        const RegionGraph graph(grid, opt);
+        const std::string what = "fleet " + std::to_string(fleet);
+        expectValid(grid, graph, what);
+        // Same segmentation as without a fleet size; only the capacities differ.
+        ASSERT_EQ(graph.regionCount(), plain.regionCount()) << what;
+        for (int i = 0; i < grid.cellCount(); ++i)
+            EXPECT_EQ(graph.regionOfIndex(i), plain.regionOfIndex(i)) << what;
+        const int c = graph.options().cellsPerRobot;
+        EXPECT_EQ(graph.capacitySum(), capacityAt(graph, c)) << what;
+        // The largest cells-per-robot up to 4 whose capacities hold twice the fleet (1 when none does).
+        EXPECT_TRUE(capacityAt(graph, c) >= 2 * fleet || c == 1) << what;
+        if (c < 4)
+        {
+            EXPECT_LT(capacityAt(graph, c + 1), 2 * fleet) << what;
+        }
+    }
+}
+
+TEST(RegionGraph, RejectsBadCapacityOptions)
+{
+    const OccupancyGrid grid(6, 6);
+    RegionGraphOptions opt;
+    opt.fleetSize = -1;
+    EXPECT_THROW(RegionGraph(grid, opt), fleet::InputError);
+    opt.fleetSize = 10;
+    opt.capacityHeadroom = 0.0;
+    EXPECT_THROW(RegionGraph(grid, opt), fleet::InputError);
 }
