@@ -17,6 +17,8 @@ namespace fleet
     {
         constexpr int kParkSteps = 100000;  // a parked robot holds its cell until the next plan
         constexpr double kPlanningTimeLimit = 1.0;
+        /** Beyond delta_min, how far another robot must be from a cell's centre before a robot enters it. */
+        constexpr double kClearanceMargin = 0.05;
 
         /** True when the timed cell paths (one cell per step) put two robots in one cell at one step or swap two
             robots across an edge. A robot stays on its last cell for \e hold[i] steps after its path ends. */
@@ -313,6 +315,7 @@ namespace fleet
                 p.times.push_back(snap.time + steps[i][k] / v);
             out[i] = std::move(p);
         }
+        routes_ = routes;
         const OccupancyGrid *grid = &world_->planning;
         cellGate_.setPlans(routes, steps, [grid](const Cell &c) { return grid->index(c); },
                            std::vector<int>(static_cast<std::size_t>(grid->cellCount()), 1));
@@ -327,13 +330,32 @@ namespace fleet
         return out;
     }
 
+    bool CoordinatedPolicy::clearOfOthers(int robot, std::size_t index, const Snapshot &snap) const
+    {
+        // The plan's order assumes every robot sits in one cell; a robot caught between two cells by a new plan
+        // still covers the edge of the other one while it returns to its start cell's centre. Entering a cell is
+        // therefore also held while another robot's belief is within delta_min (plus a margin for the
+        // entering robot's tracking error) of the cell's centre.
+        const auto &route = routes_[static_cast<std::size_t>(robot)];
+        const std::size_t k = index + (route.size() > 1 ? 1 : 0);
+        if (k >= route.size())
+            return true;
+        const Vec2 c = cellCentre(route[k]);
+        const double clearance = world_->scenario.limits.deltaMin + kClearanceMargin;
+        for (std::size_t j = 0; j < snap.robots.size(); ++j)
+            if (static_cast<int>(j) != robot &&
+                std::hypot(snap.robots[j].belief.mean.x() - c.x, snap.robots[j].belief.mean.y() - c.y) < clearance)
+                return false;
+        return true;
+    }
+
     bool CoordinatedPolicy::mayProceed(int robot, std::size_t index, const Snapshot &snap)
     {
         std::vector<std::size_t> progress;
         progress.reserve(snap.robots.size());
         for (const RobotView &r : snap.robots)
             progress.push_back(r.waypoint);
-        if (!cellGate_.admits(robot, index, progress) ||
+        if (!clearOfOthers(robot, index, snap) || !cellGate_.admits(robot, index, progress) ||
             (useRegionGate_ && !regionGate_.admits(robot, index, progress)))
             return false;
         cellGate_.grant(robot, index);

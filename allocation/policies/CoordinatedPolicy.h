@@ -82,6 +82,9 @@ namespace fleet
         const World *world_{nullptr};
         std::unique_ptr<allocation::Allocator> allocator_;
         std::unique_ptr<planners::RegionGraph> regions_;
+        bool clearOfOthers(int robot, std::size_t index, const Snapshot &snapshot) const;
+
+        std::vector<std::vector<Cell>> routes_;  ///< the current plan's cells per robot (start cell first)
         ExecutionGate cellGate_;    ///< one robot per cell, in the plan's order
         ExecutionGate regionGate_;  ///< region capacities, in the plan's order (when the region plan is executed)
         bool useRegionGate_{false};

@@ -1,0 +1,59 @@
+// The coordinated policy's execution gate holds a robot out of a cell while another robot's belief is still
+// within delta_min of the cell's centre, whatever the plan's order says.
+#include <gtest/gtest.h>
+
+#include "allocation/policies/CoordinatedPolicy.h"
+
+namespace
+{
+    /** Corridor y = 1 (x = 1..5) with a one-cell pocket (3, 2) above the middle. Robot 0 starts at (1, 1) and
+        serves a task at (5, 1); robot 1 starts in the pocket and serves a task there released at t = 100. */
+    fleet::World pocketWorld()
+    {
+        fleet::World w;
+        w.grid = fleet::OccupancyGrid(7, 4);
+        for (int y = 0; y < 4; ++y)
+            for (int x = 0; x < 7; ++x)
+                w.grid.setBlocked(x, y, !(y == 1 && x >= 1 && x <= 5) && !(x == 3 && y == 2));
+        w.planning = w.grid;
+        w.travel = std::make_unique<fleet::TravelTimes>(w.planning, 1.0);
+        w.starts = {{1.5, 1.5, 0.0}, {3.5, 2.5, 0.0}};
+        w.tasks = {fleet::Task{0, {5, 1}, 0.0, 1000.0, 1.0, 10.0, 1.0},
+                   fleet::Task{1, {3, 2}, 100.0, 1000.0, 1.0, 10.0, 1.0}};
+        return w;
+    }
+
+    fleet::Snapshot snapshotAt(const fleet::World &w, const std::vector<fleet::Vec2> &beliefs)
+    {
+        fleet::Snapshot s;
+        s.tasks = {fleet::TaskStatus::Open, fleet::TaskStatus::Open};
+        s.holder = {-1, -1};
+        for (std::size_t i = 0; i < beliefs.size(); ++i)
+        {
+            fleet::RobotView v;
+            v.belief.mean << beliefs[i].x, beliefs[i].y, w.starts[i].theta;
+            v.belief.covariance = Eigen::Matrix3d::Identity() * 1e-4;
+            s.robots.push_back(v);
+        }
+        return s;
+    }
+}  // namespace
+
+TEST(CoordinatedPolicy, EntryWaitsUntilNoOtherRobotIsWithinDeltaMinOfTheCell)
+{
+    const fleet::World w = pocketWorld();
+    fleet::CoordinatedPolicy policy("scoba-cbs", "scoba", "PMCBS");
+    policy.reset(w);
+    const auto plans = policy.plan(snapshotAt(w, {{1.5, 1.5}, {3.5, 2.5}}));
+    ASSERT_TRUE(plans[0].has_value());
+    ASSERT_GE(plans[0]->waypoints.size(), 4u);
+    EXPECT_DOUBLE_EQ(plans[0]->waypoints[1].x, 3.5);  // waypoint 1 is the corridor cell below the pocket
+    EXPECT_DOUBLE_EQ(plans[0]->waypoints[1].y, 1.5);
+    // Robot 0 is granted (2, 1). Robot 1, by the plan in its pocket, has slid to (3.5, 2.1): 0.6 from the centre
+    // of (3, 1), less than delta_min = 0.8 + 0.05, so robot 0 must not enter (3, 1) ...
+    EXPECT_TRUE(policy.mayProceed(0, 0, snapshotAt(w, {{1.5, 1.5}, {3.5, 2.5}})));
+    EXPECT_FALSE(policy.mayProceed(0, 1, snapshotAt(w, {{2.5, 1.5}, {3.5, 2.1}})));
+    EXPECT_FALSE(policy.mayProceed(0, 1, snapshotAt(w, {{2.5, 1.5}, {3.5, 2.3}})));  // 0.8 < 0.85
+    // ... until it is back near its cell's centre (1.0 away).
+    EXPECT_TRUE(policy.mayProceed(0, 1, snapshotAt(w, {{2.5, 1.5}, {3.5, 2.45}})));
+}
