@@ -198,6 +198,128 @@ namespace fleet
                 return n;
             }
 
+            /** The routes (task indices in order) of a route-based result, one per robot index. */
+            std::vector<std::vector<int>> routesOf(const AllocationProblem &problem, const AllocationResult &result)
+            {
+                std::vector<std::vector<int>> routes(problem.robotCount());
+                for (const RobotAssignment &a : result.assignments)
+                    for (const PlannedTask &t : a.plan)
+                        routes[static_cast<std::size_t>(problem.robotIndex(a.robot))].push_back(
+                            problem.taskIndex(t.task));
+                return routes;
+            }
+
+            /** A node whose robots are each allowed exactly the tasks of their route: conflict-free. */
+            SearchNode routeNode(const std::vector<std::vector<int>> &routes, std::size_t taskCount,
+                                 scoba::PolicySearch &search)
+            {
+                SearchNode n;
+                for (std::size_t i = 0; i < routes.size(); ++i)
+                {
+                    TaskSet own(taskCount);
+                    for (int j : routes[i])
+                        own.set(static_cast<std::size_t>(j));
+                    n.allowed.push_back(own);
+                    n.values.push_back(search.value(i, own));
+                    n.used.push_back(search.used(i, own));
+                }
+                n.total = sum(n.values);
+                return n;
+            }
+
+            /** True when the nominal schedule of \e route (nominal travel, every attempt succeeding) is on time. */
+            bool nominallyOnTime(const AllocationProblem &problem, std::size_t robot, const std::vector<int> &route)
+            {
+                const double scale = problem.model().outcomes()[problem.model().nominalIndex()].scale;
+                double t = problem.robotStartTime(robot);
+                for (std::size_t k = 0; k < route.size(); ++k)
+                {
+                    const std::size_t j = static_cast<std::size_t>(route[k]);
+                    const double tau = k == 0 ? problem.robotToTask(robot, j)
+                                              : problem.taskToTask(static_cast<std::size_t>(route[k - 1]), j);
+                    const Task &task = problem.task(j);
+                    const double start = std::max(task.release, t + scale * tau);
+                    if (start + task.duration > task.deadline)
+                        return false;
+                    t = start + task.duration;
+                }
+                return true;
+            }
+
+            /** Candidate set of a robot for the restricted search: the tasks of its route and every task that can be
+                inserted somewhere into that route keeping its nominal schedule on time (the insertion test of
+                CBBA, Choi, Brunet, How 2009). */
+            TaskSet insertable(const AllocationProblem &problem, std::size_t robot, const std::vector<int> &route,
+                               const TaskSet &feasible)
+            {
+                TaskSet out(problem.taskCount());
+                for (int j : route)
+                    out.set(static_cast<std::size_t>(j));
+                feasible.forEach([&](std::size_t j) {
+                    if (out.test(j))
+                        return;
+                    std::vector<int> longer = route;
+                    longer.insert(longer.begin(), static_cast<int>(j));
+                    for (std::size_t pos = 0; pos <= route.size(); ++pos)
+                    {
+                        if (pos > 0)
+                            std::swap(longer[pos - 1], longer[pos]);
+                        if (nominallyOnTime(problem, robot, longer))
+                        {
+                            out.set(j);
+                            return;
+                        }
+                    }
+                });
+                return out;
+            }
+
+            /** Root allowed sets: every task robot i can be on time for. If their exact solves need more than
+                \e budget states, the candidate sets insertable() of \e routes instead: returns true (restricted). */
+            bool solveRoot(SearchNode &root, const AllocationProblem &problem, scoba::PolicySearch &search,
+                           const std::vector<std::vector<int>> &routes, std::size_t budget, std::size_t cap)
+            {
+                bool restricted = false;
+                search.setStateCap(std::min(budget, cap));
+                try
+                {
+                    for (std::size_t i = 0; i < problem.robotCount(); ++i)
+                    {
+                        root.allowed.push_back(search.feasibleFromStart(i));
+                        root.values.push_back(search.value(i, root.allowed[i]));
+                        root.used.push_back(search.used(i, root.allowed[i]));
+                    }
+                }
+                catch (const scoba::StateCapReached &)
+                {
+                    restricted = true;
+                }
+                search.setStateCap(cap);
+                if (restricted)
+                {
+                    root = SearchNode();
+                    for (std::size_t i = 0; i < problem.robotCount(); ++i)
+                    {
+                        root.allowed.push_back(insertable(problem, i, routes[i], search.feasibleFromStart(i)));
+                        root.values.push_back(search.value(i, root.allowed[i]));
+                        root.used.push_back(search.used(i, root.allowed[i]));
+                    }
+                }
+                root.total = sum(root.values);
+                return restricted;
+            }
+
+            /** A route-based plan returned by SCoBA in place of its own, flagged. */
+            AllocationResult fallback(AllocationResult plan, const std::string &note)
+            {
+                plan.solver = "scoba";
+                plan.certified = false;
+                plan.budgetExhausted = true;
+                plan.gapBound = 0.0;
+                plan.note = note;
+                return plan;
+            }
+
             struct ByValue
             {
                 bool operator()(const SearchNode *a, const SearchNode *b) const
@@ -227,6 +349,11 @@ namespace fleet
                 [this] { return static_cast<double>(stateCap_); },
                 "hard limit on low-level states; reached before any conflict-free allocation: CBBA fallback");
             params_.declareParam(
+                "root_state_budget", [this](double v) { rootStateBudget_ = static_cast<std::size_t>(v); },
+                [this] { return static_cast<double>(rootStateBudget_); },
+                "low-level states for the exact root policies; beyond it the search is restricted to candidate "
+                "sets from CBBA's routes (never certified)");
+            params_.declareParam(
                 "time_budget", [this](double v) { setTimeBudget(v); }, [this] { return timeBudget_; },
                 "seconds before the repair (0 = none; not deterministic, use node_budget for reproducible runs)");
             params_.declareParam(
@@ -251,15 +378,11 @@ namespace fleet
             catch (const scoba::StateCapReached &)
             {
                 // The exact per-robot policies are out of reach: fall back to CBBA's plan, said so.
-                CbbaAllocator fallback;
-                AllocationResult result = fallback.allocate(problem);
-                result.solver = name();
-                result.certified = false;
-                result.budgetExhausted = true;
-                result.gapBound = 0.0;
-                result.note = "state_cap (" + std::to_string(stateCap_) +
-                              " low-level states) reached before a conflict-free allocation was known: CBBA fallback "
-                              "plan, gap unknown";
+                CbbaAllocator cbba;
+                AllocationResult result =
+                    fallback(cbba.allocate(problem), "state_cap (" + std::to_string(stateCap_) +
+                                                         " low-level states) reached before a conflict-free "
+                                                         "allocation was known: CBBA fallback plan, gap unknown");
                 result.lowLevelStates = stateCap_;
                 result.runtimeSeconds =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
@@ -276,18 +399,16 @@ namespace fleet
             const std::size_t n = problem.robotCount();
             const std::size_t m = problem.taskCount();
             scoba::PolicySearch search(problem);  // one memo per planning epoch, fresh every call (defect 10)
-            search.setStateCap(stateCap_);
+            // CBBA's plan: a conflict-free incumbent from the start, the candidate sets of the restricted search,
+            // and the floor of an uncertified result.
+            CbbaAllocator cbbaAllocator;
+            const AllocationResult cbba = cbbaAllocator.allocate(problem);
+            const std::vector<std::vector<int>> cbbaRoutes = routesOf(problem, cbba);
 
             std::vector<std::unique_ptr<SearchNode>> nodes;
             std::priority_queue<const SearchNode *, std::vector<const SearchNode *>, ByValue> open;
             auto root = std::make_unique<SearchNode>();
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                root->allowed.push_back(search.feasibleFromStart(i));
-                root->values.push_back(search.value(i, root->allowed[i]));
-                root->used.push_back(search.used(i, root->allowed[i]));
-            }
-            root->total = sum(root->values);
+            const bool restricted = solveRoot(*root, problem, search, cbbaRoutes, rootStateBudget_, stateCap_);
             root->conflicts = countConflicts(*root, m);
             std::unordered_set<std::vector<TaskSet>, AllowedHash> generated;
             generated.insert(root->allowed);
@@ -299,11 +420,11 @@ namespace fleet
             // Incumbent: the best conflict-free node known, from repairs of popped nodes (at expansion 0, 1, 2, 4,
             // ...) and from conflict-free children. Once no open node can beat it, it is optimal.
             SearchNode incumbent = priorityGreedy(*nodes.front(), m, search);
-
             auto offer = [&](const SearchNode &candidate) {
                 if (candidate.total > incumbent.total)
                     incumbent = candidate;
             };
+            offer(routeNode(cbbaRoutes, m, search));
             SearchNode final;
             std::size_t expanded = 0;
             double poppedBound = incumbent.total;  // value of the node being expanded
@@ -315,7 +436,7 @@ namespace fleet
                     if (open.empty() || open.top()->total <= incumbent.total + 1e-9 * (1.0 + std::abs(incumbent.total)))
                     {
                         final = incumbent;  // no open node can do better
-                        result.certified = true;
+                        result.certified = !restricted;
                         break;
                     }
                     const SearchNode *best = open.top();
@@ -324,7 +445,7 @@ namespace fleet
                     if (!findConflict(*best, m, conflict))
                     {
                         final = *best;
-                        result.certified = true;
+                        result.certified = !restricted;
                         break;
                     }
                     const bool outOfTime = timeBudget_ > 0.0 && elapsed() > timeBudget_;
@@ -385,6 +506,23 @@ namespace fleet
                               " high-level nodes: best conflict-free incumbent returned, not certified optimal";
             }
 
+            if (restricted)
+            {
+                result.gapBound = 0.0;
+                result.note = "exact root policies need more than root_state_budget (" +
+                              std::to_string(rootStateBudget_) +
+                              ") states: search restricted to the tasks insertable into each robot's CBBA route, "
+                              "not certified, gap unknown" +
+                              (result.note.empty() ? "" : "; " + result.note);
+            }
+            if (!result.certified && cbba.expectedUtility > final.total)
+            {
+                AllocationResult plan = fallback(cbba, "CBBA plan, better than the best conflict-free SCoBA policies "
+                                                       "found within the budgets; gap unknown");
+                plan.lowLevelStates = search.statesSolved();
+                plan.runtimeSeconds = elapsed();
+                return plan;
+            }
             for (std::size_t i = 0; i < n; ++i)
             {
                 RobotAssignment a;

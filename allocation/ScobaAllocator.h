@@ -70,6 +70,7 @@ namespace fleet
             std::size_t nodeBudget_{20000};
             std::size_t stateCap_{400000};
             std::size_t stateBudget_{40000};
+            std::size_t rootStateBudget_{20000};
             double timeBudget_{0.0};  ///< seconds, 0 = none
             bool policyTrees_{false};
             bool strongBranching_{true};

@@ -83,6 +83,7 @@ namespace fleet
                         prefixSets_[l].push_back(prefix);
                     }
                 }
+                buildCapacityBound();
             }
 
             const TaskSet &PolicySearch::possiblyOnTimeSet(int loc, double t) const
@@ -160,74 +161,197 @@ namespace fleet
                 return out;
             }
 
+            void PolicySearch::buildCapacityBound()
+            {
+                // A task i can precede j only if the earliest the robot can leave i (a failure revealed at
+                // r_i + Delta^f_i, or a late arrival after d_i - Delta_i) plus the fastest leg still lets j start by
+                // d_j - Delta_j. Robot starts may always precede.
+                const std::size_t n = problem_.robotCount(), m = problem_.taskCount();
+                const double fast = problem_.model().fastestScale();
+                fastestLegIn_.assign(m, std::numeric_limits<double>::infinity());
+                for (std::size_t j = 0; j < m; ++j)
+                {
+                    const Task &tj = problem_.task(j);
+                    for (std::size_t i = 0; i < n; ++i)
+                        fastestLegIn_[j] = std::min(fastestLegIn_[j], fast * problem_.robotToTask(i, j));
+                    for (std::size_t i = 0; i < m; ++i)
+                    {
+                        const Task &ti = problem_.task(i);
+                        const double leave = std::min(ti.release + problem_.failureDuration(i), ti.deadline - ti.duration);
+                        const double leg = fast * problem_.taskToTask(i, j);
+                        if (i != j && leave + leg <= tj.deadline - tj.duration + 1e-9 * (1.0 + std::abs(tj.deadline)))
+                            fastestLegIn_[j] = std::min(fastestLegIn_[j], leg);
+                    }
+                    if (!std::isfinite(fastestLegIn_[j]))
+                        fastestLegIn_[j] = 0.0;  // j can only come first: no leg is charged (weaker, admissible)
+                }
+                const std::size_t profiles = problem_.hasRobotSpecificSuccess() ? n : 1;
+                ratioOrder_.assign(profiles, {});
+                weight_.assign(profiles, std::vector<double>(m, 0.0));
+                for (std::size_t r = 0; r < profiles; ++r)
+                {
+                    std::vector<double> gain(m);
+                    for (std::size_t j = 0; j < m; ++j)
+                    {
+                        const double p = problem_.success(r, j);
+                        gain[j] = p * problem_.task(j).utility;
+                        // rounded down a little: a lighter item only loosens the bound
+                        weight_[r][j] = std::max(0.0, (1.0 - 1e-12) * (fastestLegIn_[j] + p * problem_.task(j).duration +
+                                                                       (1.0 - p) * problem_.failureDuration(j)));
+                        ratioOrder_[r].push_back(j);
+                    }
+                    const auto &w = weight_[r];
+                    std::stable_sort(ratioOrder_[r].begin(), ratioOrder_[r].end(), [&](std::size_t a, std::size_t b) {
+                        return gain[a] * w[b] > gain[b] * w[a];
+                    });
+                }
+            }
+
             double PolicySearch::bound(const Key &k, std::size_t robot) const
             {
-                double ub = 0.0;
-                k.remaining.forEach(
-                    [&](std::size_t j) { ub += problem_.success(robot, j) * problem_.task(j).utility; });
-                return ub;
+                // Every on-time attempt of the tasks left uses, on each branch, a leg and a service inside
+                // [t, latest deadline], disjoint from the others. In expectation: sum_j x_j w_j <= capacity with
+                // x_j = P(j attempted on time) in [0, 1] and the value sum_j x_j p_j u_j, so the fractional
+                // knapsack optimum bounds V. Only the first leg may come from the current place, not from a
+                // predecessor: the capacity gets the largest such saving.
+                if (k.remaining.empty())
+                    return 0.0;
+                const std::size_t profile = static_cast<std::size_t>(k.profile);
+                double horizon = -std::numeric_limits<double>::infinity(), firstLegSaving = 0.0;
+                const double fast = problem_.model().fastestScale();
+                k.remaining.forEach([&](std::size_t j) {
+                    horizon = std::max(horizon, problem_.task(j).deadline);
+                    firstLegSaving = std::max(firstLegSaving, fastestLegIn_[j] - fast * travel(k.loc, robot, j));
+                });
+                double capacity = horizon - k.t + firstLegSaving, ub = 0.0;
+                for (std::size_t j : ratioOrder_[profile])
+                {
+                    if (!k.remaining.test(j))
+                        continue;
+                    const double gain = problem_.success(robot, j) * problem_.task(j).utility;
+                    const double w = weight_[profile][j];
+                    if (w <= capacity)
+                    {
+                        ub += gain;
+                        capacity -= w;
+                    }
+                    else
+                    {
+                        ub += gain * capacity / w;
+                        break;
+                    }
+                }
+                return ub * (1.0 + 1e-12);
             }
 
-            double PolicySearch::actionValue(const Key &k, std::size_t robot, std::size_t j, bool useBound)
+            PolicySearch::Candidate PolicySearch::candidate(const Key &k, std::size_t robot, std::size_t j) const
             {
-                double q = 0.0;
+                Candidate c{0.0, earliestStart(k.loc, robot, k.t, j), j, {}};
+                const double utility = problem_.task(j).utility;
                 for (const Outcome &o : outcomes(k, robot, j))
                 {
-                    const Key next = successor(k, robot, j, o.freeAt);
-                    const double future = useBound ? bound(next, robot) : solve(next, robot).value;
-                    q += o.probability * ((o.success ? problem_.task(j).utility : 0.0) + future);
+                    if (!c.branches.empty() && c.branches.back().next.t == o.freeAt && !o.success)
+                    {  // a failure freeing the robot when the success does: one branch, gain p u
+                        Branch &b = c.branches.back();
+                        b.gain = b.gain * b.probability / (b.probability + o.probability);
+                        b.probability += o.probability;
+                        continue;
+                    }
+                    Branch b{o.probability, o.success ? utility : 0.0, successor(k, robot, j, o.freeAt), 0.0};
+                    b.bound = bound(b.next, robot);
+                    c.branches.push_back(std::move(b));
                 }
-                return q;
+                for (const Branch &b : c.branches)
+                    c.bound += b.probability * (b.gain + b.bound);
+                return c;
             }
 
-            const PolicySearch::Entry &PolicySearch::solve(const Key &k, std::size_t robot)
+            bool PolicySearch::evaluate(const Candidate &c, std::size_t robot, double cut, double &q)
+            {
+                // Star1-style chance node: each branch is searched only as far as needed to show whether the
+                // expectation can exceed \e cut, with the other branches at their bounds.
+                double done = 0.0, rest = c.bound;
+                for (const Branch &b : c.branches)
+                {
+                    rest -= b.probability * (b.gain + b.bound);
+                    if (done + rest + b.probability * (b.gain + b.bound) <= cut)
+                    {
+                        q = done + rest + b.probability * (b.gain + b.bound);
+                        return false;
+                    }
+                    const Entry &e = solve(b.next, robot, (cut - done - rest) / b.probability - b.gain);
+                    done += b.probability * (b.gain + e.value);
+                    if (!e.exact)
+                    {
+                        q = done + std::max(0.0, rest);
+                        return false;
+                    }
+                }
+                q = done;
+                return true;
+            }
+
+            const PolicySearch::Entry &PolicySearch::solve(const Key &k, std::size_t robot, double alpha)
             {
                 const auto found = memo_.find(k);
-                if (found != memo_.end())
-                    return found->second;
-                if (memo_.size() >= stateCap_)
+                Entry *stored = found == memo_.end() ? nullptr : &found->second;  // stable across rehashing
+                if (stored && (stored->exact || stored->value <= alpha))
+                    return *stored;
+                if (!stored && memo_.size() >= stateCap_)
                     throw StateCapReached();
-                struct Candidate
-                {
-                    double bound;
-                    double start;
-                    std::size_t task;
-                };
                 std::vector<Candidate> candidates;
                 k.remaining.forEach([&](std::size_t j) {
                     const Task &task = problem_.task(j);
-                    const double start = earliestStart(k.loc, robot, k.t, j);
-                    if (start + task.duration <= task.deadline)  // on time in the fastest outcome
-                        candidates.push_back({actionValue(k, robot, j, true), start, j});
+                    if (earliestStart(k.loc, robot, k.t, j) + task.duration <= task.deadline)
+                        candidates.push_back(candidate(k, robot, j));  // on time in the fastest outcome
                 });
                 std::sort(candidates.begin(), candidates.end(), [](const Candidate &a, const Candidate &b) {
                     return std::make_tuple(-a.bound, a.start, a.task) < std::make_tuple(-b.bound, b.start, b.task);
                 });
-                Entry best{0.0, -1};
+                // Values above alpha are exact; at or below it the search may stop at an upper bound (fail low).
+                Entry best{0.0, -1, true};
                 double bestStart = std::numeric_limits<double>::infinity();
+                double upper = 0.0;  // bound on the candidates not evaluated exactly
+                bool cutByAlpha = false;
                 for (const Candidate &c : candidates)
                 {
-                    if (c.bound < best.value - tolerance(best.value))
-                        break;  // sorted by bound: nothing later can win, not even on a tie
-                    const double q = actionValue(k, robot, c.task, false);
+                    const double threshold = std::max(best.value, alpha);
+                    if (c.bound < threshold - tolerance(threshold))
+                    {  // sorted by bound: nothing later can win, not even on a tie
+                        upper = std::max(upper, c.bound);
+                        cutByAlpha = cutByAlpha || alpha > best.value;
+                        break;
+                    }
+                    double q = 0.0;
+                    if (!evaluate(c, robot, threshold - 2.0 * tolerance(threshold), q))
+                    {
+                        upper = std::max(upper, q);
+                        cutByAlpha = cutByAlpha || alpha > best.value;
+                        continue;
+                    }
                     const bool better = q > best.value + tolerance(best.value);
                     const bool tieWins = q >= best.value - tolerance(best.value) &&
                                          std::make_pair(c.start, static_cast<int>(c.task)) <
                                              std::make_pair(bestStart, best.action);
                     if (better || tieWins)
                     {
-                        best = {q, static_cast<int>(c.task)};
+                        best.value = q;
+                        best.action = static_cast<int>(c.task);
                         bestStart = c.start;
                     }
                 }
-                if (bound(k, robot) < best.value - tolerance(best.value))
+                if (cutByAlpha && best.value <= alpha)
+                    best = {std::max(best.value, upper), -1, false};
+                else if (bound(k, robot) < best.value - tolerance(best.value))
                     ++boundViolations_;
+                if (stored)
+                    return *stored = best;
                 return memo_.emplace(k, best).first->second;
             }
 
             double PolicySearch::value(std::size_t robot, const TaskSet &allowed)
             {
-                return solve(rootKey(robot, allowed), robot).value;
+                return solve(rootKey(robot, allowed), robot, kExact).value;
             }
 
             TaskSet PolicySearch::feasibleFromStart(std::size_t robot)
@@ -249,7 +373,7 @@ namespace fleet
                     stack.pop_back();
                     if (!visited.emplace(k, true).second)
                         continue;
-                    const int act = solve(k, robot).action;
+                    const int act = solve(k, robot, kExact).action;
                     if (act < 0)
                         continue;
                     const std::size_t j = static_cast<std::size_t>(act);
@@ -266,7 +390,7 @@ namespace fleet
                 std::vector<int> route;
                 const double nominalScale = problem_.model().outcomes()[problem_.model().nominalIndex()].scale;
                 Key k = rootKey(robot, allowed);
-                for (int act = solve(k, robot).action; act >= 0; act = solve(k, robot).action)
+                for (int act = solve(k, robot, kExact).action; act >= 0; act = solve(k, robot, kExact).action)
                 {
                     const std::size_t j = static_cast<std::size_t>(act);
                     route.push_back(act);
@@ -297,7 +421,7 @@ namespace fleet
                         tree.truncated = true;
                         return -1;
                     }
-                    const Entry &e = solve(k, robot);
+                    const Entry &e = solve(k, robot, kExact);
                     PolicyNode node;
                     node.task = e.action < 0 ? -1 : problem_.task(static_cast<std::size_t>(e.action)).id;
                     node.time = k.t;
@@ -311,7 +435,7 @@ namespace fleet
                 for (std::size_t n = 0; n < tree.nodes.size(); ++n)  // breadth first; nodes grows as we go
                 {
                     const Key k = keys[n];
-                    const int act = solve(k, robot).action;
+                    const int act = solve(k, robot, kExact).action;
                     if (act < 0)
                         continue;
                     const std::size_t j = static_cast<std::size_t>(act);
@@ -320,7 +444,7 @@ namespace fleet
                         if (!(o.probability > 0.0))
                             continue;
                         const Key next = successor(k, robot, j, o.freeAt);
-                        const int child = solve(next, robot).action < 0 ? -1 : nodeFor(next);
+                        const int child = solve(next, robot, kExact).action < 0 ? -1 : nodeFor(next);
                         tree.nodes[n].branches.push_back(
                             {o.probability, o.arrival, o.start, o.freeAt, o.onTime, o.success, child});
                     }

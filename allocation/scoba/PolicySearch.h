@@ -2,6 +2,7 @@
 #define FLEET_ALLOCATION_SCOBA_POLICYSEARCH_
 
 #include <cstddef>
+#include <limits>
 #include <unordered_map>
 #include <vector>
 
@@ -79,10 +80,13 @@ namespace fleet
                 {
                     std::size_t operator()(const Key &k) const;
                 };
+                /** A solved state. Exact: \e value is V and \e action the optimal first step. Otherwise the search
+                    stopped early at the alpha it was asked with: V <= value <= alpha (a fail-low upper bound). */
                 struct Entry
                 {
                     double value;
                     int action;  ///< task index, -1 = stop
+                    bool exact;
                 };
                 /** One outcome of attempting a task: probability, success flag, where the robot is free. */
                 struct Outcome
@@ -103,8 +107,30 @@ namespace fleet
                 Key successor(const Key &k, std::size_t robot, std::size_t j, double t) const;
                 std::vector<Outcome> outcomes(const Key &k, std::size_t robot, std::size_t j) const;
                 double bound(const Key &k, std::size_t robot) const;
-                double actionValue(const Key &k, std::size_t robot, std::size_t j, bool useBound);
-                const Entry &solve(const Key &k, std::size_t robot);
+                /** One outcome of an attempt as the search backs it up: probability, utility earned, next state. */
+                struct Branch
+                {
+                    double probability;
+                    double gain;
+                    Key next;
+                    double bound;  ///< UB(next)
+                };
+                /** An attempt considered at a max node, with Q_UB = sum over branches of p (gain + UB(next)). */
+                struct Candidate
+                {
+                    double bound;
+                    double start;  ///< earliest start (tie rule)
+                    std::size_t task;
+                    std::vector<Branch> branches;
+                };
+                static constexpr double kExact = -std::numeric_limits<double>::infinity();
+
+                Candidate candidate(const Key &k, std::size_t robot, std::size_t j) const;
+                /** Q of \e c into \e q; false (and an upper bound in \e q, at most about \e cut) when the search of
+                    its branches showed Q <= cut. */
+                bool evaluate(const Candidate &c, std::size_t robot, double cut, double &q);
+                /** The state's entry: exact if its value is above \e alpha, else possibly a fail-low bound. */
+                const Entry &solve(const Key &k, std::size_t robot, double alpha);
 
                 const AllocationProblem &problem_;
                 std::unordered_map<Key, Entry, KeyHash> memo_;
@@ -113,6 +139,13 @@ namespace fleet
                 std::vector<double> latestDeparture_;  ///< [(loc + robots) * tasks + j]
                 std::vector<std::vector<double>> sortedLatest_;
                 std::vector<std::vector<TaskSet>> prefixSets_;
+                /** Time-capacity bound data per success profile: tasks by p u / w descending, and w_j, the least
+                    time an on-time attempt of j uses in expectation (fastest leg in from a possible predecessor
+                    plus p Delta + (1 - p) Delta^f). */
+                void buildCapacityBound();
+                std::vector<std::vector<std::size_t>> ratioOrder_;
+                std::vector<std::vector<double>> weight_;
+                std::vector<double> fastestLegIn_;  ///< fastest leg into j from a task or start that can precede it
             };
         }  // namespace scoba
     }  // namespace allocation
