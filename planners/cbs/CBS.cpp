@@ -15,15 +15,18 @@ namespace fleet
                                &CBS::getPrioritizeConflicts, "0,1");
             declareParam<bool>("bypass", this, &CBS::setBypass, &CBS::getBypass, "0,1");
             declareParam<bool>("target_reasoning", this, &CBS::setTargetReasoning, &CBS::getTargetReasoning, "0,1");
-            declareParam<int>("heuristic", this, &CBS::setHeuristic, &CBS::getHeuristic, "0:1:2");
+            declareParam<bool>("corridor_reasoning", this, &CBS::setCorridorReasoning, &CBS::getCorridorReasoning,
+                               "0,1");
+            declareParam<int>("heuristic", this, &CBS::setHeuristic, &CBS::getHeuristic, "0:1:3");
         }
 
         void CBS::setHeuristic(int h)
         {
-            if (h < 0 || h > 2)
-                throw ompl::Exception(getName(), "heuristic must be 0 (none), 1 (CG) or 2 (DG)");
+            if (h < 0 || h > 3)
+                throw ompl::Exception(getName(), "heuristic must be 0 (none), 1 (CG), 2 (DG) or 3 (WDG)");
             options_.conflictGraphHeuristic = h >= 1;
             options_.dependencyGraph = h == 2;
+            options_.weightedDependencyGraph = h == 3;
         }
 
         JointSearchResult CBS::solveInstance(const MapfInstance &instance, const std::function<bool()> &stop)

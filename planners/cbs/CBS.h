@@ -61,12 +61,24 @@ namespace fleet
             {
                 return options_.targetReasoning;
             }
+            /** \brief Split conflicts inside a corridor by range constraints on its ends (Li et al., ICAPS 2020). */
+            void setCorridorReasoning(bool v)
+            {
+                options_.corridorReasoning = v;
+            }
+            bool getCorridorReasoning() const
+            {
+                return options_.corridorReasoning;
+            }
             /** \brief 0: no high-level heuristic; 1: CG (minimum vertex cover of the cardinal conflict graph); 2: DG
-                (also pairs whose MDDs admit no conflict-free combination, Li et al. IJCAI 2019). */
+                (also pairs whose MDDs admit no conflict-free combination); 3: WDG (the DG edges weighted by a
+                two-agent CBS, minimum weighted vertex cover); DG and WDG from Li et al., IJCAI 2019. */
             void setHeuristic(int h);
             int getHeuristic() const
             {
-                return options_.conflictGraphHeuristic ? (options_.dependencyGraph ? 2 : 1) : 0;
+                if (!options_.conflictGraphHeuristic)
+                    return 0;
+                return options_.weightedDependencyGraph ? 3 : (options_.dependencyGraph ? 2 : 1);
             }
 
         protected:

@@ -21,6 +21,7 @@ namespace fleet
           , highLevelExpanded_(highLevelExpanded)
           , lowLevelExpanded_(lowLevelExpanded)
           , table_(*instance.graph)
+          , corridorDistances_(*instance.graph)
         {
         }
 
@@ -51,6 +52,10 @@ namespace fleet
                         case Constraint::Barrier:
                             out.addBarrier(c.cell, c.t);
                             break;
+                        case Constraint::Range:
+                            for (int s = 0; s <= c.t; ++s)
+                                out.addVertex(c.cell, s);
+                            break;
                     }
                 }
             return out;
@@ -66,7 +71,7 @@ namespace fleet
             q.distances = &instance_.distanceToGoal[a];
             q.constraints = &constraints;
             q.avoid = &table_;
-            q.workspace = &workspace_;
+            q.workspace = workspace_;
             SpaceTimeResult r = spaceTimeAStar(*instance_.graph, q, stop);
             lowLevelExpanded_ += r.expanded;
             if (r.stopped)
@@ -102,7 +107,7 @@ namespace fleet
             return *p->mdd;
         }
 
-        void CbsSearch::evaluate(Node &node)
+        void CbsSearch::evaluate(Node &node, const std::function<bool()> &stop)
         {
             if (node.evaluated)
                 return;
@@ -129,6 +134,11 @@ namespace fleet
                 if (ca && cb)
                     cardinalEdges.emplace_back(c.a, c.b);
             }
+            if (options_.conflictGraphHeuristic && options_.weightedDependencyGraph)
+            {
+                node.h = std::max(node.h, weightedDependencyHeuristic(node, cardinalEdges, stop));
+                return;
+            }
             if (options_.conflictGraphHeuristic && options_.dependencyGraph)
             {
                 std::set<std::pair<int, int>> joined(cardinalEdges.begin(), cardinalEdges.end());
@@ -142,6 +152,57 @@ namespace fleet
             }
             if (options_.conflictGraphHeuristic)
                 node.h = std::max(node.h, static_cast<long>(minimumVertexCover(cardinalEdges)));
+        }
+
+        long CbsSearch::weightedDependencyHeuristic(const Node &node, const std::vector<std::pair<int, int>> &cardinal,
+                                                    const std::function<bool()> &stop)
+        {
+            const std::set<std::pair<int, int>> cardinalPairs(cardinal.begin(), cardinal.end());
+            std::set<std::pair<int, int>> tried;
+            std::vector<WeightedEdge> edges;
+            for (const PathConflict &c : node.conflicts)
+            {
+                const auto pair = std::make_pair(c.a, c.b);
+                if (!tried.insert(pair).second || (cardinalPairs.count(pair) == 0 && !dependent(node, c.a, c.b)))
+                    continue;
+                // Both kinds of edge already prove an extra step, whatever the two-agent search had time to show.
+                edges.push_back({c.a, c.b, std::max(1, pairWeight(node, c.a, c.b, stop))});
+            }
+            return minimumWeightedVertexCover(edges);
+        }
+
+        int CbsSearch::pairWeight(const Node &node, int a, int b, const std::function<bool()> &stop)
+        {
+            const Path *pa = node.paths[static_cast<std::size_t>(a)];
+            const Path *pb = node.paths[static_cast<std::size_t>(b)];
+            const auto key = std::make_pair(pa, pb);
+            const auto hit = pairWeightCache_.find(key);
+            if (hit != pairWeightCache_.end())
+                return hit->second;
+            constexpr long kPairNodeLimit = 64;
+            const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+            MapfInstance pair;
+            pair.graph = instance_.graph;
+            pair.starts = {instance_.starts[ua], instance_.starts[ub]};
+            pair.goals = {instance_.goals[ua], instance_.goals[ub]};
+            pair.distanceToGoal = {instance_.distanceToGoal[ua], instance_.distanceToGoal[ub]};
+            CbsOptions options = options_;
+            options.weightedDependencyGraph = false;
+            std::atomic<long> pairExpanded{0};
+            CbsSearch search(pair, options, pairExpanded, lowLevelExpanded_);
+            search.workspace_ = workspace_;
+            search.nodeLimit_ = kPairNodeLimit;
+            for (const Node *n = &node; n != nullptr; n = n->parent)
+                for (Constraint c : n->added)
+                    if (c.agent == a || c.agent == b)
+                    {
+                        c.agent = c.agent == a ? 0 : 1;
+                        search.rootConstraints_.push_back(c);
+                    }
+            search.run(stop);
+            const int weight = static_cast<int>(std::max(0L, search.lowerBound_ - pa->cost() - pb->cost()));
+            pairWeightCache_[key] = weight;
+            return weight;
         }
 
         bool CbsSearch::dependent(const Node &node, int a, int b)
@@ -225,6 +286,114 @@ namespace fleet
             return -1;
         }
 
+        int CbsSearch::corridorBound(const Node &node, const CorridorStretch &stretch, int side, int agent, int other)
+        {
+            const int start = instance_.starts[static_cast<std::size_t>(agent)];
+            const int otherStart = instance_.starts[static_cast<std::size_t>(other)];
+            const int otherEnd = stretch.end[1 - side];
+            // Before the other agent has crossed (it reaches its far end no earlier than it can under its
+            // constraints), the agent can get to this end through the stretch no earlier than that plus the length.
+            const int otherArrival = earliestArrival(*instance_.graph, otherStart, otherEnd,
+                                                     corridorDistances_.distances(otherEnd), constraintsFor(node, other));
+            if (otherArrival < 0)
+                return -1;  // the other agent never gets there: no split needed on this stretch
+            const int through = otherArrival + stretch.length();
+            const int around = corridorDistances_.bypass(stretch.end[side], stretch.inner[side], start);
+            return around < 0 ? through : std::min(through, around - 1);
+        }
+
+        bool CbsSearch::corridorSplit(const Node &node, const PathConflict &c, std::vector<Constraint> &left,
+                                      std::vector<Constraint> &right)
+        {
+            const GridGraph &graph = *instance_.graph;
+            Corridor corridor;
+            if (!findCorridor(graph, graph.degree(c.cell) == 2 ? c.cell : c.cell2, corridor) ||
+                corridor.position(c.cell) < 0 || corridor.position(c.cell2) < 0)
+                return false;
+            // Stretches between the corridor's ends and the two agents' goals on it, longest first.
+            std::vector<int> cuts = {0, corridor.length()};
+            for (int agent : {c.a, c.b})
+            {
+                const int p = corridor.position(instance_.goals[static_cast<std::size_t>(agent)]);
+                if (p > 0 && p < corridor.length())
+                    cuts.push_back(p);
+            }
+            std::sort(cuts.begin(), cuts.end());
+            cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+            std::vector<std::pair<int, int>> stretches;
+            for (std::size_t i = 0; i < cuts.size(); ++i)
+                for (std::size_t j = i + 1; j < cuts.size(); ++j)
+                    stretches.emplace_back(cuts[i], cuts[j]);
+            std::stable_sort(stretches.begin(), stretches.end(), [](const auto &x, const auto &y) {
+                return x.second - x.first > y.second - y.first;
+            });
+            for (const auto &fromTo : stretches)
+                if (stretchSplit(node, c, corridor, corridor.stretch(fromTo.first, fromTo.second), left, right))
+                    return true;
+            return false;
+        }
+
+        bool CbsSearch::stretchSplit(const Node &node, const PathConflict &c, const Corridor &corridor,
+                                     const CorridorStretch &stretch, std::vector<Constraint> &left,
+                                     std::vector<Constraint> &right)
+        {
+            // The current path of \e agent must stand on \e cell at some step <= bound, or its child would not change.
+            auto visits = [&](int agent, int cell, int bound) {
+                const CellPath &p = node.paths[static_cast<std::size_t>(agent)]->cells;
+                for (int t = 0; t <= bound && t < static_cast<int>(p.size()); ++t)
+                    if (p[static_cast<std::size_t>(t)] == cell)
+                        return true;
+                return false;
+            };
+            const int posA = corridor.position(instance_.starts[static_cast<std::size_t>(c.a)]);
+            const int posB = corridor.position(instance_.starts[static_cast<std::size_t>(c.b)]);
+            auto inside = [&](int p) { return p > stretch.from && p < stretch.to; };
+            for (int side = 0; side < 2; ++side)
+            {
+                // With both agents starting inside, only b between a and a's end forces them to pass each other.
+                if (inside(posA) && inside(posB) && (side == 1 ? posA > posB : posA < posB))
+                    continue;
+                const int boundA = corridorBound(node, stretch, side, c.a, c.b);
+                const int boundB = corridorBound(node, stretch, 1 - side, c.b, c.a);
+                if (visits(c.a, stretch.end[side], boundA) && visits(c.b, stretch.end[1 - side], boundB))
+                {
+                    left = {{c.a, Constraint::Range, stretch.end[side], stretch.end[side], boundA}};
+                    right = {{c.b, Constraint::Range, stretch.end[1 - side], stretch.end[1 - side], boundB}};
+                    return true;
+                }
+            }
+            return false;
+        }
+
+        std::pair<int, int> CbsSearch::split(const Node &node, const PathConflict &c, std::vector<Constraint> &left,
+                                             std::vector<Constraint> &right)
+        {
+            const int finished = finishedAgent(node, c);
+            if (finished >= 0)
+            {
+                // Target conflict: the other agent is on the finished agent's goal after its arrival. Either
+                // that arrival comes later than t, or it stays and nobody else may be there from t on.
+                const int other = finished == c.a ? c.b : c.a;
+                left = {{finished, Constraint::ArrivalAfter, c.cell, c.cell, c.t}};
+                right = {{finished, Constraint::ArrivalBy, c.cell, c.cell, c.t},
+                         {other, Constraint::Barrier, c.cell, c.cell, c.t}};
+                return {finished, other};
+            }
+            if (options_.corridorReasoning && corridorSplit(node, c, left, right))
+                return {c.a, c.b};
+            if (c.type == PathConflict::Vertex)
+            {
+                left = {{c.a, Constraint::Vertex, c.cell, c.cell, c.t}};
+                right = {{c.b, Constraint::Vertex, c.cell, c.cell, c.t}};
+            }
+            else
+            {
+                left = {{c.a, Constraint::Edge, c.cell, c.cell2, c.t}};
+                right = {{c.b, Constraint::Edge, c.cell2, c.cell, c.t}};
+            }
+            return {c.a, c.b};
+        }
+
         void CbsSearch::addToTable(const Node &node, int except)
         {
             for (std::size_t i = 0; i < node.paths.size(); ++i)
@@ -291,12 +460,13 @@ namespace fleet
             JointSearchResult result;
             const int k = static_cast<int>(instance_.agentCount());
             auto root = std::make_unique<Node>();
+            root->added = rootConstraints_;
             root->paths.resize(static_cast<std::size_t>(k));
             bool stopped = false;
             for (int i = 0; i < k; ++i)
             {
                 // Each agent avoids the ones planned before it, so the root starts with few conflicts.
-                Path *p = plan(*root, i, AgentConstraints(), stop, stopped);
+                Path *p = plan(*root, i, constraintsFor(*root, i), stop, stopped);
                 if (p == nullptr)
                 {
                     for (int j = 0; j < i; ++j)
@@ -318,6 +488,7 @@ namespace fleet
             std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;
             auto push = [&open](Node *n) { open.push({n->g + n->h, n->conflicts.size(), n->id, n}); };
             push(nodes_.front().get());
+            long expanded = 0;
             while (!open.empty())
             {
                 if (stop && stop())
@@ -327,9 +498,11 @@ namespace fleet
                 }
                 const OpenEntry top = open.top();
                 open.pop();
+                lowerBound_ = std::max(lowerBound_, top.f);
                 Node &node = *static_cast<Node *>(top.node);
                 if (node.conflicts.empty())
                 {
+                    lowerBound_ = node.g;
                     for (const Path *p : node.paths)
                         result.paths.push_back(p->cells);
                     result.outcome = JointSearchResult::Solved;
@@ -337,45 +510,28 @@ namespace fleet
                 }
                 if (!node.evaluated)
                 {
-                    evaluate(node);
+                    evaluate(node, stop);
                     if (node.g + node.h > top.f)
                     {
                         push(&node);  // its f grew: let cheaper nodes go first
                         continue;
                     }
                 }
+                if (nodeLimit_ > 0 && expanded++ >= nodeLimit_)
+                {
+                    result.outcome = JointSearchResult::Stopped;
+                    return result;
+                }
                 ++highLevelExpanded_;
                 const std::size_t ci = chooseConflict(node);
                 const PathConflict c = node.conflicts[ci];
                 const bool cardinal = !node.cardinality.empty() && node.cardinality[ci] == Cardinal;
                 std::vector<Constraint> left, right;
-                int leftAgent = c.a, rightAgent = c.b;
-                const int finished = finishedAgent(node, c);
-                if (finished >= 0)
-                {
-                    // Target conflict: the other agent is on the finished agent's goal after its arrival. Either
-                    // that arrival comes later than t, or it stays and nobody else may be there from t on.
-                    const int other = finished == c.a ? c.b : c.a;
-                    left = {{finished, Constraint::ArrivalAfter, c.cell, c.cell, c.t}};
-                    right = {{finished, Constraint::ArrivalBy, c.cell, c.cell, c.t},
-                             {other, Constraint::Barrier, c.cell, c.cell, c.t}};
-                    leftAgent = finished;
-                    rightAgent = other;
-                }
-                else if (c.type == PathConflict::Vertex)
-                {
-                    left = {{c.a, Constraint::Vertex, c.cell, c.cell, c.t}};
-                    right = {{c.b, Constraint::Vertex, c.cell, c.cell, c.t}};
-                }
-                else
-                {
-                    left = {{c.a, Constraint::Edge, c.cell, c.cell2, c.t}};
-                    right = {{c.b, Constraint::Edge, c.cell2, c.cell, c.t}};
-                }
+                const std::pair<int, int> replan = split(node, c, left, right);
                 addToTable(node, -1);
-                Node *children[2] = {makeChild(node, left, leftAgent, stop, stopped), nullptr};
+                Node *children[2] = {makeChild(node, left, replan.first, stop, stopped), nullptr};
                 if (!stopped)
-                    children[1] = makeChild(node, right, rightAgent, stop, stopped);
+                    children[1] = makeChild(node, right, replan.second, stop, stopped);
                 removeFromTable(node, -1);
                 if (stopped)
                 {

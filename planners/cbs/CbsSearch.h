@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "planners/cbs/Corridor.h"
 #include "planners/cbs/Mdd.h"
 #include "planners/mapf/JointPlanner.h"
 #include "planners/mapf/MapfInstance.h"
@@ -28,7 +29,9 @@ namespace fleet
             bool bypass{true};               ///< adopt a child's path of equal cost and fewer conflicts (ICBS)
             bool conflictGraphHeuristic{true};  ///< CG heuristic: min vertex cover of the cardinal conflict graph
             bool dependencyGraph{false};  ///< DG: also join conflicting agents whose MDDs admit no conflict-free pair
+            bool weightedDependencyGraph{false};  ///< WDG: weigh each DG edge by a two-agent CBS (Li et al. 2019)
             bool targetReasoning{true};  ///< split target conflicts on the finished agent's arrival (Li et al. 2020)
+            bool corridorReasoning{true};  ///< split corridor conflicts by range constraints on the ends (Li et al. 2020)
         };
 
         /** \brief The two-level search of Conflict-Based Search (Sharon, Stern, Felner, Sturtevant, AIJ 2015) with
@@ -54,7 +57,8 @@ namespace fleet
                     Edge,          ///< not cell -> cell2 between t and t + 1
                     ArrivalAfter,  ///< final arrival after t
                     ArrivalBy,     ///< final arrival at or before t
-                    Barrier        ///< not on cell at any step >= t
+                    Barrier,       ///< not on cell at any step >= t
+                    Range          ///< not on cell at any step <= t
                 };
                 int agent;
                 Kind kind;
@@ -96,7 +100,17 @@ namespace fleet
                        const std::function<bool()> &stop, bool &stopped);
             void conflictsOf(const Node &node, int agent, std::vector<PathConflict> &out) const;
             const Mdd &mddOf(const Node &node, int agent);
-            void evaluate(Node &node);
+            void evaluate(Node &node, const std::function<bool()> &stop);
+            /** \brief The WDG heuristic (Li, Felner, Boyarski, Ma, Koenig, IJCAI 2019): the edge-weighted minimum
+                vertex cover of the graph joining agents with a cardinal conflict or dependent MDDs, each edge
+                weighted by pairWeight. */
+            long weightedDependencyHeuristic(const Node &node, const std::vector<std::pair<int, int>> &cardinal,
+                                             const std::function<bool()> &stop);
+            /** \brief A lower bound on how much more than their current paths agents \e a and \e b cost together
+                under their constraints in \e node: a CBS on the two agents alone, stopped after a fixed number of
+                expansions with its smallest open f. Memoised per pair of current paths (a path's constraints
+                only grow while it is kept, so an old value stays a lower bound). */
+            int pairWeight(const Node &node, int a, int b, const std::function<bool()> &stop);
             std::size_t chooseConflict(const Node &node) const;
             Node *makeChild(Node &parent, std::vector<Constraint> added, int replan, const std::function<bool()> &stop,
                             bool &stopped);
@@ -104,6 +118,26 @@ namespace fleet
                 DG edge of Li et al., IJCAI 2019). Edge constraints are ignored (more pairs considered, so a
                 "dependent" answer is always right); gives up (false) after a fixed number of joint states. */
             bool dependent(const Node &node, int a, int b);
+            /** \brief The constraints of the two children that resolve \e c (target, corridor or plain split);
+                returns the agents the left and the right child replan. */
+            std::pair<int, int> split(const Node &node, const PathConflict &c, std::vector<Constraint> &left,
+                                      std::vector<Constraint> &right);
+            /** \brief Corridor split (Li et al., ICAPS 2020) of a conflict on a corridor, tried on the stretches
+                between the corridor's ends and the agents' goals on it (longest first): one agent may not stand
+                on one end of the stretch, the other not on the other end, up to the latest steps at which either
+                could still get there without meeting the other inside. False (nothing written) when no stretch
+                gives two children that both change the current paths. */
+            bool corridorSplit(const Node &node, const PathConflict &c, std::vector<Constraint> &left,
+                               std::vector<Constraint> &right);
+            /** \brief The split on one stretch. Sound for any stretch whose inside cells have degree 2: if agent a
+                first reaches its end by its bound coming from inside, and b its end likewise, then, unless
+                one crossed entirely before the other entered (excluded by the bounds), they meet inside. */
+            bool stretchSplit(const Node &node, const PathConflict &c, const Corridor &corridor,
+                              const CorridorStretch &stretch, std::vector<Constraint> &left,
+                              std::vector<Constraint> &right);
+            /** \brief The latest step \e agent may not stand on end \e side of \e stretch for, when \e other
+                may not stand on the other end (before crossing first, or before arriving around). */
+            int corridorBound(const Node &node, const CorridorStretch &stretch, int side, int agent, int other);
             /** \brief The agent of \e c that is holding its goal (a target conflict), or -1. */
             int finishedAgent(const Node &node, const PathConflict &c) const;
             void addToTable(const Node &node, int except);
@@ -114,10 +148,16 @@ namespace fleet
             std::atomic<long> &highLevelExpanded_;
             std::atomic<long> &lowLevelExpanded_;
             ConflictTable table_;
-            SpaceTimeWorkspace workspace_;
+            SpaceTimeWorkspace ownWorkspace_;
+            SpaceTimeWorkspace *workspace_{&ownWorkspace_};  ///< a two-agent search borrows its parent's
+            std::vector<Constraint> rootConstraints_;  ///< constraints every node inherits (two-agent searches)
+            long nodeLimit_{0};                        ///< stop after this many expansions (0: no limit)
+            long lowerBound_{0};                       ///< largest f taken from the open list so far
             std::deque<std::unique_ptr<Node>> nodes_;
             std::deque<std::unique_ptr<Path>> paths_;
             std::map<std::pair<const Path *, const Path *>, bool> dependentCache_;
+            std::map<std::pair<const Path *, const Path *>, int> pairWeightCache_;
+            CorridorDistances corridorDistances_;
         };
     }  // namespace planners
 }  // namespace fleet

@@ -59,16 +59,113 @@ namespace fleet
                 }
                 return best;
             }
+
+            // Connected components of \e adj, each in discovery order.
+            std::vector<std::vector<int>> componentsOf(const Adjacency &adj)
+            {
+                std::vector<std::vector<int>> out;
+                std::vector<char> seen(adj.size(), 0);
+                for (std::size_t s = 0; s < adj.size(); ++s)
+                {
+                    if (seen[s])
+                        continue;
+                    seen[s] = 1;
+                    std::vector<int> members = {static_cast<int>(s)};
+                    for (std::size_t h = 0; h < members.size(); ++h)
+                        for (int u : adj[static_cast<std::size_t>(members[h])])
+                            if (!seen[static_cast<std::size_t>(u)])
+                            {
+                                seen[static_cast<std::size_t>(u)] = 1;
+                                members.push_back(u);
+                            }
+                    out.push_back(std::move(members));
+                }
+                return out;
+            }
+
+            // Dense ids 0..n-1 for the vertices of \e edges, in order of first appearance.
+            template <typename Edge, typename Ends>
+            std::map<int, int> denseIds(const std::vector<Edge> &edges, Ends ends)
+            {
+                std::map<int, int> id;
+                for (const Edge &e : edges)
+                {
+                    const std::pair<int, int> ab = ends(e);
+                    id.emplace(ab.first, static_cast<int>(id.size()));
+                    id.emplace(ab.second, static_cast<int>(id.size()));
+                }
+                return id;
+            }
+
+            struct WeightedGraph
+            {
+                Adjacency adj;
+                std::map<std::pair<int, int>, int> weight;  // (low id, high id) -> weight
+                int w(int u, int v) const
+                {
+                    return weight.at(std::minmax(u, v));
+                }
+            };
+
+            // A lower bound on the values the unassigned vertices still need: a greedy matching of the edges
+            // between them, each needing its weight.
+            int matchingBound(const WeightedGraph &g, const std::vector<int> &members, const std::vector<int> &value)
+            {
+                std::vector<char> used(value.size(), 0);
+                int bound = 0;
+                for (int v : members)
+                {
+                    if (value[static_cast<std::size_t>(v)] >= 0 || used[static_cast<std::size_t>(v)])
+                        continue;
+                    int best = -1, bestWeight = 0;
+                    for (int u : g.adj[static_cast<std::size_t>(v)])
+                        if (value[static_cast<std::size_t>(u)] < 0 && !used[static_cast<std::size_t>(u)] &&
+                            g.w(u, v) > bestWeight)
+                        {
+                            best = u;
+                            bestWeight = g.w(u, v);
+                        }
+                    if (best >= 0)
+                    {
+                        used[static_cast<std::size_t>(v)] = used[static_cast<std::size_t>(best)] = 1;
+                        bound += bestWeight;
+                    }
+                }
+                return bound;
+            }
+
+            // Tries every useful value of members[i], then recurses; \e best is the smallest total found so far.
+            void weightedBranch(const WeightedGraph &g, const std::vector<int> &members, std::size_t i,
+                                std::vector<int> &value, int used, int &best)
+            {
+                if (i == members.size())
+                {
+                    best = std::min(best, used);
+                    return;
+                }
+                if (used + matchingBound(g, members, value) >= best)
+                    return;
+                const int v = members[i];
+                int low = 0, high = 0;
+                for (int u : g.adj[static_cast<std::size_t>(v)])
+                {
+                    if (value[static_cast<std::size_t>(u)] >= 0)
+                        low = std::max(low, g.w(u, v) - value[static_cast<std::size_t>(u)]);
+                    else
+                        high = std::max(high, g.w(u, v));
+                }
+                for (int x = low; x <= std::max(low, high); ++x)
+                {
+                    value[static_cast<std::size_t>(v)] = x;
+                    weightedBranch(g, members, i + 1, value, used + x, best);
+                }
+                value[static_cast<std::size_t>(v)] = -1;
+            }
         }  // namespace
 
         int minimumVertexCover(const std::vector<std::pair<int, int>> &edgeList, int exactLimit)
         {
-            std::map<int, int> id;
-            for (const auto &e : edgeList)
-            {
-                id.emplace(e.first, static_cast<int>(id.size()));
-                id.emplace(e.second, static_cast<int>(id.size()));
-            }
+            std::map<int, int> id = denseIds(edgeList, [](const std::pair<int, int> &e) { return e; });
             const auto n = id.size();
             Adjacency adj(n);
             std::set<std::pair<int, int>> seen;
@@ -84,22 +181,9 @@ namespace fleet
                 adj[static_cast<std::size_t>(a)].push_back(b);
                 adj[static_cast<std::size_t>(b)].push_back(a);
             }
-            // Connected components, each covered on its own.
-            std::vector<int> comp(n, -1);
             int total = 0;
-            for (std::size_t s = 0; s < n; ++s)
+            for (const std::vector<int> &members : componentsOf(adj))
             {
-                if (comp[s] >= 0)
-                    continue;
-                std::vector<int> members = {static_cast<int>(s)};
-                comp[s] = static_cast<int>(s);
-                for (std::size_t h = 0; h < members.size(); ++h)
-                    for (int u : adj[static_cast<std::size_t>(members[h])])
-                        if (comp[static_cast<std::size_t>(u)] < 0)
-                        {
-                            comp[static_cast<std::size_t>(u)] = static_cast<int>(s);
-                            members.push_back(u);
-                        }
                 int edges = 0;
                 for (int v : members)
                     edges += static_cast<int>(adj[static_cast<std::size_t>(v)].size());
@@ -129,6 +213,60 @@ namespace fleet
                         }
                 }
                 total += matching;
+            }
+            return total;
+        }
+
+        int minimumWeightedVertexCover(const std::vector<WeightedEdge> &edges, int exactLimit)
+        {
+            std::map<int, int> id = denseIds(edges, [](const WeightedEdge &e) { return std::make_pair(e.a, e.b); });
+            WeightedGraph g;
+            g.adj.resize(id.size());
+            std::vector<std::pair<int, int>> plain;
+            for (const WeightedEdge &e : edges)
+            {
+                const int a = id[e.a], b = id[e.b];
+                if (a == b || e.weight <= 0)
+                    continue;
+                auto inserted = g.weight.emplace(std::minmax(a, b), e.weight);
+                if (!inserted.second)
+                {
+                    inserted.first->second = std::max(inserted.first->second, e.weight);
+                    continue;
+                }
+                g.adj[static_cast<std::size_t>(a)].push_back(b);
+                g.adj[static_cast<std::size_t>(b)].push_back(a);
+            }
+            int total = 0;
+            std::vector<int> value(id.size(), -1);
+            for (std::vector<int> &members : componentsOf(g.adj))
+            {
+                if (members.size() < 2)
+                    continue;
+                if (static_cast<int>(members.size()) <= exactLimit)
+                {
+                    // Most constrained first; start from the trivial cover (every vertex at its largest weight).
+                    std::stable_sort(members.begin(), members.end(), [&](int u, int v) {
+                        return g.adj[static_cast<std::size_t>(u)].size() > g.adj[static_cast<std::size_t>(v)].size();
+                    });
+                    int best = 0;
+                    for (int v : members)
+                    {
+                        int top = 0;
+                        for (int u : g.adj[static_cast<std::size_t>(v)])
+                            top = std::max(top, g.w(u, v));
+                        best += top;
+                    }
+                    weightedBranch(g, members, 0, value, 0, best);
+                    total += best;
+                    continue;
+                }
+                plain.clear();
+                for (int v : members)
+                    for (int u : g.adj[static_cast<std::size_t>(v)])
+                        if (u < v)
+                            plain.emplace_back(u, v);
+                total += std::max(matchingBound(g, members, value), minimumVertexCover(plain));
             }
             return total;
         }

@@ -1,7 +1,9 @@
 // CBS: the four worked examples of notes/mapf.md §1, corridor swap and following, equality with brute-force
-// joint-space search on random tiny instances, every plan through the independent validator, clear statuses for
-// unsolvable instances, TIMEOUT under a tiny time limit, determinism, and optimality on small MovingAI instances
-// (against CBS with the improvements switched off, a different search order over the same constraint tree).
+// joint-space search on random tiny instances (also on obstacle-dense ones full of corridors) with every
+// improvement on and off, corridor instances where the corridor split must keep the optimum and save nodes, every
+// plan through the independent validator, clear statuses for unsolvable instances, TIMEOUT under a tiny time
+// limit, determinism, and optimality on small MovingAI instances (against CBS with the improvements switched off, a
+// different search order over the same constraint tree).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -55,6 +57,39 @@ namespace
             p.goals.push_back(goals[static_cast<std::size_t>(i)]);
         }
         return p;
+    }
+}  // namespace
+
+namespace
+{
+    /** The parameter sets every optimality test runs: each improvement off and on. */
+    std::vector<std::map<std::string, std::string>> optionSets()
+    {
+        return {{},
+                {{"corridor_reasoning", "0"}},
+                {{"heuristic", "3"}},
+                {{"heuristic", "3"}, {"corridor_reasoning", "0"}, {"target_reasoning", "0"}},
+                {{"heuristic", "0"}, {"bypass", "0"}, {"prioritize_conflicts", "0"}}};
+    }
+
+    std::string describe(const std::map<std::string, std::string> &params)
+    {
+        std::string out;
+        for (const auto &kv : params)
+            out += kv.first + "=" + kv.second + " ";
+        return out;
+    }
+
+    /** Two parallel one-wide corridors of \e n cells joined at both ends (an aisle between two shelves):
+        ..........
+        ..######..
+        ..........  */
+    OccupancyGrid aisles(int n)
+    {
+        OccupancyGrid g(n + 4, 3);
+        for (int x = 2; x < n + 2; ++x)
+            g.setBlocked(x, 1, true);
+        return g;
     }
 }  // namespace
 
@@ -156,6 +191,12 @@ TEST(CBS, EqualsBruteForceOnRandomTinyInstances)
         const MapfResult dg = solveChecked("CBS", p, {{"heuristic", "2"}, {"target_reasoning", "0"}});
         ASSERT_TRUE(dg.solved());
         EXPECT_EQ(dg.sumOfCosts, *oracle) << "trial " << trial << " with the DG heuristic";
+        for (const auto &params : optionSets())
+        {
+            const MapfResult other = solveChecked("CBS", p, params);
+            ASSERT_TRUE(other.solved()) << "trial " << trial << " " << describe(params);
+            EXPECT_EQ(other.sumOfCosts, *oracle) << "trial " << trial << " " << describe(params);
+        }
         ++solved;
         (void)reachable;
     }
@@ -211,4 +252,63 @@ TEST(CBS, TimesOutUnderATinyLimit)
     const MapfResult r = solveMapf("CBS", p, {}, 0.05);
     EXPECT_EQ(r.status, MapfStatus::Timeout);
     EXPECT_LT(r.runtimeSeconds, 2.0);
+}
+
+TEST(CBS, EveryOptionEqualsBruteForceOnCorridorRichTinyMaps)
+{
+    // Dense obstacles make corridors (chains of degree-2 cells) common, so corridor splits and WDG edges occur.
+    std::mt19937_64 rng(77);
+    int solved = 0, changed = 0;
+    for (int trial = 0; trial < 40; ++trial)
+    {
+        std::vector<long> expanded;
+        const int agents = trial % 2 == 0 ? 3 : 2;
+        const MapfProblem p = randomTiny(rng, 5, 4, agents, 5 + trial % 3);
+        const auto oracle = test::bruteForceSoc(p.grid, p.starts, p.goals, agents == 3 ? 4 : 8);
+        for (const auto &params : optionSets())
+        {
+            const MapfResult r = solveChecked("CBS", p, params, oracle ? 10.0 : 0.3);
+            if (!oracle)
+            {
+                EXPECT_FALSE(r.solved()) << "trial " << trial << " " << describe(params);
+                continue;
+            }
+            ASSERT_TRUE(r.solved()) << "trial " << trial << " " << describe(params) << r.message;
+            EXPECT_EQ(r.sumOfCosts, *oracle) << "trial " << trial << " " << describe(params);
+            expanded.push_back(r.highLevelExpanded);
+        }
+        solved += oracle ? 1 : 0;
+        // The search changes with the option: corridor splits (sets 0 and 1) and WDG values (0 and 2) occurred.
+        changed += !expanded.empty() && expanded[0] != expanded[1] ? 1 : 0;
+    }
+    EXPECT_GT(solved, 20);
+    EXPECT_GT(changed, 0);
+}
+
+TEST(CBS, CorridorSwapThroughAnAisle)
+{
+    // Two agents exchange the two ends of a 7-cell aisle; the parallel aisle is the only way round. Plain CBS
+    // delays one agent a step at a time (the corridor symmetry); the corridor split settles it in a few nodes.
+    MapfProblem p{aisles(7), {{1, 2}, {9, 2}}, {{9, 2}, {1, 2}}};
+    const long oracle = *test::bruteForceSoc(p.grid, p.starts, p.goals);
+    const MapfResult with = solveChecked("CBS", p);
+    const MapfResult without = solveChecked("CBS", p, {{"corridor_reasoning", "0"}});
+    ASSERT_TRUE(with.solved() && without.solved());
+    EXPECT_EQ(with.sumOfCosts, oracle);
+    EXPECT_EQ(without.sumOfCosts, oracle);
+    EXPECT_LT(with.highLevelExpanded, without.highLevelExpanded);
+}
+
+TEST(CBS, CorridorWithAGoalInside)
+{
+    // Agent 0 starts inside the aisle and must leave it; agent 1 enters it to reach a goal inside it (the stretch
+    // between the aisle's end and that goal).
+    MapfProblem p{aisles(7), {{6, 2}, {0, 2}}, {{0, 0}, {4, 2}}};
+    const long oracle = *test::bruteForceSoc(p.grid, p.starts, p.goals);
+    const MapfResult with = solveChecked("CBS", p);
+    const MapfResult without = solveChecked("CBS", p, {{"corridor_reasoning", "0"}});
+    ASSERT_TRUE(with.solved() && without.solved());
+    EXPECT_EQ(with.sumOfCosts, oracle);
+    EXPECT_EQ(without.sumOfCosts, oracle);
+    EXPECT_LT(with.highLevelExpanded, without.highLevelExpanded);
 }
