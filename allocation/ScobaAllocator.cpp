@@ -80,15 +80,16 @@ namespace fleet
             };
 
             /** Strong branching: among all conflicting tasks, the one whose best child has the lowest value (the
-                largest certain drop of the bound; a cardinal conflict if below the parent). Ties: smallest id. */
+                largest certain drop of the bound; a cardinal conflict if below the parent). Ties: smallest id. The
+                tasks are scored in id order until the search has solved \e stateLimit states. */
             void chooseStrongConflict(const SearchNode &n, std::size_t taskCount, scoba::PolicySearch &search,
-                                      Conflict &out)
+                                      std::size_t stateLimit, Conflict &out)
             {
                 std::vector<std::size_t> owners(taskCount, 0);
                 for (const TaskSet &u : n.used)
                     u.forEach([&](std::size_t j) { ++owners[j]; });
                 double bestChild = std::numeric_limits<double>::infinity();
-                for (std::size_t j = 0; j < taskCount; ++j)
+                for (std::size_t j = 0; j < taskCount && search.statesSolved() < stateLimit; ++j)
                 {
                     if (owners[j] < 2)
                         continue;
@@ -419,12 +420,14 @@ namespace fleet
             result.solver = name();
             // Incumbent: the best conflict-free node known, from repairs of popped nodes (at expansion 0, 1, 2, 4,
             // ...) and from conflict-free children. Once no open node can beat it, it is optimal.
-            SearchNode incumbent = priorityGreedy(*nodes.front(), m, search);
+            // (In the restricted search CBBA's node is the better start, and the greedy would only spend states.)
+            SearchNode incumbent = restricted ? routeNode(cbbaRoutes, m, search) : priorityGreedy(*nodes.front(), m, search);
             auto offer = [&](const SearchNode &candidate) {
                 if (candidate.total > incumbent.total)
                     incumbent = candidate;
             };
-            offer(routeNode(cbbaRoutes, m, search));
+            if (!restricted)
+                offer(routeNode(cbbaRoutes, m, search));
             SearchNode final;
             std::size_t expanded = 0;
             double poppedBound = incumbent.total;  // value of the node being expanded
@@ -473,7 +476,7 @@ namespace fleet
                     }
                     ++expanded;
                     if (strongBranching_)
-                        chooseStrongConflict(*best, m, search, conflict);
+                        chooseStrongConflict(*best, m, search, stateBudget_, conflict);
                     for (std::size_t keeper : conflict.robots)  // ascending robot index = ascending id
                     {
                         auto child = std::make_unique<SearchNode>(*best);

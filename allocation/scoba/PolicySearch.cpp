@@ -364,9 +364,13 @@ namespace fleet
 
             TaskSet PolicySearch::used(std::size_t robot, const TaskSet &allowed)
             {
+                const Key root = rootKey(robot, allowed);
+                const auto cached = usedCache_.find(root);
+                if (cached != usedCache_.end())
+                    return cached->second;
                 TaskSet out(problem_.taskCount());
                 std::unordered_map<Key, bool, KeyHash> visited;
-                std::vector<Key> stack{rootKey(robot, allowed)};
+                std::vector<Key> stack{root};
                 while (!stack.empty())
                 {
                     Key k = std::move(stack.back());
@@ -382,6 +386,7 @@ namespace fleet
                         if (o.probability > 0.0)
                             stack.push_back(successor(k, robot, j, o.freeAt));
                 }
+                usedCache_.emplace(root, out);
                 return out;
             }
 

@@ -134,6 +134,7 @@ namespace fleet
 
                 const AllocationProblem &problem_;
                 std::unordered_map<Key, Entry, KeyHash> memo_;
+                std::unordered_map<Key, TaskSet, KeyHash> usedCache_;  ///< USED of the policies from root states
                 std::size_t boundViolations_{0};
                 std::size_t stateCap_{static_cast<std::size_t>(-1)};
                 std::vector<double> latestDeparture_;  ///< [(loc + robots) * tasks + j]

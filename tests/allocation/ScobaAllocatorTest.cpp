@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <random>
 
+#include "allocation/CbbaAllocator.h"
 #include "allocation/ExactAllocator.h"
 #include "allocation/ScobaAllocator.h"
 #include "allocation/scoba/PolicySearch.h"
@@ -551,4 +552,67 @@ TEST(ScobaAllocator, StateCapStillGivesAConflictFreeFlaggedResult)
             EXPECT_FALSE(r.note.empty());
         }
     }
+}
+
+TEST(ScobaAllocator, BoundIsAdmissibleAtEverySolvedState)
+{
+    // The time-capacity bound against the exact values at every state the search solves exactly, for every
+    // model, on the full task set, on subsets and from later starts.
+    std::mt19937_64 rng(1301);
+    const Model models[] = {Model::Deterministic, Model::FailureReveal, Model::DiscreteTravel, Model::RobotSpecific};
+    for (int k = 0; k < 400; ++k)
+    {
+        auto in = test::randomInstance(rng, 2, 7, models[k % 4]);
+        in.robots[1].ready += k % 5;
+        const AllocationProblem problem = test::toProblem(in);
+        scoba::PolicySearch search(problem);
+        for (std::size_t i = 0; i < 2; ++i)
+            for (unsigned mask = 0; mask < (1u << problem.taskCount()); mask += 1u + (k % 7))
+            {
+                TaskSet allowed(problem.taskCount());
+                for (std::size_t j = 0; j < problem.taskCount(); ++j)
+                    if (mask >> j & 1u)
+                        allowed.set(j);
+                search.value(i, allowed);
+            }
+        EXPECT_EQ(search.boundViolations(), 0u) << "instance " << k;
+    }
+}
+
+TEST(ScobaAllocator, RestrictedSearchIsFlaggedConflictFreeAndNotBelowCbba)
+{
+    // A root state budget too small for the exact root policies: the search runs on CBBA-derived candidate sets.
+    std::mt19937_64 rng(1401);
+    int restricted = 0;
+    for (int k = 0; k < 100; ++k)
+    {
+        const auto in = test::randomInstance(rng, 3, 6, k % 2 ? Model::DiscreteTravel : Model::Deterministic);
+        const AllocationProblem problem = test::toProblem(in);
+        ScobaAllocator a;
+        a.params().set("root_state_budget", std::to_string(k % 4));
+        a.setPolicyTrees(true);
+        const auto r = a.allocate(problem);
+        CbbaAllocator cbba;
+        EXPECT_GE(r.expectedUtility, cbba.allocate(problem).expectedUtility - 1e-12);
+        EXPECT_LE(r.expectedUtility, test::brutePartitionValue(in) + 1e-9);
+        expectConflictFree(problem, r);
+        double sum = 0.0;
+        for (std::size_t i = 0; i < r.assignments.size(); ++i)
+        {
+            sum += r.assignments[i].expectedUtility;
+            if (!r.policyTrees.empty())
+            {
+                const PolicyTree &tree = r.policyTrees[i];
+                EXPECT_NEAR(treeValue(tree, tree.nodes.empty() ? -1 : 0, problem), r.assignments[i].expectedUtility,
+                            1e-9);
+            }
+        }
+        EXPECT_NEAR(sum, r.expectedUtility, 1e-9);
+        if (r.note.find("restricted") != std::string::npos)
+        {
+            ++restricted;
+            EXPECT_FALSE(r.certified);
+        }
+    }
+    EXPECT_GT(restricted, 30);
 }
