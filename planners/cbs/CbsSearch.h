@@ -29,7 +29,7 @@ namespace fleet
             bool bypass{true};               ///< adopt a child's path of equal cost and fewer conflicts (ICBS)
             bool conflictGraphHeuristic{true};  ///< CG heuristic: min vertex cover of the cardinal conflict graph
             bool dependencyGraph{false};  ///< DG: also join conflicting agents whose MDDs admit no conflict-free pair
-            bool weightedDependencyGraph{false};  ///< WDG: weigh each DG edge by a two-agent CBS (Li et al. 2019)
+            bool weightedDependencyGraph{true};  ///< WDG: weigh each DG edge by a two-agent CBS (Li et al. 2019)
             bool targetReasoning{true};  ///< split target conflicts on the finished agent's arrival (Li et al. 2020)
             bool corridorReasoning{true};  ///< split corridor conflicts by range constraints on the ends (Li et al. 2020)
         };

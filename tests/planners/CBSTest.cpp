@@ -9,6 +9,7 @@
 #include <random>
 
 #include "core/io/MapIO.h"
+#include "planners/cbs/ConflictGraph.h"
 #include "core/io/MovingAiScenario.h"
 #include "planners/mapf/SolveMapf.h"
 #include "tests/planners/support/PlanValidator.h"
@@ -311,4 +312,51 @@ TEST(CBS, CorridorWithAGoalInside)
     EXPECT_EQ(with.sumOfCosts, oracle);
     EXPECT_EQ(without.sumOfCosts, oracle);
     EXPECT_LT(with.highLevelExpanded, without.highLevelExpanded);
+}
+TEST(CBS, WdgKeepsTheOptimumAndSavesNodes)
+{
+    // Without corridor splits, the aisle swap needs many cardinal conflicts split one step at a time; WDG's edge
+    // weight (the two-agent optimum minus the two individual costs) prices the whole detour at once.
+    for (int n : {5, 7})
+    {
+        MapfProblem p{aisles(n), {{1, 2}, {n + 2, 2}}, {{n + 2, 2}, {1, 2}}};
+        const long oracle = *test::bruteForceSoc(p.grid, p.starts, p.goals);
+        const MapfResult wdg = solveChecked("CBS", p, {{"corridor_reasoning", "0"}, {"heuristic", "3"}});
+        const MapfResult cg = solveChecked("CBS", p, {{"corridor_reasoning", "0"}, {"heuristic", "1"}});
+        ASSERT_TRUE(wdg.solved() && cg.solved());
+        EXPECT_EQ(wdg.sumOfCosts, oracle);
+        EXPECT_EQ(cg.sumOfCosts, oracle);
+        EXPECT_LT(wdg.highLevelExpanded, cg.highLevelExpanded);
+    }
+}
+
+TEST(CBS, WeightedVertexCoverEqualsExhaustiveSearch)
+{
+    // Random small weighted graphs: the cover against trying every assignment of values 0..3 to the vertices.
+    std::mt19937_64 rng(11);
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        const int n = 2 + trial % 6;
+        std::vector<WeightedEdge> edges;
+        for (int a = 0; a < n; ++a)
+            for (int b = a + 1; b < n; ++b)
+                if (rng() % 3 == 0)
+                    edges.push_back({10 * a, 10 * b, static_cast<int>(rng() % 3) + 1});
+        int best = 1 << 30;
+        std::vector<int> x(static_cast<std::size_t>(n), 0);
+        for (long code = 0; code < (1L << (2 * n)); ++code)
+        {
+            int total = 0;
+            for (int v = 0; v < n; ++v)
+                total += x[static_cast<std::size_t>(v)] = static_cast<int>((code >> (2 * v)) & 3);
+            bool covered = true;
+            for (const WeightedEdge &e : edges)
+                covered = covered && x[static_cast<std::size_t>(e.a / 10)] + x[static_cast<std::size_t>(e.b / 10)] >= e.weight;
+            if (covered)
+                best = std::min(best, total);
+        }
+        EXPECT_EQ(minimumWeightedVertexCover(edges), best) << "trial " << trial;
+        // Above the exact limit the answer is a lower bound.
+        EXPECT_LE(minimumWeightedVertexCover(edges, 1), best) << "trial " << trial;
+    }
 }
