@@ -23,6 +23,14 @@ namespace fleet
             using Plan = std::shared_ptr<const std::vector<RegionVisit>>;
             using Constraints = std::shared_ptr<const std::vector<RegionConstraint>>;
 
+            /** A crowded fleet's high level restarts from a root with twice the start hold after this many
+                expansions (chosen on the default warehouse: 8 made arrivals later where the first root converges
+                within 32; one expansion per robot took more than 1 s for 200 robots). */
+            constexpr std::size_t kPhaseExpansions = 32;
+            /** Longest start hold of a crowded fleet's root, in dwells of the start region; that last phase runs until
+                the time limit. */
+            constexpr int kMaxStartHold = 16;
+
             /** A node of the constraint tree: constraints and region plans per robot (shared with the parent
                 where unchanged, so a child costs one replanned robot). */
             struct CtNode
@@ -87,7 +95,8 @@ namespace fleet
                                std::vector<RegionVisit> &out, bool holdUnplannedStarts = false)
                 {
                     RegionReservations reservations(graph_, options_.margin);
-                    // Robots not planned yet are in their start regions at least until they could have left.
+                    // Robots not planned yet are in their start regions at least until they could have left
+                    // (startHold_ times the dwell).
                     if (holdUnplannedStarts)
                         for (std::size_t other = 0; other < robots_.size(); ++other)
                             if (static_cast<int>(other) != robot && !node.plans[other])
@@ -95,7 +104,8 @@ namespace fleet
                                 const RegionSipp::Query q = query(static_cast<int>(other));
                                 reservations.addRobot(static_cast<int>(other),
                                                       {{q.startRegion, q.presentFrom,
-                                                        q.earliestStart + sipp_.dwell(q.startRegion), true}});
+                                                        q.earliestStart + startHold_ * sipp_.dwell(q.startRegion),
+                                                        true}});
                             }
                     for (const auto &c : *node.constraints[static_cast<std::size_t>(robot)])
                         reservations.addConstraint(c);
@@ -139,16 +149,35 @@ namespace fleet
                             return v.start;
                     return false;
                 }
+                /** How one run of the high level from a root ended. */
+                enum class Phase
+                {
+                    Solved,
+                    OutOfTime,
+                    Exhausted,
+                    OverBudget
+                };
+                /** Focal search of the constraint tree from \e root, at most \e budget expansions (0 = no bound). */
+                Phase search(std::unique_ptr<CtNode> root, std::size_t budget, PmcbsResult &result);
                 bool preCheck(PmcbsResult &result);
-                /** Why a search may be slow: the fleet fills the regions beyond the fleet-sized headroom. */
+                /** Root (§III-D, prioritized): robots in priority order, each keeping out of those planned before it
+                    (and of the start regions of those still to come) where it can; nullptr when a robot has no
+                    region path at all (\e result says so). */
+                std::unique_ptr<CtNode> buildRoot(PmcbsResult &result);
+                /** The fleet fills the regions beyond the headroom of a fleet-sized graph. */
+                bool crowded() const
+                {
+                    return graph_.capacitySum() <
+                           graph_.options().capacityHeadroom * static_cast<double>(robots_.size());
+                }
+                /** Why a search may be slow. */
                 std::string crowdingNote() const
                 {
-                    const int capacity = graph_.capacitySum();
-                    if (capacity >= graph_.options().capacityHeadroom * static_cast<double>(robots_.size()))
+                    if (!crowded())
                         return "";
                     return " (" + std::to_string(robots_.size()) + " robots in regions holding " +
-                           std::to_string(capacity) + ": a graph sized for the fleet, RegionGraphOptions::fleetSize, "
-                           "leaves more room)";
+                           std::to_string(graph_.capacitySum()) +
+                           ": a graph sized for the fleet, RegionGraphOptions::fleetSize, leaves more room)";
                 }
                 void finish(const CtNode &node, PmcbsResult &result) const;
 
@@ -160,6 +189,8 @@ namespace fleet
                 std::vector<int> order_, rank_;
                 std::chrono::steady_clock::time_point started_;
                 std::size_t lowExpanded_{0};
+                /** Robots not planned yet hold their start region for this many dwells in the root. */
+                int startHold_{1};
             };
 
             std::vector<int> Search::branchRobots(const CtNode &node) const
@@ -267,19 +298,12 @@ namespace fleet
                     result.entryOrder[static_cast<std::size_t>(std::get<0>(e))].push_back(std::get<3>(e));
             }
 
-            PmcbsResult Search::run()
+            std::unique_ptr<CtNode> Search::buildRoot(PmcbsResult &result)
             {
-                PmcbsResult result;
-                result.priorityOrder = order_;
-                if (!preCheck(result))
-                    return result;
-                std::vector<std::unique_ptr<CtNode>> nodes;
                 auto root = std::make_unique<CtNode>();
                 const auto none = std::make_shared<const std::vector<RegionConstraint>>();
                 root->constraints.assign(robots_.size(), none);
                 root->plans.assign(robots_.size(), nullptr);
-                // Root: robots in priority order, each keeping out of those planned before it (and of the start regions of
-                // those still to come) where it can.
                 std::vector<int> planned;
                 for (int robot : order_)
                 {
@@ -290,14 +314,58 @@ namespace fleet
                     {
                         result.status = PmcbsStatus::Unsolvable;
                         result.message = "PMCBS robot " + std::to_string(robot) + ": no region path to its goal";
-                        return result;
+                        return nullptr;
                     }
                     root->plans[static_cast<std::size_t>(robot)] = std::make_shared<const std::vector<RegionVisit>>(plan);
                     planned.push_back(robot);
                 }
                 evaluate(*root);
-                nodes.push_back(std::move(root));
+                return root;
+            }
 
+            PmcbsResult Search::run()
+            {
+                PmcbsResult result;
+                result.priorityOrder = order_;
+                if (!preCheck(result))
+                    return result;
+                // A crowded fleet: robots planned late at the root find their start regions filled by those planned
+                // before them and fall back to plans full of conflicts, which the constraint tree rarely resolves.
+                // After kPhaseExpansions, restart from a root in which the robots still to come hold their start
+                // regions twice as many dwells: later arrivals, far fewer conflicts.
+                const std::size_t budget = crowded() ? kPhaseExpansions : 0;
+                Phase phase = Phase::Exhausted;
+                for (startHold_ = 1;; startHold_ *= 2)
+                {
+                    auto root = buildRoot(result);
+                    if (!root)
+                    {
+                        result.lowLevelExpanded = lowExpanded_;
+                        return result;
+                    }
+                    const bool last = budget == 0 || startHold_ >= kMaxStartHold;
+                    phase = search(std::move(root), last ? 0 : budget, result);
+                    if (phase == Phase::Solved || phase == Phase::OutOfTime || last)
+                        break;
+                }
+                if (phase == Phase::OutOfTime)
+                {
+                    result.status = PmcbsStatus::Timeout;
+                    result.message = "time limit reached" + crowdingNote();
+                }
+                else if (phase == Phase::Exhausted)
+                {
+                    result.status = PmcbsStatus::Exhausted;
+                    result.message = "constraint tree exhausted";
+                }
+                result.lowLevelExpanded = lowExpanded_;
+                return result;
+            }
+
+            Search::Phase Search::search(std::unique_ptr<CtNode> root, std::size_t budget, PmcbsResult &result)
+            {
+                std::vector<std::unique_ptr<CtNode>> nodes;
+                nodes.push_back(std::move(root));
                 std::set<std::pair<int, int>> open;                // (cost, id)
                 std::set<std::tuple<int, int, int>> focal;         // (conflicts, cost, id)
                 auto bound = [&](int minCost) { return options_.focalWeight * minCost; };
@@ -307,14 +375,12 @@ namespace fleet
                         focal.insert({n.conflicts, n.cost, n.id});
                 };
                 push(*nodes[0], bound(nodes[0]->cost));
-                while (!focal.empty())
+                for (std::size_t expanded = 0; !focal.empty(); ++expanded)
                 {
                     if (outOfTime())
-                    {
-                        result.status = PmcbsStatus::Timeout;
-                        result.message = "time limit reached" + crowdingNote();
-                        break;
-                    }
+                        return Phase::OutOfTime;
+                    if (budget > 0 && expanded >= budget)
+                        return Phase::OverBudget;
                     const int oldMin = open.begin()->first;
                     const auto top = *focal.begin();
                     focal.erase(focal.begin());
@@ -324,7 +390,7 @@ namespace fleet
                     if (node.conflicts == 0)
                     {
                         finish(node, result);
-                        break;
+                        return Phase::Solved;
                     }
                     for (int robot : branchRobots(node))
                     {
@@ -353,13 +419,7 @@ namespace fleet
                         for (auto it = open.begin(); it != open.end() && it->first <= bound(open.begin()->first); ++it)
                             focal.insert({nodes[static_cast<std::size_t>(it->second)]->conflicts, it->first, it->second});
                 }
-                if (result.status != PmcbsStatus::Solved && result.message.empty())
-                {
-                    result.status = PmcbsStatus::Exhausted;
-                    result.message = "constraint tree exhausted";
-                }
-                result.lowLevelExpanded = lowExpanded_;
-                return result;
+                return Phase::Exhausted;
             }
         }  // namespace
 

@@ -103,9 +103,10 @@ namespace fleet
             the planning grid), with a safe-interval low level that honours the constraints, a priority order that
             orders the root plans and the branching, and the grid refinement of each robot's region sequence into
             timed cells. \e stop, when given, is polled between high-level expansions (an OMPL termination
-            condition). A fleet larger than the graph's capacity sum is refused at once (OverCapacity). Throws
-            InputError for starts or goals that are blocked or outside the grid, and for two
-            robots that start on the same cell. */
+            condition). A fleet larger than the graph's capacity sum is refused at once (OverCapacity); a crowded
+            one (capacity sum below RegionGraphOptions::capacityHeadroom x fleet) is searched in phases from roots
+            whose unplanned robots hold their start regions longer. Throws InputError for starts or goals that are
+            blocked or outside the grid, and for two robots that start on the same cell. */
         PmcbsResult solvePmcbs(const RegionGraph &graph, const std::vector<PmcbsRobot> &robots,
                                const PmcbsOptions &options = {}, const std::function<bool()> &stop = {});
     }  // namespace planners

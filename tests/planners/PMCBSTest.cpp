@@ -123,6 +123,32 @@ namespace
         }
     }
 
+    /** Services 0..2, earliest starts 0..4 and spread deadlines, by robot index. */
+    void varyTimes(std::vector<PmcbsRobot> &robots)
+    {
+        for (std::size_t i = 0; i < robots.size(); ++i)
+        {
+            robots[i].service = static_cast<int>(i % 3);
+            robots[i].earliestStart = static_cast<int>(i % 5);
+            robots[i].deadline = 100.0 + static_cast<double>((i * 37) % 50);
+        }
+    }
+
+    /** The refined cell paths of \e result for the checker, goals held far beyond every arrival ("forever"). */
+    std::vector<test::TimedCells> heldForever(const PmcbsResult &result)
+    {
+        std::vector<test::TimedCells> timed;
+        for (const auto &plan : result.plans)
+        {
+            test::TimedCells tc;
+            for (const auto &c : plan.cells)
+                tc.cells.push_back(c.cell);
+            tc.hold = 1000;
+            timed.push_back(tc);
+        }
+        return timed;
+    }
+
     /** \e k robots on distinct random free cells (starts and goals shuffled separately, fixed seed). */
     std::vector<PmcbsRobot> randomRobots(const OccupancyGrid &grid, int k, unsigned seed)
     {
@@ -275,12 +301,7 @@ TEST(PMCBS, WarehouseFiftyRobotsAreRegionTimeConflictFree)
     const auto grid = readMovingAiMap(test::sharedPath("benchmarks/movingai/maps/warehouse-10-20-10-2-1.map"));
     const RegionGraph graph(grid);
     auto robots = scenRobots("warehouse-10-20-10-2-1-random-1.scen", 50);
-    for (std::size_t i = 0; i < robots.size(); ++i)
-    {
-        robots[i].service = static_cast<int>(i % 3);
-        robots[i].earliestStart = static_cast<int>(i % 5);
-        robots[i].deadline = 100.0 + static_cast<double>((i * 37) % 50);
-    }
+    varyTimes(robots);
     PmcbsOptions opt;
     opt.timeLimit = 30.0;
     const auto result = solvePmcbs(graph, robots, opt);
@@ -378,35 +399,48 @@ TEST(PMCBS, DenseFleetsOnFleetSizedGraphsAreRegionTimeConflictFree)
         go.fleetSize = k;
         const RegionGraph graph(grid, go);
         auto robots = randomRobots(grid, k, 5);
-        for (std::size_t i = 0; i < robots.size(); ++i)
-        {
-            robots[i].service = static_cast<int>(i % 3);
-            robots[i].earliestStart = static_cast<int>(i % 4);
-            robots[i].deadline = 50.0 + static_cast<double>((i * 7) % 11);
-        }
+        varyTimes(robots);
         PmcbsOptions opt;
         opt.timeLimit = 30.0;
         SCOPED_TRACE("robots " + std::to_string(k));
         expectConflictFree(grid, graph, robots, solvePmcbs(graph, robots, opt), opt.margin);
     }
+    // The default capacities, crowded: as many robots as three quarters of their sum.
+    const RegionGraph plain(grid);
+    const auto robots = randomRobots(grid, plain.capacitySum() * 3 / 4, 5);
+    PmcbsOptions opt;
+    opt.timeLimit = 30.0;
+    SCOPED_TRACE("default capacities, " + std::to_string(robots.size()) + " robots");
+    expectConflictFree(grid, plain, robots, solvePmcbs(plain, robots, opt), opt.margin);
 }
 
-TEST(PMCBS, TwoHundredRobotsOnTheDefaultWarehouse)
+TEST(PMCBS, DenseFleetsOnTheDefaultWarehouse)
 {
     fleet::WarehouseParams p;  // data/default.yaml's generator, inflated by r_rob = 0.4 as the episode loop does
     p.seed = 7;
     const auto grid = inflate(generateWarehouse(p).grid, 0.4);
+    PmcbsOptions opt;
+    opt.timeLimit = 30.0;
+    // Capacities sized for the fleet, and the default capacities (sum 128): 100 robots crowd them (the search
+    // restarts from roots with longer start holds), 200 do not fit.
     for (int k : {100, 200})
     {
         RegionGraphOptions go;
         go.fleetSize = k;
         const RegionGraph graph(grid, go);
         const auto robots = randomRobots(grid, k, 1);
-        PmcbsOptions opt;
-        opt.timeLimit = 30.0;
         SCOPED_TRACE("robots " + std::to_string(k));
         expectConflictFree(grid, graph, robots, solvePmcbs(graph, robots, opt), opt.margin);
     }
+    const RegionGraph plain(grid);
+    ASSERT_EQ(plain.capacitySum(), 128);
+    for (unsigned seed : {1u, 2u})
+    {
+        const auto robots = randomRobots(grid, 100, seed);
+        SCOPED_TRACE("100 robots, default capacities, seed " + std::to_string(seed));
+        expectConflictFree(grid, plain, robots, solvePmcbs(plain, robots, opt), opt.margin);
+    }
+    EXPECT_EQ(solvePmcbs(plain, randomRobots(grid, 200, 1), opt).status, PmcbsStatus::OverCapacity);
 }
 
 TEST(PMCBS, FleetBeyondTheCapacitySumIsRefusedAtOnce)
@@ -542,16 +576,7 @@ TEST(PMCBS, PlannerKeepsRegionPathsOverTheRegionTimeSpace)
         EXPECT_TRUE(path->check());  // adjacent regions, each stay at least span + 1 steps
     // The topometric plan: region-time conflict-free with goals held forever.
     const RegionGraph graph(p.grid);
-    std::vector<test::TimedCells> timed;
-    for (const auto &plan : planner->getLastResult().plans)
-    {
-        test::TimedCells tc;
-        for (const auto &c : plan.cells)
-            tc.cells.push_back(c.cell);
-        tc.hold = 1000;  // far beyond every arrival: "forever" for the checker
-        timed.push_back(tc);
-    }
-    EXPECT_TRUE(test::regionTimeConflicts(p.grid, graph, timed, 1).empty());
+    EXPECT_TRUE(test::regionTimeConflicts(p.grid, graph, heldForever(planner->getLastResult()), 1).empty());
 }
 
 TEST(PMCBS, PlannerSizesTheTopometricGraphForTheFleetOnRequest)
@@ -587,15 +612,6 @@ TEST(PMCBS, PlannerSizesTheTopometricGraphForTheFleetOnRequest)
         RegionGraphOptions go;
         go.cellsPerRobot = 1;
         const RegionGraph graph(p.grid, go);
-        std::vector<test::TimedCells> timed;
-        for (const auto &plan : planner->getLastResult().plans)
-        {
-            test::TimedCells tc;
-            for (const auto &c : plan.cells)
-                tc.cells.push_back(c.cell);
-            tc.hold = 1000;  // goals held "forever"
-            timed.push_back(tc);
-        }
-        EXPECT_TRUE(test::regionTimeConflicts(p.grid, graph, timed, 1).empty());
+        EXPECT_TRUE(test::regionTimeConflicts(p.grid, graph, heldForever(planner->getLastResult()), 1).empty());
     }
 }
