@@ -17,6 +17,8 @@ namespace fleet
             declareParam<bool>("target_reasoning", this, &CBS::setTargetReasoning, &CBS::getTargetReasoning, "0,1");
             declareParam<bool>("corridor_reasoning", this, &CBS::setCorridorReasoning, &CBS::getCorridorReasoning,
                                "0,1");
+            declareParam<bool>("rectangle_reasoning", this, &CBS::setRectangleReasoning, &CBS::getRectangleReasoning,
+                               "0,1");
             declareParam<int>("heuristic", this, &CBS::setHeuristic, &CBS::getHeuristic, "0:1:3");
         }
 

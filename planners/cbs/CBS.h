@@ -70,6 +70,15 @@ namespace fleet
             {
                 return options_.corridorReasoning;
             }
+            /** \brief Split rectangle conflicts by barrier constraints (Li et al., AAAI 2019). */
+            void setRectangleReasoning(bool v)
+            {
+                options_.rectangleReasoning = v;
+            }
+            bool getRectangleReasoning() const
+            {
+                return options_.rectangleReasoning;
+            }
             /** \brief 0: no high-level heuristic; 1: CG (minimum vertex cover of the cardinal conflict graph); 2: DG
                 (also pairs whose MDDs admit no conflict-free combination); 3: WDG (the DG edges weighted by a
                 two-agent CBS, minimum weighted vertex cover); DG and WDG from Li et al., IJCAI 2019. */

@@ -3,6 +3,7 @@
 #include "planners/cbs/CbsSearch.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <queue>
 #include <set>
 #include <tuple>
@@ -365,6 +366,79 @@ namespace fleet
             return false;
         }
 
+        bool CbsSearch::rectangleSplit(const Node &node, const PathConflict &c, std::vector<Constraint> &left,
+                                       std::vector<Constraint> &right) const
+        {
+            if (c.type != PathConflict::Vertex || c.t == 0)
+                return false;
+            const GridGraph &graph = *instance_.graph;
+            const Cell z = graph.cell(c.cell);
+            Cell start[2] = {graph.cell(instance_.starts[static_cast<std::size_t>(c.a)]),
+                             graph.cell(instance_.starts[static_cast<std::size_t>(c.b)])};
+            for (const Cell &s : start)
+                if (std::abs(z.x - s.x) + std::abs(z.y - s.y) != c.t)
+                    return false;  // not reached on a shortest path from the start
+            // Reflect so that both agents move toward +x and +y.
+            auto direction = [](int d0, int d1) { return d0 < 0 || d1 < 0 ? (d0 > 0 || d1 > 0 ? 0 : -1) : 1; };
+            const int dx = direction(z.x - start[0].x, z.x - start[1].x);
+            const int dy = direction(z.y - start[0].y, z.y - start[1].y);
+            if (dx == 0 || dy == 0)
+                return false;
+            auto X = [dx](const Cell &p) { return dx * p.x; };
+            auto Y = [dy](const Cell &p) { return dy * p.y; };
+            // a1 starts further along x (and so, on the same anti-diagonal, lower in y) than a2.
+            const bool aFirst = X(start[0]) > X(start[1]);
+            const int agent[2] = {aFirst ? c.a : c.b, aFirst ? c.b : c.a};
+            if (!aFirst)
+                std::swap(start[0], start[1]);
+            const int rsX = X(start[0]), rsY = Y(start[1]);
+            // Each agent's monotone prefix: the steps it keeps moving toward +x or +y.
+            std::vector<Cell> prefix[2];
+            for (int i = 0; i < 2; ++i)
+            {
+                const CellPath &p = node.paths[static_cast<std::size_t>(agent[i])]->cells;
+                prefix[i].push_back(graph.cell(p.front()));
+                for (std::size_t t = 1; t < p.size(); ++t)
+                {
+                    const Cell q = graph.cell(p[t]);
+                    const Cell &r = prefix[i].back();
+                    if (X(q) + Y(q) != X(r) + Y(r) + 1 || X(q) < X(r) || Y(q) < Y(r))
+                        break;
+                    prefix[i].push_back(q);
+                }
+            }
+            // Both current paths must reach their sides on time, or a child would keep its path.
+            auto reaches = [&](int i, int xMax, int yMax) {
+                for (const Cell &q : prefix[i])
+                    if (i == 0 ? (Y(q) == yMax && X(q) <= xMax) : (X(q) == xMax && Y(q) <= yMax))
+                        return true;
+                return false;
+            };
+            int xr = X(prefix[1].back()), yt = Y(prefix[0].back());
+            if (!(xr >= X(z) && yt >= Y(z) && reaches(0, xr, yt) && reaches(1, xr, yt)))
+            {
+                xr = X(z);  // the smallest rectangle, ending at the conflict, always qualifies
+                yt = Y(z);
+            }
+            const int height = graph.cellCount() / graph.width();
+            auto barrier = [&](int i, int fromX, int fromY, int toX, int toY, std::vector<Constraint> &out) {
+                out.clear();
+                for (int u = fromX; u <= toX; ++u)
+                    for (int v = fromY; v <= toY; ++v)
+                    {
+                        const Cell q{dx * u, dy * v};
+                        if (q.x < 0 || q.y < 0 || q.x >= graph.width() || q.y >= height ||
+                            !graph.free(graph.index(q)))
+                            continue;
+                        const int t = std::abs(q.x - start[i].x) + std::abs(q.y - start[i].y);
+                        out.push_back({agent[i], Constraint::Vertex, graph.index(q), graph.index(q), t});
+                    }
+            };
+            barrier(0, rsX, yt, xr, yt, left);
+            barrier(1, xr, rsY, xr, yt, right);
+            return true;
+        }
+
         std::pair<int, int> CbsSearch::split(const Node &node, const PathConflict &c, std::vector<Constraint> &left,
                                              std::vector<Constraint> &right)
         {
@@ -381,6 +455,8 @@ namespace fleet
             }
             if (options_.corridorReasoning && corridorSplit(node, c, left, right))
                 return {c.a, c.b};
+            if (options_.rectangleReasoning && rectangleSplit(node, c, left, right))
+                return {left.front().agent, right.front().agent};
             if (c.type == PathConflict::Vertex)
             {
                 left = {{c.a, Constraint::Vertex, c.cell, c.cell, c.t}};

@@ -32,6 +32,7 @@ namespace fleet
             bool weightedDependencyGraph{true};  ///< WDG: weigh each DG edge by a two-agent CBS (Li et al. 2019)
             bool targetReasoning{true};  ///< split target conflicts on the finished agent's arrival (Li et al. 2020)
             bool corridorReasoning{true};  ///< split corridor conflicts by range constraints on the ends (Li et al. 2020)
+            bool rectangleReasoning{true};  ///< split rectangle conflicts by barrier constraints (Li et al. 2019)
         };
 
         /** \brief The two-level search of Conflict-Based Search (Sharon, Stern, Felner, Sturtevant, AIJ 2015) with
@@ -138,6 +139,15 @@ namespace fleet
             /** \brief The latest step \e agent may not stand on end \e side of \e stretch for, when \e other
                 may not stand on the other end (before crossing first, or before arriving around). */
             int corridorBound(const Node &node, const CorridorStretch &stretch, int side, int agent, int other);
+            /** \brief Rectangle split (Li, Harabor, Stuckey, Ma, Koenig, "Symmetry-breaking constraints for grid-based
+                multi-agent path finding", AAAI 2019) of a vertex conflict both agents reach at their Manhattan
+                distance from their starts, so both move monotonically (in the same quadrant) up to it. With a1 the
+                agent entering the rectangle [Rs, Rg] from below and a2 from the left (after reflection), the
+                children forbid a1 the top side and a2 the right side, each cell at the step the agent would reach
+                it moving monotonically. Sound: two such paths that both reach their side on time cross inside
+                the rectangle at the same step. False when \e c is no such conflict. */
+            bool rectangleSplit(const Node &node, const PathConflict &c, std::vector<Constraint> &left,
+                                std::vector<Constraint> &right) const;
             /** \brief The agent of \e c that is holding its goal (a target conflict), or -1. */
             int finishedAgent(const Node &node, const PathConflict &c) const;
             void addToTable(const Node &node, int except);

@@ -68,8 +68,9 @@ namespace
     {
         return {{},
                 {{"corridor_reasoning", "0"}},
-                {{"heuristic", "3"}},
-                {{"heuristic", "3"}, {"corridor_reasoning", "0"}, {"target_reasoning", "0"}},
+                {{"heuristic", "1"}},
+                {{"rectangle_reasoning", "0"}},
+                {{"heuristic", "2"}, {"corridor_reasoning", "0"}, {"rectangle_reasoning", "0"}, {"target_reasoning", "0"}},
                 {{"heuristic", "0"}, {"bypass", "0"}, {"prioritize_conflicts", "0"}}};
     }
 
@@ -279,7 +280,7 @@ TEST(CBS, EveryOptionEqualsBruteForceOnCorridorRichTinyMaps)
             expanded.push_back(r.highLevelExpanded);
         }
         solved += oracle ? 1 : 0;
-        // The search changes with the option: corridor splits (sets 0 and 1) and WDG values (0 and 2) occurred.
+        // The search changes with the option: corridor splits occurred (sets 0 and 1).
         changed += !expanded.empty() && expanded[0] != expanded[1] ? 1 : 0;
     }
     EXPECT_GT(solved, 20);
@@ -358,5 +359,23 @@ TEST(CBS, WeightedVertexCoverEqualsExhaustiveSearch)
         EXPECT_EQ(minimumWeightedVertexCover(edges), best) << "trial " << trial;
         // Above the exact limit the answer is a lower bound.
         EXPECT_LE(minimumWeightedVertexCover(edges, 1), best) << "trial " << trial;
+    }
+}
+
+TEST(CBS, RectangleCrossingInTheOpen)
+{
+    // Two agents cross an open 7 x 7 grid diagonally, both moving toward +x and +y on the same anti-diagonal:
+    // every pair of shortest paths meets inside the 5 x 5 rectangle between them (rectangle symmetry). The barrier
+    // split proves the extra step at once; plain splitting tries the rectangle's paths one by one.
+    MapfProblem p{OccupancyGrid(7, 7), {{0, 1}, {1, 0}}, {{6, 5}, {5, 6}}};
+    const long oracle = *test::bruteForceSoc(p.grid, p.starts, p.goals);
+    for (const std::string h : {"1", "3"})
+    {
+        const MapfResult with = solveChecked("CBS", p, {{"heuristic", h}});
+        const MapfResult without = solveChecked("CBS", p, {{"heuristic", h}, {"rectangle_reasoning", "0"}});
+        ASSERT_TRUE(with.solved() && without.solved());
+        EXPECT_EQ(with.sumOfCosts, oracle);
+        EXPECT_EQ(without.sumOfCosts, oracle);
+        EXPECT_LT(with.highLevelExpanded, without.highLevelExpanded) << "heuristic " << h;
     }
 }
