@@ -1,9 +1,11 @@
-// Allocator runtime on generated warehouse epochs (allocation/InstanceGenerator.h), deterministic travel.
+// Allocator runtime on generated warehouse epochs (allocation/InstanceGenerator.h), deterministic travel, and for
+// SCoBA and CBBA also the 3-point travel distribution of `fleet allocate-bench` (BM_*Discrete).
 // Counters: expected utility and whether the result is certified optimal (SCoBA: partition objective).
 #include <benchmark/benchmark.h>
 
 #include <map>
 #include <memory>
+#include <tuple>
 
 #include "allocation/Allocator.h"
 #include "allocation/InstanceGenerator.h"
@@ -12,28 +14,30 @@
 
 namespace
 {
-    const fleet::allocation::AllocationProblem &instance(int robots, int tasks)
+    const fleet::allocation::AllocationProblem &instance(int robots, int tasks, bool discrete = false)
     {
         static const fleet::OccupancyGrid grid =
             fleet::readMovingAiMap(std::string(FLEET_SOURCE_DIR) + "/data/maps/warehouse-20-40-10-2-2.map");
         static const fleet::TravelTimes travel(grid, 1.0);
-        static std::map<std::pair<int, int>, std::unique_ptr<fleet::allocation::AllocationProblem>> cache;
-        auto &slot = cache[{robots, tasks}];
+        static std::map<std::tuple<int, int, bool>, std::unique_ptr<fleet::allocation::AllocationProblem>> cache;
+        auto &slot = cache[{robots, tasks, discrete}];
         if (!slot)
         {
             fleet::allocation::GeneratorOptions o;
             o.robots = robots;
             o.tasks = tasks;
             o.seed = 1;
+            const auto model = discrete ? fleet::allocation::TravelModel::discrete({{0.25, 0.75}, {0.5, 1.0}, {0.25, 1.5}})
+                                        : fleet::allocation::TravelModel::deterministic();
             slot = std::make_unique<fleet::allocation::AllocationProblem>(
-                fleet::allocation::generateInstance(grid, travel, o));
+                fleet::allocation::generateInstance(grid, travel, o, model));
         }
         return *slot;
     }
 
-    void runAllocator(benchmark::State &state, const char *solver)
+    void runAllocator(benchmark::State &state, const char *solver, bool discrete = false)
     {
-        const auto &problem = instance(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+        const auto &problem = instance(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), discrete);
         double utility = 0.0, certified = 0.0;
         for (auto _ : state)
         {
@@ -50,6 +54,14 @@ namespace
     void BM_Scoba(benchmark::State &state)
     {
         runAllocator(state, "scoba");
+    }
+    void BM_ScobaDiscrete(benchmark::State &state)
+    {
+        runAllocator(state, "scoba", true);
+    }
+    void BM_CbbaDiscrete(benchmark::State &state)
+    {
+        runAllocator(state, "cbba", true);
     }
     void BM_Ratio(benchmark::State &state)
     {
@@ -70,6 +82,8 @@ namespace
 }  // namespace
 
 BENCHMARK(BM_Scoba)->Args({4, 10})->Args({8, 20})->Args({10, 40})->Args({20, 100})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScobaDiscrete)->Args({4, 10})->Args({8, 20})->Args({10, 40})->Args({20, 100})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CbbaDiscrete)->Args({20, 100})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Ratio)->Args({4, 10})->Args({20, 100})->Args({50, 250})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Nearest)->Args({4, 10})->Args({20, 100})->Args({50, 250})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cbba)->Args({4, 10})->Args({20, 100})->Args({50, 250})->Unit(benchmark::kMillisecond);
