@@ -180,7 +180,7 @@ namespace fleet
             const auto hit = pairWeightCache_.find(key);
             if (hit != pairWeightCache_.end())
                 return hit->second;
-            constexpr long kPairNodeLimit = 64;
+            constexpr long kPairNodeLimit = 1024;  // enough for the aisle pairs of the warehouse maps
             const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
             MapfInstance pair;
             pair.graph = instance_.graph;
