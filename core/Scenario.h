@@ -41,7 +41,7 @@ namespace fleet
         double waypointTolerance{0.1};  ///< switch to the next waypoint within this distance (cells)
         double arrivalTolerance{0.1};   ///< service may start within this distance of the task cell centre
         bool headingScaling{true};      ///< v *= max(0, cos alpha): no driving away while turning (false = paper)
-        double headingGate{0.25};       ///< |alpha| above this (rad): turn in place, v = 0 (pi = never, the paper)
+        double headingGate{0.1};        ///< |alpha| above this (rad): turn in place, v = 0 (pi = never, the paper)
         bool straightRunSpeed{true};    ///< v from the distance to the end of the straight run, not the next cell
     };
 

@@ -35,7 +35,7 @@ controller:
   waypoint_tolerance: 0.1
   arrival_tolerance: 0.1
   heading_scaling: true
-  heading_gate: 0.25
+  heading_gate: 0.1
   straight_run_speed: true
 
 noise:

@@ -17,6 +17,16 @@ namespace fleet
     {
         constexpr int kParkSteps = 100000;  // a parked robot holds its cell until the next plan
         constexpr double kPlanningTimeLimit = 1.0;
+        /** The travel-time model the allocation plans with. Executed legs are late, never much early: robots
+            turn in place at corners and wait at the execution gates for the robots planned before them, which
+            nominal times (distance / nominal speed) leave out. A leg takes its nominal time with probability
+            0.5, 1.3 times it with 0.3 and 1.7 times it with 0.2, so SCoBA's expected utility prefers plans with
+            slack before deadlines (docs/allocation.md, "In the full stack"). */
+        allocation::TravelModel executionTravelModel()
+        {
+            return allocation::TravelModel::discrete({{0.5, 1.0}, {0.3, 1.3}, {0.2, 1.7}});
+        }
+
         /** Beyond delta_min, how far another robot must be from a cell's centre before a robot enters it. */
         constexpr double kClearanceMargin = 0.05;
 
@@ -152,7 +162,7 @@ namespace fleet
             robots.push_back({static_cast<int>(i), g.goal, ready});
         }
         const auto problem = allocation::AllocationProblem::fromTravelTimes(
-            robots, open, *world_->travel, allocation::TravelModel::deterministic(), snap.time);
+            robots, open, *world_->travel, executionTravelModel(), snap.time);
         const auto result = allocator_->allocate(problem);
         for (const auto &a : result.assignments)
         {

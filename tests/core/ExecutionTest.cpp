@@ -47,7 +47,7 @@ namespace
     };
 
     /** A world on \e grid with one robot at \e start and one task on \e taskCell; no noise, the default
-        controller (k_v 1, heading gate 0.25, straight-run speed), r_rob 0.4. */
+        controller (k_v 1, heading gate 0.1, straight-run speed), r_rob 0.4. */
     fleet::World world(fleet::OccupancyGrid grid, fleet::Pose start, fleet::Cell taskCell)
     {
         fleet::World w;

@@ -41,7 +41,9 @@ TEST(GreedyPolicy, NoTaskIsHeldByTwoRobotsAtOnce)
         for (int a = 0; a < robots; ++a)
             for (int b = a + 1; b < robots; ++b)
                 if (claims[k + a].second >= 0)
+                {
                     ASSERT_NE(claims[k + a].second, claims[k + b].second) << "row " << k;
+                }
     EXPECT_GT(r.metrics.replans, 1);
 }
 
