@@ -20,16 +20,24 @@ namespace fleet
            edge constraints, and a node with a conflict is split into two children that each forbid one of the
            two agents the conflicting step. Optimal for the sum of costs of notes/mapf.md §1; complete on solvable
            instances (on unsolvable ones it ends by the instance pre-check or by the termination condition).
-           With the ICBS improvements (MDD-based conflict classification, cardinal conflicts first, bypassing)
-           the CG heuristic and target reasoning (Li et al., ICAPS 2020: a conflict with an agent that holds its goal is split
-           into "it arrives after t" and "it arrives by t, and the other agent may not be there from t on").
-           Parameters: `prioritize_conflicts`, `bypass`, `heuristic` (0 none, 1 CG, 2 DG), `target_reasoning`.
+           With the ICBS improvements (MDD-based conflict classification, cardinal conflicts first, bypassing),
+           the CG, DG or WDG heuristic (the default WDG weighs each dependent pair by a two-agent CBS, Li et al.
+           IJCAI 2019), target reasoning (Li et al., ICAPS 2020: a conflict with an agent that holds its goal is
+           split into "it arrives after t" and "it arrives by t, and the other agent may not be there from t on"),
+           corridor reasoning (Li et al., ICAPS 2020: range constraints on a corridor's ends) and rectangle
+           reasoning (Li et al., AAAI 2019: barrier constraints on a rectangle's exit sides).
+           Parameters: `prioritize_conflicts`, `bypass`, `heuristic` (0 none, 1 CG, 2 DG, 3 WDG),
+           `target_reasoning`, `corridor_reasoning`, `rectangle_reasoning`.
            @par External documentation
            G. Sharon, R. Stern, A. Felner, N. Sturtevant, Conflict-based search for optimal multi-agent
            pathfinding, Artificial Intelligence 219, 2015. DOI: 10.1016/j.artint.2014.11.006 \n
            E. Boyarski et al., ICBS: Improved Conflict-Based Search Algorithm for Multi-Agent Pathfinding, IJCAI
            2015. \n A. Felner et al., Adding Heuristics to Conflict-Based Search for Multi-Agent Path Finding,
-           ICAPS 2018.
+           ICAPS 2018. \n J. Li, A. Felner, E. Boyarski, H. Ma, S. Koenig, Improved Heuristics for Multi-Agent Path
+           Finding with Conflict-Based Search, IJCAI 2019. \n J. Li, D. Harabor, P. Stuckey, H. Ma, S. Koenig,
+           Symmetry-Breaking Constraints for Grid-Based Multi-Agent Path Finding, AAAI 2019. \n J. Li, G. Gange,
+           D. Harabor, P. Stuckey, H. Ma, S. Koenig, New Techniques for Pairwise Symmetry Breaking in Multi-Agent
+           Path Finding, ICAPS 2020.
         */
         class CBS : public JointPlanner
         {

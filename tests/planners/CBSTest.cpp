@@ -1,9 +1,10 @@
 // CBS: the four worked examples of notes/mapf.md §1, corridor swap and following, equality with brute-force
 // joint-space search on random tiny instances (also on obstacle-dense ones full of corridors) with every
-// improvement on and off, corridor instances where the corridor split must keep the optimum and save nodes, every
-// plan through the independent validator, clear statuses for unsolvable instances, TIMEOUT under a tiny time
-// limit, determinism, and optimality on small MovingAI instances (against CBS with the improvements switched off, a
-// different search order over the same constraint tree).
+// improvement on and off, instances where corridor splits, rectangle splits and the WDG heuristic must keep the
+// brute-force optimum and save nodes, the weighted vertex cover against exhaustive search, every plan through the
+// independent validator, clear statuses for unsolvable instances, TIMEOUT under a tiny time limit, determinism,
+// and optimality on MovingAI instances (against CBS with improvements switched off, a different search order
+// over a different constraint tree).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -37,6 +38,18 @@ namespace
     OccupancyGrid row(int n)
     {
         return OccupancyGrid(n, 1);
+    }
+
+    MapfProblem movingAiProblem(const std::string &map, const std::string &scen, int agents)
+    {
+        const std::string dir = test::sharedPath("benchmarks/movingai/");
+        MapfProblem p{readMovingAiMap(dir + "maps/" + map + ".map"), {}, {}};
+        for (const auto &a : scenarioInstance(readMovingAiScenario(dir + "scen/" + scen + ".scen"), agents, p.grid, "s"))
+        {
+            p.starts.push_back(a.start);
+            p.goals.push_back(a.goal);
+        }
+        return p;
     }
 
     MapfProblem randomTiny(std::mt19937_64 &rng, int w, int h, int agents, int obstacles)
@@ -80,6 +93,19 @@ namespace
         for (const auto &kv : params)
             out += kv.first + "=" + kv.second + " ";
         return out;
+    }
+
+    /** Both settings must find the brute-force optimum of \e p, \e with in fewer high-level expansions. */
+    void expectOptimumWithFewerNodes(const MapfProblem &p, const std::map<std::string, std::string> &with,
+                                     const std::map<std::string, std::string> &without)
+    {
+        const long oracle = *test::bruteForceSoc(p.grid, p.starts, p.goals);
+        const MapfResult a = solveChecked("CBS", p, with);
+        const MapfResult b = solveChecked("CBS", p, without);
+        ASSERT_TRUE(a.solved() && b.solved());
+        EXPECT_EQ(a.sumOfCosts, oracle) << describe(with);
+        EXPECT_EQ(b.sumOfCosts, oracle) << describe(without);
+        EXPECT_LT(a.highLevelExpanded, b.highLevelExpanded) << describe(with) << "against " << describe(without);
     }
 
     /** Two parallel one-wide corridors of \e n cells joined at both ends (an aisle between two shelves):
@@ -207,15 +233,7 @@ TEST(CBS, EqualsBruteForceOnRandomTinyInstances)
 
 TEST(CBS, ImprovementsKeepOptimalityOnMovingAi)
 {
-    const std::string dir = test::sharedPath("benchmarks/movingai/");
-    const OccupancyGrid grid = readMovingAiMap(dir + "maps/room-32-32-4.map");
-    const auto agents = scenarioInstance(readMovingAiScenario(dir + "scen/room-32-32-4-even-10.scen"), 10, grid, "s");
-    MapfProblem p{grid, {}, {}};
-    for (const auto &a : agents)
-    {
-        p.starts.push_back(a.start);
-        p.goals.push_back(a.goal);
-    }
+    const MapfProblem p = movingAiProblem("room-32-32-4", "room-32-32-4-even-10", 10);
     const MapfResult full = solveChecked("CBS", p, {}, 20.0);
     const MapfResult plain =
         solveChecked("CBS", p, {{"bypass", "0"}, {"heuristic", "0"}, {"prioritize_conflicts", "0"}}, 20.0);
@@ -223,8 +241,20 @@ TEST(CBS, ImprovementsKeepOptimalityOnMovingAi)
     EXPECT_EQ(full.sumOfCosts, plain.sumOfCosts);
     long lb = 0;
     for (std::size_t i = 0; i < p.starts.size(); ++i)
-        lb += test::bfsDistance(grid, p.starts[i], p.goals[i]);
+        lb += test::bfsDistance(p.grid, p.starts[i], p.goals[i]);
     EXPECT_GE(full.sumOfCosts, lb);
+}
+
+TEST(CBS, SymmetryReasoningKeepsOptimalityOnAWarehouse)
+{
+    // Aisles (corridors) and conflicts above the lower bound: WDG with corridor and rectangle splits against CG
+    // with plain splits, a different constraint tree.
+    const MapfProblem p = movingAiProblem("warehouse-10-20-10-2-1", "warehouse-10-20-10-2-1-random-1", 60);
+    const MapfResult full = solveChecked("CBS", p, {}, 60.0);
+    const MapfResult plain = solveChecked(
+        "CBS", p, {{"heuristic", "1"}, {"corridor_reasoning", "0"}, {"rectangle_reasoning", "0"}}, 60.0);
+    ASSERT_TRUE(full.solved() && plain.solved());
+    EXPECT_EQ(full.sumOfCosts, plain.sumOfCosts);
 }
 
 TEST(CBS, DeterministicPlans)
@@ -241,16 +271,7 @@ TEST(CBS, DeterministicPlans)
 
 TEST(CBS, TimesOutUnderATinyLimit)
 {
-    const std::string dir = test::sharedPath("benchmarks/movingai/");
-    const OccupancyGrid grid = readMovingAiMap(dir + "maps/warehouse-10-20-10-2-1.map");
-    const auto agents =
-        scenarioInstance(readMovingAiScenario(dir + "scen/warehouse-10-20-10-2-1-even-10.scen"), 60, grid, "s");
-    MapfProblem p{grid, {}, {}};
-    for (const auto &a : agents)
-    {
-        p.starts.push_back(a.start);
-        p.goals.push_back(a.goal);
-    }
+    const MapfProblem p = movingAiProblem("warehouse-10-20-10-2-1", "warehouse-10-20-10-2-1-even-10", 60);
     const MapfResult r = solveMapf("CBS", p, {}, 0.05);
     EXPECT_EQ(r.status, MapfStatus::Timeout);
     EXPECT_LT(r.runtimeSeconds, 2.0);
@@ -291,44 +312,24 @@ TEST(CBS, CorridorSwapThroughAnAisle)
 {
     // Two agents exchange the two ends of a 7-cell aisle; the parallel aisle is the only way round. Plain CBS
     // delays one agent a step at a time (the corridor symmetry); the corridor split settles it in a few nodes.
-    MapfProblem p{aisles(7), {{1, 2}, {9, 2}}, {{9, 2}, {1, 2}}};
-    const long oracle = *test::bruteForceSoc(p.grid, p.starts, p.goals);
-    const MapfResult with = solveChecked("CBS", p);
-    const MapfResult without = solveChecked("CBS", p, {{"corridor_reasoning", "0"}});
-    ASSERT_TRUE(with.solved() && without.solved());
-    EXPECT_EQ(with.sumOfCosts, oracle);
-    EXPECT_EQ(without.sumOfCosts, oracle);
-    EXPECT_LT(with.highLevelExpanded, without.highLevelExpanded);
+    expectOptimumWithFewerNodes({aisles(7), {{1, 2}, {9, 2}}, {{9, 2}, {1, 2}}}, {}, {{"corridor_reasoning", "0"}});
 }
 
 TEST(CBS, CorridorWithAGoalInside)
 {
     // Agent 0 starts inside the aisle and must leave it; agent 1 enters it to reach a goal inside it (the stretch
     // between the aisle's end and that goal).
-    MapfProblem p{aisles(7), {{6, 2}, {0, 2}}, {{0, 0}, {4, 2}}};
-    const long oracle = *test::bruteForceSoc(p.grid, p.starts, p.goals);
-    const MapfResult with = solveChecked("CBS", p);
-    const MapfResult without = solveChecked("CBS", p, {{"corridor_reasoning", "0"}});
-    ASSERT_TRUE(with.solved() && without.solved());
-    EXPECT_EQ(with.sumOfCosts, oracle);
-    EXPECT_EQ(without.sumOfCosts, oracle);
-    EXPECT_LT(with.highLevelExpanded, without.highLevelExpanded);
+    expectOptimumWithFewerNodes({aisles(7), {{6, 2}, {0, 2}}, {{0, 0}, {4, 2}}}, {}, {{"corridor_reasoning", "0"}});
 }
+
 TEST(CBS, WdgKeepsTheOptimumAndSavesNodes)
 {
     // Without corridor splits, the aisle swap needs many cardinal conflicts split one step at a time; WDG's edge
     // weight (the two-agent optimum minus the two individual costs) prices the whole detour at once.
     for (int n : {5, 7})
-    {
-        MapfProblem p{aisles(n), {{1, 2}, {n + 2, 2}}, {{n + 2, 2}, {1, 2}}};
-        const long oracle = *test::bruteForceSoc(p.grid, p.starts, p.goals);
-        const MapfResult wdg = solveChecked("CBS", p, {{"corridor_reasoning", "0"}, {"heuristic", "3"}});
-        const MapfResult cg = solveChecked("CBS", p, {{"corridor_reasoning", "0"}, {"heuristic", "1"}});
-        ASSERT_TRUE(wdg.solved() && cg.solved());
-        EXPECT_EQ(wdg.sumOfCosts, oracle);
-        EXPECT_EQ(cg.sumOfCosts, oracle);
-        EXPECT_LT(wdg.highLevelExpanded, cg.highLevelExpanded);
-    }
+        expectOptimumWithFewerNodes({aisles(n), {{1, 2}, {n + 2, 2}}, {{n + 2, 2}, {1, 2}}},
+                                    {{"corridor_reasoning", "0"}, {"heuristic", "3"}},
+                                    {{"corridor_reasoning", "0"}, {"heuristic", "1"}});
 }
 
 TEST(CBS, WeightedVertexCoverEqualsExhaustiveSearch)
@@ -367,15 +368,7 @@ TEST(CBS, RectangleCrossingInTheOpen)
     // Two agents cross an open 7 x 7 grid diagonally, both moving toward +x and +y on the same anti-diagonal:
     // every pair of shortest paths meets inside the 5 x 5 rectangle between them (rectangle symmetry). The barrier
     // split proves the extra step at once; plain splitting tries the rectangle's paths one by one.
-    MapfProblem p{OccupancyGrid(7, 7), {{0, 1}, {1, 0}}, {{6, 5}, {5, 6}}};
-    const long oracle = *test::bruteForceSoc(p.grid, p.starts, p.goals);
+    const MapfProblem p{OccupancyGrid(7, 7), {{0, 1}, {1, 0}}, {{6, 5}, {5, 6}}};
     for (const std::string h : {"1", "3"})
-    {
-        const MapfResult with = solveChecked("CBS", p, {{"heuristic", h}});
-        const MapfResult without = solveChecked("CBS", p, {{"heuristic", h}, {"rectangle_reasoning", "0"}});
-        ASSERT_TRUE(with.solved() && without.solved());
-        EXPECT_EQ(with.sumOfCosts, oracle);
-        EXPECT_EQ(without.sumOfCosts, oracle);
-        EXPECT_LT(with.highLevelExpanded, without.highLevelExpanded) << "heuristic " << h;
-    }
+        expectOptimumWithFewerNodes(p, {{"heuristic", h}}, {{"heuristic", h}, {"rectangle_reasoning", "0"}});
 }
