@@ -19,12 +19,18 @@ namespace fleet
             are created in ascending robot id; the conflict chosen is the smallest task id.
 
             An incumbent (the best conflict-free node known: a priority-greedy start that fixes robots in order of
-            their optimal values, repairs of popped nodes, conflict-free children) certifies optimality as soon as no
-            open node can beat it. If the node or low-level state budget (both deterministic) or the optional time
-            budget runs out, the incumbent is returned (after a last deterministic repair of the popped node: the
-            smallest-id conflicting task goes to the robot that loses most without it) and the result says so:
-            certified = false, budgetExhausted = true, gapBound = best open value - returned value. The result
-            never contains a task on two robots' policies.
+            their optimal values, CBBA's allocation with each robot limited to its CBBA tasks, repairs of popped
+            nodes, conflict-free children) certifies optimality as soon as no open node can beat it. If the node or
+            low-level state budget (both deterministic) or the optional time budget runs out, the incumbent is
+            returned (after a last deterministic repair of the popped node: the smallest-id conflicting task goes to
+            the robot that loses most without it) and the result says so: certified = false, budgetExhausted =
+            true, gapBound = best open value - returned value. The result never contains a task on two robots'
+            policies.
+
+            Large epochs: if the exact root policies need more than root_state_budget low-level states, each robot
+            is limited to the tasks of its CBBA route and those insertable into it with its nominal schedule on time
+            (the restricted search, never certified). An uncertified result worth less than CBBA's plan is replaced
+            by that plan, flagged.
 
             Online use: call it at every replanning event with the robots' free cells and times and only the open
             (uncommitted) tasks; committed tasks are held fixed simply by leaving them out of the problem. Each

@@ -187,6 +187,7 @@ namespace fleet
                 }
                 const std::size_t profiles = problem_.hasRobotSpecificSuccess() ? n : 1;
                 ratioOrder_.assign(profiles, {});
+                ratioRank_.assign(profiles, {});
                 weight_.assign(profiles, std::vector<double>(m, 0.0));
                 for (std::size_t r = 0; r < profiles; ++r)
                 {
@@ -204,6 +205,19 @@ namespace fleet
                     std::stable_sort(ratioOrder_[r].begin(), ratioOrder_[r].end(), [&](std::size_t a, std::size_t b) {
                         return gain[a] * w[b] > gain[b] * w[a];
                     });
+                    ratioRank_[r].resize(m);
+                    for (std::size_t k = 0; k < m; ++k)
+                        ratioRank_[r][ratioOrder_[r][k]] = k;
+                }
+                rankScratch_.assign((m + 63) / 64, 0);
+                // What the first leg from each place may save against the fastest leg in (0 from a robot start,
+                // whose leg is among those minimised over).
+                firstLegSaving_.assign((n + m) * m, 0.0);
+                for (std::size_t l = 0; l < n + m; ++l)
+                {
+                    const int loc = static_cast<int>(l) - static_cast<int>(n);
+                    for (std::size_t j = 0; j < m; ++j)
+                        firstLegSaving_[l * m + j] = std::max(0.0, fastestLegIn_[j] - fast * travel(loc, 0, j));
                 }
             }
 
@@ -217,30 +231,30 @@ namespace fleet
                 if (k.remaining.empty())
                     return 0.0;
                 const std::size_t profile = static_cast<std::size_t>(k.profile);
+                const std::size_t m = problem_.taskCount();
+                const double *saving = &firstLegSaving_[static_cast<std::size_t>(k.loc + static_cast<int>(
+                                                            problem_.robotCount())) * m];
                 double horizon = -std::numeric_limits<double>::infinity(), firstLegSaving = 0.0;
-                const double fast = problem_.model().fastestScale();
+                std::fill(rankScratch_.begin(), rankScratch_.end(), 0);
+                const std::vector<std::size_t> &rank = ratioRank_[profile];
                 k.remaining.forEach([&](std::size_t j) {
                     horizon = std::max(horizon, problem_.task(j).deadline);
-                    firstLegSaving = std::max(firstLegSaving, fastestLegIn_[j] - fast * travel(k.loc, robot, j));
+                    firstLegSaving = std::max(firstLegSaving, saving[j]);
+                    rankScratch_[rank[j] >> 6] |= std::uint64_t{1} << (rank[j] & 63);
                 });
                 double capacity = horizon - k.t + firstLegSaving, ub = 0.0;
-                for (std::size_t j : ratioOrder_[profile])
-                {
-                    if (!k.remaining.test(j))
-                        continue;
-                    const double gain = problem_.success(robot, j) * problem_.task(j).utility;
-                    const double w = weight_[profile][j];
-                    if (w <= capacity)
-                    {
+                const std::vector<std::size_t> &order = ratioOrder_[profile];
+                for (std::size_t w = 0; w < rankScratch_.size(); ++w)
+                    for (std::uint64_t bits = rankScratch_[w]; bits; bits &= bits - 1)
+                    {  // the tasks of R in ratio order
+                        const std::size_t j = order[w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))];
+                        const double gain = problem_.success(robot, j) * problem_.task(j).utility;
+                        const double weight = weight_[profile][j];
+                        if (weight > capacity)
+                            return (ub + gain * capacity / weight) * (1.0 + 1e-12);
                         ub += gain;
-                        capacity -= w;
+                        capacity -= weight;
                     }
-                    else
-                    {
-                        ub += gain * capacity / w;
-                        break;
-                    }
-                }
                 return ub * (1.0 + 1e-12);
             }
 

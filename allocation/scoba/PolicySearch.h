@@ -2,6 +2,7 @@
 #define FLEET_ALLOCATION_SCOBA_POLICYSEARCH_
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <unordered_map>
 #include <vector>
@@ -16,21 +17,31 @@ namespace fleet
     {
         namespace scoba
         {
-            /** \brief SCoBA's low layer (notes/scoba.md 3.2): the exact expected-utility-optimal policy of one
-                robot over an allowed task set, by branch-and-bound expectimax over states (l, t, R) with the
-                admissible bound UB(l, t, R) = sum of p_ij u_j over the tasks of R still feasible from (l, t)
-                with the fastest travel. Pruning happens only at max nodes, so stored values are exact and the
-                memo is shared by every high-level node of one planning epoch (and by all robots when p_ij does
-                not depend on the robot).
-
-                Actions are STOP (value 0) and "travel to j and attempt it" for j in R on time in some travel
-                outcome with p_ij u_j > 0 (zero-gain attempts are not actions, defect 9). Ties: value within a
-                tolerance, then earlier start, then smaller id. */
             /** \brief Thrown by PolicySearch when it would solve more states than its cap. */
             struct StateCapReached
             {
             };
 
+            /** \brief SCoBA's low layer (notes/scoba.md 3.2): the exact expected-utility-optimal policy of one
+                robot over an allowed task set, by branch-and-bound expectimax over states (l, t, R).
+
+                Bound UB(l, t, R): over the tasks of R still feasible from (l, t) with the fastest travel, the
+                fractional knapsack of the gains p_ij u_j with the expected time w_j an on-time attempt uses (fastest
+                leg in from a possible predecessor, plus p Delta + (1 - p) Delta^f) and capacity latest deadline - t
+                (plus the saving of the one first leg from l). Every branch spends disjoint legs and services in that
+                interval, so the bound is admissible.
+
+                Search: pruning at max nodes, and Star1-style cut-offs at chance nodes (B. W. Ballard, "The *-minimax
+                search procedure for trees containing chance nodes", Artificial Intelligence 21, 1983): a branch is
+                searched with the alpha that its attempt needs to beat the best sibling, the other branches at their
+                bounds. An entry is exact when its value is above the alpha it was solved with, otherwise a flagged
+                fail-low upper bound that is re-solved when a query needs more; values and policies are read from
+                exact entries only. The memo is shared by every high-level node of one planning epoch (and by all
+                robots when p_ij does not depend on the robot).
+
+                Actions are STOP (value 0) and "travel to j and attempt it" for j in R on time in some travel
+                outcome with p_ij u_j > 0 (zero-gain attempts are not actions, defect 9). Ties: value within a
+                tolerance, then earlier start, then smaller id. */
             class PolicySearch
             {
             public:
@@ -107,7 +118,7 @@ namespace fleet
                 Key successor(const Key &k, std::size_t robot, std::size_t j, double t) const;
                 std::vector<Outcome> outcomes(const Key &k, std::size_t robot, std::size_t j) const;
                 double bound(const Key &k, std::size_t robot) const;
-                /** One outcome of an attempt as the search backs it up: probability, utility earned, next state. */
+                /** Outcomes of an attempt leading to one next state: probability, expected utility earned, UB(next). */
                 struct Branch
                 {
                     double probability;
@@ -145,6 +156,9 @@ namespace fleet
                     plus p Delta + (1 - p) Delta^f). */
                 void buildCapacityBound();
                 std::vector<std::vector<std::size_t>> ratioOrder_;
+                std::vector<std::vector<std::size_t>> ratioRank_;  ///< position of each task in ratioOrder_
+                std::vector<double> firstLegSaving_;               ///< [(loc + robots) * tasks + j]
+                mutable std::vector<std::uint64_t> rankScratch_;   ///< the tasks of a state by rank (bound)
                 std::vector<std::vector<double>> weight_;
                 std::vector<double> fastestLegIn_;  ///< fastest leg into j from a task or start that can precede it
             };
