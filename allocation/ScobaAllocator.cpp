@@ -421,7 +421,8 @@ namespace fleet
             // Incumbent: the best conflict-free node known, from repairs of popped nodes (at expansion 0, 1, 2, 4,
             // ...) and from conflict-free children. Once no open node can beat it, it is optimal.
             // (In the restricted search CBBA's node is the better start, and the greedy would only spend states.)
-            SearchNode incumbent = restricted ? routeNode(cbbaRoutes, m, search) : priorityGreedy(*nodes.front(), m, search);
+            SearchNode incumbent =
+                restricted ? routeNode(cbbaRoutes, m, search) : priorityGreedy(*nodes.front(), m, search);
             auto offer = [&](const SearchNode &candidate) {
                 if (candidate.total > incumbent.total)
                     incumbent = candidate;

@@ -177,7 +177,8 @@ namespace fleet
                     for (std::size_t i = 0; i < m; ++i)
                     {
                         const Task &ti = problem_.task(i);
-                        const double leave = std::min(ti.release + problem_.failureDuration(i), ti.deadline - ti.duration);
+                        const double leave =
+                            std::min(ti.release + problem_.failureDuration(i), ti.deadline - ti.duration);
                         const double leg = fast * problem_.taskToTask(i, j);
                         if (i != j && leave + leg <= tj.deadline - tj.duration + 1e-9 * (1.0 + std::abs(tj.deadline)))
                             fastestLegIn_[j] = std::min(fastestLegIn_[j], leg);
@@ -197,8 +198,9 @@ namespace fleet
                         const double p = problem_.success(r, j);
                         gain[j] = p * problem_.task(j).utility;
                         // rounded down a little: a lighter item only loosens the bound
-                        weight_[r][j] = std::max(0.0, (1.0 - 1e-12) * (fastestLegIn_[j] + p * problem_.task(j).duration +
-                                                                       (1.0 - p) * problem_.failureDuration(j)));
+                        weight_[r][j] =
+                            std::max(0.0, (1.0 - 1e-12) * (fastestLegIn_[j] + p * problem_.task(j).duration +
+                                                           (1.0 - p) * problem_.failureDuration(j)));
                         ratioOrder_[r].push_back(j);
                     }
                     const auto &w = weight_[r];

@@ -27,8 +27,9 @@ namespace
             o.robots = robots;
             o.tasks = tasks;
             o.seed = 1;
-            const auto model = discrete ? fleet::allocation::TravelModel::discrete({{0.25, 0.75}, {0.5, 1.0}, {0.25, 1.5}})
-                                        : fleet::allocation::TravelModel::deterministic();
+            using fleet::allocation::TravelModel;
+            const auto model = discrete ? TravelModel::discrete({{0.25, 0.75}, {0.5, 1.0}, {0.25, 1.5}})
+                                        : TravelModel::deterministic();
             slot = std::make_unique<fleet::allocation::AllocationProblem>(
                 fleet::allocation::generateInstance(grid, travel, o, model));
         }
@@ -82,7 +83,12 @@ namespace
 }  // namespace
 
 BENCHMARK(BM_Scoba)->Args({4, 10})->Args({8, 20})->Args({10, 40})->Args({20, 100})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ScobaDiscrete)->Args({4, 10})->Args({8, 20})->Args({10, 40})->Args({20, 100})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScobaDiscrete)
+    ->Args({4, 10})
+    ->Args({8, 20})
+    ->Args({10, 40})
+    ->Args({20, 100})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CbbaDiscrete)->Args({20, 100})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Ratio)->Args({4, 10})->Args({20, 100})->Args({50, 250})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Nearest)->Args({4, 10})->Args({20, 100})->Args({50, 250})->Unit(benchmark::kMillisecond);
