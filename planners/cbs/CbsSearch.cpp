@@ -295,7 +295,8 @@ namespace fleet
             // Before the other agent has crossed (it reaches its far end no earlier than it can under its
             // constraints), the agent can get to this end through the stretch no earlier than that plus the length.
             const int otherArrival = earliestArrival(*instance_.graph, otherStart, otherEnd,
-                                                     corridorDistances_.distances(otherEnd), constraintsFor(node, other));
+                                                     corridorDistances_.distances(otherEnd),
+                                                     constraintsFor(node, other));
             if (otherArrival < 0)
                 return -1;  // the other agent never gets there: no split needed on this stretch
             const int through = otherArrival + stretch.length();

@@ -31,14 +31,15 @@ namespace fleet
             bool dependencyGraph{false};  ///< DG: also join conflicting agents whose MDDs admit no conflict-free pair
             bool weightedDependencyGraph{true};  ///< WDG: weigh each DG edge by a two-agent CBS (Li et al. 2019)
             bool targetReasoning{true};  ///< split target conflicts on the finished agent's arrival (Li et al. 2020)
-            bool corridorReasoning{true};  ///< split corridor conflicts by range constraints on the ends (Li et al. 2020)
+            bool corridorReasoning{true};   ///< split corridor conflicts by range constraints (Li et al. 2020)
             bool rectangleReasoning{true};  ///< split rectangle conflicts by barrier constraints (Li et al. 2019)
         };
 
         /** \brief The two-level search of Conflict-Based Search (Sharon, Stern, Felner, Sturtevant, AIJ 2015) with
             the ICBS improvements (Boyarski et al., IJCAI 2015: conflict classification by MDDs, bypassing), the
             CG, DG and WDG heuristics (Felner et al., ICAPS 2018; Li et al., IJCAI 2019) and target, corridor and
-            rectangle reasoning (Li et al., AAAI 2019, ICAPS 2020). Optimal for the sum of costs of notes/mapf.md §1. The
+            rectangle reasoning (Li et al., AAAI 2019, ICAPS 2020). Optimal for the sum of costs of notes/mapf.md
+            §1. The
             low level is space-time A* (spaceTimeAStar) with a conflict avoidance table of the other agents'
             current paths. Deterministic: every tie is broken by a fixed order. */
         class CbsSearch
@@ -120,8 +121,8 @@ namespace fleet
                 DG edge of Li et al., IJCAI 2019). Edge constraints are ignored (more pairs considered, so a
                 "dependent" answer is always right); gives up (false) after a fixed number of joint states. */
             bool dependent(const Node &node, int a, int b);
-            /** \brief The constraints of the two children that resolve \e c (target, corridor or plain split);
-                returns the agents the left and the right child replan. */
+            /** \brief The constraints of the two children that resolve \e c (target, corridor, rectangle or plain
+                split); returns the agents the left and the right child replan. */
             std::pair<int, int> split(const Node &node, const PathConflict &c, std::vector<Constraint> &left,
                                       std::vector<Constraint> &right);
             /** \brief Corridor split (Li et al., ICAPS 2020) of a conflict on a corridor, tried on the stretches

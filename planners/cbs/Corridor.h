@@ -14,15 +14,12 @@ namespace fleet
 {
     namespace planners
     {
-        /** \brief A corridor of a grid graph (Li et al., "New techniques for pairwise symmetry breaking in
-            multi-agent path finding", ICAPS 2020): a maximal chain of cells of degree 2 (the interior) between two
-            distinct end cells of another degree. Two agents cannot pass each other inside it, nor inside any
-            stretch of it. */
+        /** \brief A stretch of a corridor between two of its cells: its inside cells all have degree 2. */
         struct CorridorStretch
         {
-            int from{0};          ///< position of end[0] on the corridor
-            int to{0};            ///< position of end[1]
-            int end[2]{-1, -1};   ///< the end cells
+            int from{0};           ///< position of end[0] on the corridor
+            int to{0};             ///< position of end[1]
+            int end[2]{-1, -1};    ///< the end cells
             int inner[2]{-1, -1};  ///< the cell next to end[i] inside the stretch
             int length() const
             {
@@ -30,6 +27,10 @@ namespace fleet
             }
         };
 
+        /** \brief A corridor of a grid graph (Li et al., "New techniques for pairwise symmetry breaking in
+            multi-agent path finding", ICAPS 2020): a maximal chain of cells of degree 2 (the interior) between two
+            distinct end cells of another degree. Two agents cannot pass each other inside it, nor inside any
+            stretch of it. */
         struct Corridor
         {
             std::vector<int> cells;  ///< the first end, the interior in order, the second end

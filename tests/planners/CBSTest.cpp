@@ -11,6 +11,7 @@
 
 #include "core/io/MapIO.h"
 #include "planners/cbs/ConflictGraph.h"
+#include "planners/cbs/Corridor.h"
 #include "core/io/MovingAiScenario.h"
 #include "planners/mapf/SolveMapf.h"
 #include "tests/planners/support/PlanValidator.h"
@@ -44,7 +45,8 @@ namespace
     {
         const std::string dir = test::sharedPath("benchmarks/movingai/");
         MapfProblem p{readMovingAiMap(dir + "maps/" + map + ".map"), {}, {}};
-        for (const auto &a : scenarioInstance(readMovingAiScenario(dir + "scen/" + scen + ".scen"), agents, p.grid, "s"))
+        const auto scenario = readMovingAiScenario(dir + "scen/" + scen + ".scen");
+        for (const auto &a : scenarioInstance(scenario, agents, p.grid, "s"))
         {
             p.starts.push_back(a.start);
             p.goals.push_back(a.goal);
@@ -83,7 +85,10 @@ namespace
                 {{"corridor_reasoning", "0"}},
                 {{"heuristic", "1"}},
                 {{"rectangle_reasoning", "0"}},
-                {{"heuristic", "2"}, {"corridor_reasoning", "0"}, {"rectangle_reasoning", "0"}, {"target_reasoning", "0"}},
+                {{"heuristic", "2"},
+                 {"corridor_reasoning", "0"},
+                 {"rectangle_reasoning", "0"},
+                 {"target_reasoning", "0"}},
                 {{"heuristic", "0"}, {"bypass", "0"}, {"prioritize_conflicts", "0"}}};
     }
 
@@ -353,7 +358,8 @@ TEST(CBS, WeightedVertexCoverEqualsExhaustiveSearch)
                 total += x[static_cast<std::size_t>(v)] = static_cast<int>((code >> (2 * v)) & 3);
             bool covered = true;
             for (const WeightedEdge &e : edges)
-                covered = covered && x[static_cast<std::size_t>(e.a / 10)] + x[static_cast<std::size_t>(e.b / 10)] >= e.weight;
+                covered = covered && x[static_cast<std::size_t>(e.a / 10)] +
+                                             x[static_cast<std::size_t>(e.b / 10)] >= e.weight;
             if (covered)
                 best = std::min(best, total);
         }
@@ -371,4 +377,32 @@ TEST(CBS, RectangleCrossingInTheOpen)
     const MapfProblem p{OccupancyGrid(7, 7), {{0, 1}, {1, 0}}, {{6, 5}, {5, 6}}};
     for (const std::string h : {"1", "3"})
         expectOptimumWithFewerNodes(p, {{"heuristic", h}}, {{"heuristic", h}, {"rectangle_reasoning", "0"}});
+}
+
+TEST(CBS, CorridorGeometryAndEarliestArrival)
+{
+    // aisles(5): the lower aisle is the chain (2,2) .. (6,2) between the junctions (1,2) and (7,2).
+    const OccupancyGrid grid = aisles(5);
+    const GridGraph graph(grid);
+    Corridor corridor;
+    ASSERT_TRUE(findCorridor(graph, graph.index({4, 2}), corridor));
+    ASSERT_EQ(corridor.length(), 6);
+    EXPECT_EQ(std::min(corridor.cells.front(), corridor.cells.back()), graph.index({1, 2}));
+    EXPECT_EQ(std::max(corridor.cells.front(), corridor.cells.back()), graph.index({7, 2}));
+    EXPECT_EQ(std::abs(corridor.position(graph.index({4, 2})) - corridor.position(graph.index({1, 2}))), 3);
+    EXPECT_FALSE(findCorridor(graph, graph.index({1, 2}), corridor)) << "a junction is no corridor cell";
+    const int from = graph.index({1, 2}), to = graph.index({7, 2});
+    const std::vector<int> toTarget = graph.distancesFrom(to);
+    CorridorDistances distances(graph);
+    // Arriving at (7,2) other than from (6,2): round the upper aisle, 1 + the 9 moves to (7,1).
+    EXPECT_EQ(distances.bypass(to, graph.index({6, 2}), from), 10);
+    AgentConstraints none;
+    EXPECT_EQ(earliestArrival(graph, from, to, toTarget, none), 6);
+    AgentConstraints once;
+    once.addVertex(graph.index({4, 2}), 3);
+    EXPECT_EQ(earliestArrival(graph, from, to, toTarget, once), 7) << "one wait";
+    AgentConstraints blocked;
+    for (int t = 0; t <= 20; ++t)
+        blocked.addVertex(graph.index({4, 2}), t);
+    EXPECT_EQ(earliestArrival(graph, from, to, toTarget, blocked), 10) << "round the upper aisle";
 }
