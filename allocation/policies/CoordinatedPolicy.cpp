@@ -21,7 +21,7 @@ namespace fleet
             turn in place at corners and wait at the execution gates for the robots planned before them, which
             nominal times (distance / nominal speed) leave out. A leg takes its nominal time with probability
             0.5, 1.3 times it with 0.3 and 1.7 times it with 0.2, so SCoBA's expected utility prefers plans with
-            slack before deadlines (docs/allocation.md, "In the full stack"). */
+            slack before deadlines (docs/bench.md, "What makes scoba-cbs work"). */
         allocation::TravelModel executionTravelModel()
         {
             return allocation::TravelModel::discrete({{0.5, 1.0}, {0.3, 1.3}, {0.2, 1.7}});
