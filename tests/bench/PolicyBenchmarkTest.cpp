@@ -273,7 +273,8 @@ TEST(PolicyBenchmark, SameSeedSameLogApartFromWallClock)
 {
     const std::string dir = test::tempDir("bench-determinism");
     auto runLog = [&](std::uint64_t seed, const std::string &name) {
-        PolicyBenchmark b(smallScenario(), {registered("greedy"), registered("scoba-cbs")}, options(2, seed));
+        PolicyBenchmark b(smallScenario(), {registered("greedy"), registered("scoba-cbs"), registered("scoba-ratio-cbs")},
+                          options(2, seed));
         b.run();
         b.saveLog(dir + "/" + name);
         return test::parseLog(dir + "/" + name);
