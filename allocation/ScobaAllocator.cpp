@@ -1,5 +1,6 @@
 #include "allocation/ScobaAllocator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -231,20 +232,8 @@ namespace fleet
             /** True when the nominal schedule of \e route (nominal travel, every attempt succeeding) is on time. */
             bool nominallyOnTime(const AllocationProblem &problem, std::size_t robot, const std::vector<int> &route)
             {
-                const double scale = problem.model().outcomes()[problem.model().nominalIndex()].scale;
-                double t = problem.robotStartTime(robot);
-                for (std::size_t k = 0; k < route.size(); ++k)
-                {
-                    const std::size_t j = static_cast<std::size_t>(route[k]);
-                    const double tau = k == 0 ? problem.robotToTask(robot, j)
-                                              : problem.taskToTask(static_cast<std::size_t>(route[k - 1]), j);
-                    const Task &task = problem.task(j);
-                    const double start = std::max(task.release, t + scale * tau);
-                    if (start + task.duration > task.deadline)
-                        return false;
-                    t = start + task.duration;
-                }
-                return true;
+                const auto plan = nominalSchedule(problem, robot, route);
+                return std::all_of(plan.begin(), plan.end(), [](const PlannedTask &e) { return e.onTime; });
             }
 
             /** Candidate set of a robot for the restricted search: the tasks of its route and every task that can be
