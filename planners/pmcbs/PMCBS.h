@@ -115,7 +115,7 @@ namespace fleet
 
         private:
             bool cellExact_{true};
-            bool fleetSized_{false};
+            bool fleetSized_{true};
             RegionGraphOptions regionOptions_;
             PmcbsOptions options_;
             PmcbsResult last_;
