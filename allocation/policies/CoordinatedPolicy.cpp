@@ -346,6 +346,8 @@ namespace fleet
         // still covers the edge of the other one while it returns to its start cell's centre. Entering a cell is
         // therefore also held while another robot's belief is within delta_min (plus a margin for the
         // entering robot's tracking error) of the cell's centre.
+        if (static_cast<std::size_t>(robot) >= routes_.size())
+            return true;  // no plan of this policy yet
         const auto &route = routes_[static_cast<std::size_t>(robot)];
         const std::size_t k = index + (route.size() > 1 ? 1 : 0);
         if (k >= route.size())

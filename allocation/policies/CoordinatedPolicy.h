@@ -20,7 +20,9 @@ namespace fleet
         first task of its allocated plan; robots without work park in the nearest free cell of an open region.
         Then all robots are planned jointly from the cells of their beliefs, and the execution gate is reset to
         the new plan. When planning fails (time limit), robots fall back to independent A* paths, which the gate
-        still keeps apart cell by cell. */
+        still keeps apart cell by cell. On top of the plan's order, a robot enters a cell only when no other
+        robot's belief is within delta_min of the cell's centre. The allocation plans with late-leg travel-time
+        uncertainty (executed legs include turns and gate waits). */
     class CoordinatedPolicy : public Coordinator
     {
     public:
