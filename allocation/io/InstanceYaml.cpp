@@ -198,28 +198,25 @@ namespace fleet
                 return tasks;
             }
 
-            TravelModel readModel(const Reader &in, const YAML::Node &root)
+            TravelModel readModel(const Reader &in, const YAML::Node &u, const std::string &field)
             {
-                const YAML::Node u = root["uncertainty"];
-                if (!u.IsDefined())
-                    return TravelModel::deterministic();
-                in.onlyKeys(u, "uncertainty", {"model", "outcomes"});
-                const std::string model = u["model"].IsDefined() ? u["model"].as<std::string>() : "";
+                in.onlyKeys(u, field, {"model", "outcomes"});
+                const std::string model = u["model"].IsDefined() && u["model"].IsScalar() ? u["model"].Scalar() : "";
                 if (model == "deterministic")
                 {
                     if (u["outcomes"].IsDefined())
-                        in.fail(u["outcomes"], "uncertainty.outcomes", "not used by the deterministic model");
+                        in.fail(u["outcomes"], field + ".outcomes", "not used by the deterministic model");
                     return TravelModel::deterministic();
                 }
                 if (model != "discrete")
-                    in.fail(u, "uncertainty.model", "expected deterministic or discrete");
+                    in.fail(u, field + ".model", "expected deterministic or discrete");
                 const YAML::Node list = u["outcomes"];
                 if (!list.IsDefined() || !list.IsSequence() || list.size() == 0)
-                    in.fail(list.IsDefined() ? list : u, "uncertainty.outcomes", "expected a non-empty list");
+                    in.fail(list.IsDefined() ? list : u, field + ".outcomes", "expected a non-empty list");
                 std::vector<TravelOutcome> outcomes;
                 for (std::size_t k = 0; k < list.size(); ++k)
                 {
-                    const std::string f = "uncertainty.outcomes[" + std::to_string(k) + "]";
+                    const std::string f = field + ".outcomes[" + std::to_string(k) + "]";
                     in.onlyKeys(list[k], f, {"probability", "scale"});
                     outcomes.push_back({in.number(list[k], "probability", f), in.number(list[k], "scale", f)});
                 }
@@ -229,7 +226,7 @@ namespace fleet
                 }
                 catch (const InputError &e)
                 {
-                    in.fail(list, "uncertainty", e.what());
+                    in.fail(list, field, e.what());
                 }
             }
 
@@ -263,7 +260,8 @@ namespace fleet
             const std::vector<RobotStart> robots = readRobots(in, root);
             std::vector<double> failureDurations;
             const std::vector<Task> tasks = readTasks(in, root, fromMap, failureDurations);
-            TravelModel model = readModel(in, root);
+            TravelModel model = root["uncertainty"].IsDefined() ? readModel(in, root["uncertainty"], "uncertainty")
+                                                                : TravelModel::deterministic();
 
             auto build = [&]() -> AllocationProblem {
                 if (fromMap)
@@ -329,6 +327,11 @@ namespace fleet
             text << file.rdbuf();
             const auto slash = path.find_last_of('/');
             return parseInstance(text.str(), path, slash == std::string::npos ? "." : path.substr(0, slash));
+        }
+
+        TravelModel readTravelModel(const YAML::Node &node, const std::string &file, const std::string &field)
+        {
+            return readModel(Reader(file), node, field);
         }
     }  // namespace allocation
 }  // namespace fleet

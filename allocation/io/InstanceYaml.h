@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 #include "allocation/AllocationProblem.h"
 
 namespace fleet
@@ -17,6 +19,11 @@ namespace fleet
 
         /** \brief The same from text; \e name is used in messages, \e baseDir resolves a relative map path. */
         AllocationProblem parseInstance(const std::string &text, const std::string &name, const std::string &baseDir);
+
+        /** \brief A travel-time model in the format of the instance's `uncertainty` section: `{model:
+            deterministic}` or `{model: discrete, outcomes: [{probability, scale}, ...]}`. Errors are InputError
+            naming \e file, the node's line and \e field. */
+        TravelModel readTravelModel(const YAML::Node &node, const std::string &file, const std::string &field);
     }  // namespace allocation
 }  // namespace fleet
 

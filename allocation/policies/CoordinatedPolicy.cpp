@@ -5,6 +5,7 @@
 #include <map>
 
 #include "allocation/AllocationProblem.h"
+#include "allocation/io/InstanceYaml.h"
 #include "allocation/policies/GreedyPolicy.h"
 #include "core/Error.h"
 #include "planners/mapf/SolveMapf.h"
@@ -21,7 +22,8 @@ namespace fleet
             turn in place at corners and wait at the execution gates for the robots planned before them, which
             nominal times (distance / nominal speed) leave out. A leg takes its nominal time with probability
             0.5, 1.3 times it with 0.3 and 1.7 times it with 0.2, so SCoBA's expected utility prefers plans with
-            slack before deadlines (docs/bench.md, "What makes scoba-cbs work"). */
+            slack before deadlines (docs/bench.md, "What makes scoba-cbs work"). The scenario's
+            `policy.travel_uncertainty` replaces it. */
         allocation::TravelModel executionTravelModel()
         {
             return allocation::TravelModel::discrete({{0.5, 1.0}, {0.3, 1.3}, {0.2, 1.7}});
@@ -90,6 +92,11 @@ namespace fleet
         fallbacks_ = 0;
         cellRepairs_ = 0;
         regionPaths_.assign(world.starts.size(), {});
+        travelModel_ = executionTravelModel();
+        const YAML::Node &section = world.scenario.policy;
+        if (section && section.IsMap() && section["travel_uncertainty"])
+            travelModel_ = allocation::readTravelModel(section["travel_uncertainty"], world.scenario.source,
+                                                       "policy.travel_uncertainty");
     }
 
     std::vector<CoordinatedPolicy::Goal> CoordinatedPolicy::chooseGoals(const Snapshot &snap)
@@ -162,7 +169,7 @@ namespace fleet
             robots.push_back({static_cast<int>(i), g.goal, ready});
         }
         const auto problem = allocation::AllocationProblem::fromTravelTimes(
-            robots, open, *world_->travel, executionTravelModel(), snap.time);
+            robots, open, *world_->travel, travelModel_, snap.time);
         const auto result = allocator_->allocate(problem);
         for (const auto &a : result.assignments)
         {

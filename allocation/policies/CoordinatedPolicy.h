@@ -22,7 +22,7 @@ namespace fleet
         the new plan. When planning fails (time limit), robots fall back to independent A* paths, which the gate
         still keeps apart cell by cell. On top of the plan's order, a robot enters a cell only when no other
         robot's belief is within delta_min of the cell's centre. The allocation plans with late-leg travel-time
-        uncertainty (executed legs include turns and gate waits). */
+        uncertainty (executed legs include turns and gate waits), or the scenario's `policy.travel_uncertainty`. */
     class CoordinatedPolicy : public Coordinator
     {
     public:
@@ -46,6 +46,12 @@ namespace fleet
         const std::vector<std::vector<std::vector<int>>> &regionPaths() const
         {
             return regionPaths_;
+        }
+        /** \brief The travel-time model of the allocation: the scenario's `policy.travel_uncertainty`, else the
+            late-leg default (docs/bench.md). Set by reset(). */
+        const allocation::TravelModel &travelModel() const
+        {
+            return travelModel_;
         }
         /** \brief Planning failures that fell back to independent paths. */
         int fallbacks() const
@@ -83,6 +89,7 @@ namespace fleet
         std::string name_, allocatorName_, plannerName_;
         const World *world_{nullptr};
         std::unique_ptr<allocation::Allocator> allocator_;
+        allocation::TravelModel travelModel_;
         std::unique_ptr<planners::RegionGraph> regions_;
         bool clearOfOthers(int robot, std::size_t index, const Snapshot &snapshot) const;
 

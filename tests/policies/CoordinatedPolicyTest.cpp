@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "allocation/policies/CoordinatedPolicy.h"
+#include "tests/support/TestData.h"
 
 namespace
 {
@@ -56,4 +57,30 @@ TEST(CoordinatedPolicy, EntryWaitsUntilNoOtherRobotIsWithinDeltaMinOfTheCell)
     EXPECT_FALSE(policy.mayProceed(0, 1, snapshotAt(w, {{2.5, 1.5}, {3.5, 2.3}})));  // 0.8 < 0.85
     // ... until it is back near its cell's centre (1.0 away).
     EXPECT_TRUE(policy.mayProceed(0, 1, snapshotAt(w, {{2.5, 1.5}, {3.5, 2.45}})));
+}
+
+TEST(CoordinatedPolicy, TravelUncertaintyComesFromThePolicySection)
+{
+    fleet::World w = pocketWorld();
+    fleet::CoordinatedPolicy policy("scoba-cbs", "scoba", "PMCBS");
+    policy.reset(w);
+    ASSERT_EQ(policy.travelModel().outcomes().size(), 3u);  // the late-leg default: 1, 1.3, 1.7
+    EXPECT_DOUBLE_EQ(policy.travelModel().outcomes()[2].scale, 1.7);
+
+    w.scenario.source = "s.yaml";
+    w.scenario.policy = YAML::Load("travel_uncertainty: {model: deterministic}");
+    policy.reset(w);
+    EXPECT_TRUE(policy.travelModel().isDeterministic());
+
+    w.scenario.policy = YAML::Load("travel_uncertainty:\n  model: discrete\n  outcomes:\n"
+                                   "    - {probability: 0.5, scale: 1.0}\n    - {probability: 0.5, scale: 2.0}\n");
+    policy.reset(w);
+    ASSERT_EQ(policy.travelModel().outcomes().size(), 2u);
+    EXPECT_DOUBLE_EQ(policy.travelModel().outcomes()[1].scale, 2.0);
+
+    w.scenario.policy = YAML::Load("travel_uncertainty:\n  model: discrete\n  outcomes:\n"
+                                   "    - {probability: 0.5, scale: 1.0}\n    - {probability: 0.4, scale: 2.0}\n");
+    fleet::test::expectInputError([&] { policy.reset(w); }, {"s.yaml:4", "policy.travel_uncertainty"});
+    w.scenario.policy = YAML::Load("travel_uncertainty: {model: lognormal}");
+    fleet::test::expectInputError([&] { policy.reset(w); }, {"s.yaml:1", "policy.travel_uncertainty.model"});
 }
