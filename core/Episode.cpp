@@ -197,8 +197,9 @@ namespace fleet
                 const Snapshot snap = snapshot(step, t, reason_);
                 const auto begin = std::chrono::steady_clock::now();
                 auto plans = coordinator_.plan(snap);
-                result_.metrics.planningTime +=
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+                const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+                result_.metrics.planningTime += seconds;
+                result_.replanEvents.push_back({step, reason_, seconds});
                 ++result_.metrics.replans;
                 if (plans.size() != robots_.size())
                     throw std::logic_error(coordinator_.name() + ": plan() must return one entry per robot");
@@ -542,6 +543,19 @@ namespace fleet
             EpisodeResult result_;
         };
     }  // namespace
+
+    const char *toString(ReplanReason reason)
+    {
+        switch (reason)
+        {
+            case ReplanReason::Start: return "start";
+            case ReplanReason::TaskResolved: return "task_resolved";
+            case ReplanReason::TaskReleased: return "task_released";
+            case ReplanReason::Deviation: return "deviation";
+            case ReplanReason::Blocked: return "blocked";
+        }
+        return "unknown";
+    }
 
     EpisodeResult runEpisode(const World &world, Coordinator &coordinator, const EpisodeOptions &options)
     {

@@ -39,6 +39,17 @@ namespace fleet
         bool record{true};
     };
 
+    /** \brief One replanning event: when, why, and the wall-clock seconds the coordinator's plan() took. */
+    struct ReplanEvent
+    {
+        int step{0};
+        ReplanReason reason{ReplanReason::Start};
+        double planningSeconds{0.0};  ///< wall clock: the only field that is not reproducible
+    };
+
+    /** \brief "start", "task_resolved", "task_released", "deviation", "blocked". */
+    const char *toString(ReplanReason reason);
+
     struct EpisodeResult
     {
         EpisodeMetrics metrics;
@@ -48,6 +59,7 @@ namespace fleet
         std::vector<std::vector<RobotPlan>> plans;        ///< every plan issued per robot (record)
         std::vector<Belief> finalBeliefs;
         std::vector<std::vector<Vec2>> finalScans;        ///< last LiDAR end points per robot
+        std::vector<ReplanEvent> replanEvents;            ///< every replanning event, in order
     };
 
     /** \brief Runs one episode (§III-F, §III-J): at every replanning event the coordinator plans from the robots'

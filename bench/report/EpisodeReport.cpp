@@ -63,6 +63,15 @@ namespace fleet
                              {"robot", result.servedBy[k]}});
         }
         j["task_outcomes"] = tasks;
+        nlohmann::ordered_json events = nlohmann::ordered_json::array();
+        for (const ReplanEvent &e : result.replanEvents)
+        {
+            nlohmann::ordered_json event = {{"step", e.step}, {"time", e.step * sc.dt}, {"reason", toString(e.reason)}};
+            if (timing)
+                event["planning_time"] = e.planningSeconds;
+            events.push_back(event);
+        }
+        j["replan_events"] = events;
         return j;
     }
 

@@ -91,6 +91,13 @@ TEST(Episode, HandBuiltEpisodeMetricsMatchHandComputation)
     EXPECT_EQ(m.obstacleHits, 0);
     // Replans: the start, and the expiry of task 1 (the completion ends the episode before another replan).
     EXPECT_EQ(c.calls, 2);
+    ASSERT_EQ(r.replanEvents.size(), 2u);
+    EXPECT_EQ(r.replanEvents[0].step, 0);
+    EXPECT_EQ(r.replanEvents[0].reason, fleet::ReplanReason::Start);
+    // Task 1 expires in the first step whose time t = step * dt makes t + 1 > 2, step 11; the policy replans then.
+    EXPECT_EQ(r.replanEvents[1].reason, fleet::ReplanReason::TaskResolved);
+    EXPECT_EQ(r.replanEvents[1].step, 11);
+    EXPECT_GE(r.replanEvents[1].planningSeconds, 0.0);
     ASSERT_EQ(r.trajectories[0].size(), 49u);
     EXPECT_NEAR(r.trajectories[0].back().x, 5.3, 1e-9);
 }
