@@ -27,7 +27,7 @@ limits:
   radius: 0.4          # r_rob (cells): inflation radius and disc footprint
   footprint: disc      # disc | box
   delta_min: 0.8       # robot-robot separation below which a collision is counted (eq. 19)
-  nominal_speed: 0.65  # travel-time speed (cells/s); robots average 0.74 while moving, less with waits
+  nominal_speed: 0.65  # travel-time speed (cells/s); robots average about 0.70 while moving, less with waits
 
 controller:
   k_v: 1.0
