@@ -180,7 +180,9 @@ namespace fleet
             const auto hit = pairWeightCache_.find(key);
             if (hit != pairWeightCache_.end())
                 return hit->second;
-            constexpr long kPairNodeLimit = 1024;  // enough for the aisle pairs of the warehouse maps
+            // Enough for the aisle pairs of the warehouse maps (warehouse-10-20-10-2-1 even-10 K = 60: 455 nodes at 256,
+            // 325 at 1,024, in the same time), while hard pairs on tiny maps stay cheap (0.9 s instead of 2.2 s).
+            constexpr long kPairNodeLimit = 256;
             const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
             MapfInstance pair;
             pair.graph = instance_.graph;

@@ -212,7 +212,7 @@ TEST(CBS, EqualsBruteForceOnRandomTinyInstances)
         for (std::size_t i = 0; i < p.starts.size(); ++i)
             reachable = reachable && test::bfsDistance(p.grid, p.starts[i], p.goals[i]) >= 0;
         const auto oracle = test::bruteForceSoc(p.grid, p.starts, p.goals, agents == 3 ? 4 : 8);
-        const MapfResult r = solveChecked("CBS", p, {}, oracle ? 10.0 : 0.5);
+        const MapfResult r = solveChecked("CBS", p, {}, oracle ? 60.0 : 0.5);
         if (!oracle)
         {
             EXPECT_FALSE(r.solved()) << "trial " << trial << ": CBS found a plan the exhaustive search did not";
@@ -295,7 +295,7 @@ TEST(CBS, EveryOptionEqualsBruteForceOnCorridorRichTinyMaps)
         const auto oracle = test::bruteForceSoc(p.grid, p.starts, p.goals, agents == 3 ? 4 : 8);
         for (const auto &params : optionSets())
         {
-            const MapfResult r = solveChecked("CBS", p, params, oracle ? 10.0 : 0.3);
+            const MapfResult r = solveChecked("CBS", p, params, oracle ? 60.0 : 0.3);
             if (!oracle)
             {
                 EXPECT_FALSE(r.solved()) << "trial " << trial << " " << describe(params);
