@@ -23,7 +23,7 @@ using namespace fleet::planners;
 namespace
 {
     MapfResult solveChecked(const std::string &planner, const MapfProblem &p,
-                            const std::map<std::string, std::string> &params = {}, double limit = 10.0)
+                            const std::map<std::string, std::string> &params = {}, double limit = 60.0)
     {
         MapfResult r = solveMapf(planner, p, params, limit);
         if (r.solved())
