@@ -14,11 +14,11 @@
 
 #include "bench/cli/Command.h"
 #include "bench/cli/Parse.h"
+#include "bench/report/FleetBenchmark.h"
 #include "core/Error.h"
 #include "core/TravelTimes.h"
 #include "core/io/MapIO.h"
 #include "core/io/MovingAiScenario.h"
-#include "fleet/Version.h"
 #include "planners/mapf/MapfSetup.h"
 #include "planners/mapf/PlanCheck.h"
 #include "planners/plugin/PluginLoader.h"
@@ -31,22 +31,6 @@ namespace fleet
         namespace ob = ompl::base;
         namespace og = ompl::geometric;
         namespace ot = ompl::tools;
-
-        /** The stock benchmark with fleet's version on line 1 (Debian's OMPL_VERSION is empty, pitfall 4). */
-        class FleetBenchmark : public ot::Benchmark
-        {
-        public:
-            using ot::Benchmark::Benchmark;
-            bool saveResultsToStream(std::ostream &out) const override
-            {
-                std::ostringstream buf;
-                if (!ot::Benchmark::saveResultsToStream(buf))
-                    return false;
-                const std::string s = buf.str();
-                out << "fleet version " << FLEET_VERSION << s.substr(s.find('\n'));
-                return true;
-            }
-        };
 
         /** "NAME" or "NAME:key=value,key=value": one planner configuration. */
         struct PlannerConfig

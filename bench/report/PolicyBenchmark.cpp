@@ -16,6 +16,7 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/tools/benchmark/MachineSpecs.h>
 
+#include "bench/report/FleetBenchmark.h"
 #include "bench/report/OfflineOptimum.h"
 #include "core/Episode.h"
 #include "core/Error.h"
@@ -42,28 +43,17 @@ namespace fleet
         };
 
         /** \brief The stock benchmark as a container and writer: fleet fills exp_ with the policy runs and
-            reuses OMPL's log writer, with line 1 rewritten to `fleet version X` (Debian's OMPL_VERSION is
-            empty, notes/ompl-fcl.md pitfall 4). */
-        class PolicyBenchmarkLog : private SetupHolder, public ot::Benchmark
+            reuses OMPL's log writer (with fleet's version line, FleetBenchmark). */
+        class PolicyBenchmarkLog : private SetupHolder, public FleetBenchmark
         {
         public:
-            explicit PolicyBenchmarkLog(const std::string &name) : SetupHolder(), ot::Benchmark(setup_, name)
+            explicit PolicyBenchmarkLog(const std::string &name) : SetupHolder(), FleetBenchmark(setup_, name)
             {
             }
 
             ot::Benchmark::CompleteExperiment &experiment()
             {
                 return exp_;
-            }
-
-            bool saveResultsToStream(std::ostream &out) const override
-            {
-                std::ostringstream buf;
-                if (!ot::Benchmark::saveResultsToStream(buf))
-                    return false;
-                const std::string s = buf.str();
-                out << "fleet version " << FLEET_VERSION << s.substr(s.find('\n'));
-                return true;
             }
         };
 
