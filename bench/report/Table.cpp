@@ -1,6 +1,8 @@
 #include "bench/report/Table.h"
 
 #include <cmath>
+#include <map>
+#include <algorithm>
 #include <functional>
 #include <iomanip>
 #include <limits>
@@ -200,6 +202,42 @@ namespace fleet
         return out.str();
     }
 
+    std::string pairedUtilityDifferences(const std::vector<std::string> &policies,
+                                         const std::vector<BenchmarkRun> &runs, const std::string &baseline)
+    {
+        if (std::find(policies.begin(), policies.end(), baseline) == policies.end())
+            return "";
+        std::map<int, double> base;
+        for (const BenchmarkRun &r : runs)
+            if (r.policy == baseline && r.status == RunStatus::Completed)
+                base[r.episode] = r.metrics.totalUtility;
+        std::ostringstream out;
+        for (const std::string &p : policies)
+        {
+            if (p == baseline)
+                continue;
+            std::vector<double> diffs;
+            int higher = 0, equal = 0;
+            for (const BenchmarkRun &r : runs)
+            {
+                const auto b = base.find(r.episode);
+                if (r.policy != p || r.status != RunStatus::Completed || b == base.end())
+                    continue;
+                diffs.push_back(r.metrics.totalUtility - b->second);
+                higher += diffs.back() > 0 ? 1 : 0;
+                equal += diffs.back() == 0 ? 1 : 0;
+            }
+            if (diffs.empty())
+                continue;
+            out << "- " << p << ": " << formatCell(summarize(diffs), 1) << " (n=" << diffs.size() << ", higher in "
+                << higher << ", equal in " << equal << ")\n";
+        }
+        const std::string lines = out.str();
+        return lines.empty() ? ""
+                             : "\nTotal utility minus " + baseline + "'s on the same episode (mean ± sd [95% interval]):\n" +
+                                   lines;
+    }
+
     std::string benchmarkTable(const std::string &title, const std::vector<std::string> &policies,
                                const std::vector<BenchmarkRun> &runs, bool timing)
     {
@@ -216,6 +254,7 @@ namespace fleet
         out << title << "\n\n" << markdownTable(policies, tableRows(policies, runs, timing), perPolicy);
         out << "\nCells: mean ± sample standard deviation [95% confidence interval of the mean, Student t with "
                "n-1 degrees of freedom]; Finish step over the episodes that resolved every task.\n";
+        out << pairedUtilityDifferences(policies, runs, "greedy");
         for (std::size_t p = 0; p < policies.size(); ++p)
             if (crashed[p] + timedOut[p] > 0)
                 out << "\n" << policies[p] << ": " << crashed[p] << " crashed and " << timedOut[p] << " timed out of "

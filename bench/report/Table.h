@@ -54,8 +54,15 @@ namespace fleet
     std::string markdownTable(const std::vector<std::string> &policies, const std::vector<MetricSamples> &rows,
                               const std::vector<int> &runsPerPolicy);
 
-    /** \brief The whole `fleet bench` table: a heading line, the Markdown table of tableRows(), and a line per
-        policy whose runs crashed or timed out. */
+    /** \brief Per policy other than \e baseline, its total utility minus the baseline's on the same episode
+        (episodes where both completed): one Markdown list line each with formatCell() of the differences and how
+        often the policy was higher or equal; empty when \e baseline is not among \e policies. */
+    std::string pairedUtilityDifferences(const std::vector<std::string> &policies,
+                                         const std::vector<BenchmarkRun> &runs, const std::string &baseline);
+
+    /** \brief The whole `fleet bench` table: a heading line, the Markdown table of tableRows(), the paired
+        differences of total utility against greedy (when it ran), and a line per policy whose runs crashed or timed
+        out. */
     std::string benchmarkTable(const std::string &title, const std::vector<std::string> &policies,
                                const std::vector<BenchmarkRun> &runs, bool timing);
 }  // namespace fleet

@@ -153,3 +153,30 @@ TEST(BoxPlot, WritesOnePngPerMetric)
         cairo_surface_destroy(s);
     }
 }
+
+TEST(Table, PairedDifferencesMatchEpisodesByIndex)
+{
+    // Episodes 0, 1, 2: greedy 10, 20, 30; p 12, 20, 37 -> differences 2, 0, 7 (mean 3, s = sqrt(13),
+    // half-width t(0.975, 2) * s / sqrt(3) = 4.302653 * 3.605551 / 1.732051 = 8.957). A crashed p run and a p
+    // episode greedy lacks do not count.
+    std::vector<BenchmarkRun> runs;
+    auto add = [&runs](const std::string &policy, int episode, double utility, RunStatus status) {
+        BenchmarkRun r;
+        r.policy = policy;
+        r.episode = episode;
+        r.metrics.totalUtility = utility;
+        r.status = status;
+        runs.push_back(r);
+    };
+    for (int e = 0; e < 3; ++e)
+        add("greedy", e, 10.0 * (e + 1), RunStatus::Completed);
+    add("p", 2, 37, RunStatus::Completed);  // out of order on purpose
+    add("p", 0, 12, RunStatus::Completed);
+    add("p", 1, 20, RunStatus::Completed);
+    add("p", 3, 99, RunStatus::Completed);
+    add("q", 0, 1, RunStatus::Crashed);
+    const std::string text = pairedUtilityDifferences({"greedy", "p", "q"}, runs, "greedy");
+    EXPECT_NE(text.find("- p: 3.0 ± 3.6 [-6.0, 12.0] (n=3, higher in 2, equal in 1)"), std::string::npos) << text;
+    EXPECT_EQ(text.find("- q:"), std::string::npos) << text;
+    EXPECT_EQ(pairedUtilityDifferences({"p", "q"}, runs, "greedy"), "");
+}
