@@ -130,28 +130,26 @@ namespace fleet
             MetricSamples samples;
             Get get;
         };
-        auto always = [](double EpisodeMetrics::*field) {
-            return Get([field](const BenchmarkRun &r, double &v) { return v = r.metrics.*field, true; });
-        };
-        auto count = [](int EpisodeMetrics::*field) {
+        // A metric every completed run has (a double or an int member of EpisodeMetrics).
+        auto always = [](auto EpisodeMetrics::*field) {
             return Get([field](const BenchmarkRun &r, double &v) { return v = r.metrics.*field, true; });
         };
         auto finite = [](double (*of)(const BenchmarkRun &)) {
             return Get([of](const BenchmarkRun &r, double &v) { return v = of(r), std::isfinite(v); });
         };
         std::vector<Row> rows = {
-            {{"Tasks Completed", "tasks_completed", "tasks", 2, {}}, count(&EpisodeMetrics::tasksCompleted)},
+            {{"Tasks Completed", "tasks_completed", "tasks", 2, {}}, always(&EpisodeMetrics::tasksCompleted)},
             {{"Total Utility", "total_utility", "utility", 1, {}}, always(&EpisodeMetrics::totalUtility)},
             {{"Total Distance", "distance", "cells", 1, {}}, always(&EpisodeMetrics::distance)},
-            {{"Collisions (events)", "collision_events", "events", 2, {}}, count(&EpisodeMetrics::collisionEvents)},
+            {{"Collisions (events)", "collision_events", "events", 2, {}}, always(&EpisodeMetrics::collisionEvents)},
             {{"Collisions (steps)", "collision_steps", "robot pairs x steps", 2, {}},
-             count(&EpisodeMetrics::collisionSteps)},
+             always(&EpisodeMetrics::collisionSteps)},
             {{"Utility/Distance", "utility_per_distance", "utility per cell", 3, {}},
              always(&EpisodeMetrics::utilityPerDistance)},
             {{"Utility/Step", "utility_per_step", "utility per step", 4, {}}, always(&EpisodeMetrics::utilityPerStep)},
             {{"Finish step", "finish_step", "step", 1, {}},
              Get([](const BenchmarkRun &r, double &v) { return v = r.metrics.finishStep, r.metrics.finishStep >= 0; })},
-            {{"Deadline misses", "deadline_misses", "tasks", 2, {}}, count(&EpisodeMetrics::deadlineMisses)},
+            {{"Deadline misses", "deadline_misses", "tasks", 2, {}}, always(&EpisodeMetrics::deadlineMisses)},
             {{"Offline optimum", "offline_optimum", "expected utility", 1, {}},
              finite([](const BenchmarkRun &r) { return r.offlineOptimum; })},
             {{"Fraction of optimum", "fraction_of_optimum", "utility / offline optimum", 3, {}},
