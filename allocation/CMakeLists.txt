@@ -7,9 +7,14 @@ if(allocation_sources)
         list(APPEND allocation_deps estimation)
     endif()
     fleet_add_library(allocation DEPS ${allocation_deps})
-    # The rl policy's shipped Q-table is found in the source tree fleet was built from (policies/RlPolicy.cpp).
+    # Where the rl policy finds fleet's data, the shipped Q-table among it (fleetDataDirectory() in
+    # policies/RlPolicy.cpp): share/fleet beside an installed binary, the source tree's data/ from the build tree.
+    include(GNUInstallDirs)
+    file(RELATIVE_PATH fleet_bindir_to_datadir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/fleet)
     set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/policies/RlPolicy.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-        FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+        FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FLEET_BUILD_DIR="${PROJECT_BINARY_DIR}"
+        FLEET_BINDIR_TO_DATADIR="${fleet_bindir_to_datadir}"
+        FLEET_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/fleet")
 
     # Allocators (FLEET_REGISTER_ALLOCATOR) and policies (FLEET_REGISTER_POLICY) register from the files that
     # define them; keep those files in the static library's link.

@@ -1,5 +1,12 @@
 # The `fleet` command and what its sub-commands share (report writers, benchmark drivers).
-configure_file(${PROJECT_SOURCE_DIR}/cmake/Version.h.in ${PROJECT_BINARY_DIR}/generated/fleet/Version.h @ONLY)
+# fleet/Version.h: the version and the source tree's commit, written now and refreshed at every build.
+set(FLEET_COMMIT "" CACHE STRING "commit recorded in fleet's version when the source is not a git checkout")
+set(fleet_version_args -DFLEET_VERSION=${PROJECT_VERSION} -DFLEET_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DFLEET_VERSION_HEADER=${PROJECT_BINARY_DIR}/generated/fleet/Version.h
+    -DFLEET_VERSION_TEMPLATE=${PROJECT_SOURCE_DIR}/cmake/Version.h.in -DFLEET_COMMIT_OVERRIDE=${FLEET_COMMIT})
+execute_process(COMMAND ${CMAKE_COMMAND} ${fleet_version_args} -P ${PROJECT_SOURCE_DIR}/cmake/FleetVersion.cmake)
+add_custom_target(fleet_version COMMAND ${CMAKE_COMMAND} ${fleet_version_args}
+    -P ${PROJECT_SOURCE_DIR}/cmake/FleetVersion.cmake BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/fleet/Version.h)
 
 set(bench_deps core)
 foreach(lib estimation planners allocation)
@@ -11,6 +18,7 @@ endforeach()
 # Report writers and drivers: a library so tests can check what they write.
 fleet_add_library(bench DIRS cli report DEPS ${bench_deps} nlohmann_json::nlohmann_json CLI11::CLI11 PkgConfig::CAIRO
     ompl::ompl)
+add_dependencies(bench fleet_version)
 
 # The replay viewer (one self-contained HTML page) is compiled in; fleet fills in the data of each run.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/replay/viewer.html)

@@ -64,7 +64,7 @@ int main(int argc, char **argv)
     }
     if (name == "--version")
     {
-        std::cout << "fleet " << FLEET_VERSION << '\n';
+        std::cout << "fleet " << FLEET_VERSION_FULL << '\n';
         return 0;
     }
     const auto &table = fleet::cli::commands();

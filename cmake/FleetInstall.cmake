@@ -1,18 +1,30 @@
-# `cmake --install` puts the libraries, headers and a CMake package config in the prefix, so that
-# find_package(fleet) gives fleet::core, fleet::planners, ... to code built outside the project
-# (planner plugins in particular: see examples/plugin and docs/planners-regions.md).
+# `cmake --install` puts the libraries, headers, fleet's data and a CMake package config in the prefix, so that
+# find_package(fleet [COMPONENTS ...]) gives fleet::core, fleet::planners, ... to code built outside the project
+# (planner plugins in particular: see examples/plugin and docs/planners-regions.md). The build tree is a package
+# too: find_package(fleet) with fleet_DIR (or CMAKE_PREFIX_PATH) naming the build folder uses the libraries
+# where they were built.
+#
+# Each library is its own component with its own targets file, so that a component pulls only the packages it
+# needs (fleetConfig.cmake.in): `planners` needs core's and OMPL's, not cairo, CLI11 or nlohmann_json.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 get_property(fleet_libraries GLOBAL PROPERTY FLEET_LIBRARIES)
-if(TARGET fleet_ompl)
-    # OMPL 1.5.2 has no imported target: export fleet's interface wrapper with the libraries as fleet::fleet_ompl.
-    list(APPEND fleet_libraries fleet_ompl)
-endif()
-install(TARGETS ${fleet_libraries} EXPORT fleetTargets
-    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-    INCLUDES DESTINATION include/fleet)
+set(fleet_config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/fleet)
+foreach(lib ${fleet_libraries})
+    set(targets ${lib})
+    if(lib STREQUAL "planners" AND TARGET fleet_ompl)
+        # OMPL 1.5.2 has no imported target: fleet's interface wrapper of its libraries travels with planners.
+        list(APPEND targets fleet_ompl)
+    endif()
+    install(TARGETS ${targets} EXPORT fleet-${lib}-targets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        INCLUDES DESTINATION include/fleet)
+    install(EXPORT fleet-${lib}-targets FILE fleet-${lib}-targets.cmake NAMESPACE fleet::
+        DESTINATION ${fleet_config_dir})
+    export(EXPORT fleet-${lib}-targets FILE ${PROJECT_BINARY_DIR}/fleet-${lib}-targets.cmake NAMESPACE fleet::)
+endforeach()
 if(TARGET fleet)
     install(TARGETS fleet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
@@ -24,9 +36,20 @@ foreach(folder core estimation planners allocation bench)
     endif()
 endforeach()
 install(DIRECTORY ${PROJECT_BINARY_DIR}/generated/ DESTINATION include/fleet FILES_MATCHING PATTERN "*.h")
-install(EXPORT fleetTargets NAMESPACE fleet:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fleet)
+# fleet's data (the rl policy's Q-table, scenarios, MovingAI files) beside the binary: fleetDataDirectory() finds
+# bin/../share/fleet, so the installed package never reads the source tree.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fleet)
+
+# The installed package: include directory relative to the prefix.
+set(FLEET_CONFIG_INCLUDE_DIR include/fleet)
+set(FLEET_CONFIG_COMPONENTS ${fleet_libraries})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/fleetConfig.cmake.in
-    ${PROJECT_BINARY_DIR}/fleetConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fleet)
+    ${PROJECT_BINARY_DIR}/package/fleetConfig.cmake INSTALL_DESTINATION ${fleet_config_dir}
+    PATH_VARS FLEET_CONFIG_INCLUDE_DIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/fleetConfigVersion.cmake COMPATIBILITY SameMinorVersion)
-install(FILES ${PROJECT_BINARY_DIR}/fleetConfig.cmake ${PROJECT_BINARY_DIR}/fleetConfigVersion.cmake
-    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fleet)
+install(FILES ${PROJECT_BINARY_DIR}/package/fleetConfig.cmake ${PROJECT_BINARY_DIR}/fleetConfigVersion.cmake
+    DESTINATION ${fleet_config_dir})
+# The build-tree package: the targets exported above, headers in the source tree.
+set(FLEET_CONFIG_INCLUDE_DIR ${PROJECT_SOURCE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/fleetConfig.cmake.in ${PROJECT_BINARY_DIR}/fleetConfig.cmake
+    INSTALL_DESTINATION ${PROJECT_BINARY_DIR} INSTALL_PREFIX ${PROJECT_BINARY_DIR} PATH_VARS FLEET_CONFIG_INCLUDE_DIR)

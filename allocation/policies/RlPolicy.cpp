@@ -1,6 +1,8 @@
 #include "allocation/policies/RlPolicy.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 
 #include "allocation/policies/GreedyPolicy.h"
@@ -135,13 +137,49 @@ namespace fleet
         }
     }
 
+    namespace
+    {
+        /** The folder of the running executable ("" when /proc/self/exe cannot be read). */
+        std::filesystem::path executableFolder()
+        {
+            std::error_code ec;
+            const std::filesystem::path exe = std::filesystem::canonical("/proc/self/exe", ec);
+            return ec ? std::filesystem::path() : exe.parent_path();
+        }
+
+        bool inside(const std::filesystem::path &path, const std::filesystem::path &folder)
+        {
+            std::error_code ec;
+            const std::filesystem::path f = std::filesystem::weakly_canonical(folder, ec);
+            if (ec || path.empty())
+                return false;
+            const auto mismatch = std::mismatch(f.begin(), f.end(), path.begin(), path.end());
+            return mismatch.first == f.end();
+        }
+    }  // namespace
+
+    std::string fleetDataDirectory()
+    {
+        if (const char *dir = std::getenv("FLEET_DATA_DIR"); dir && *dir)
+            return dir;
+        // allocation/CMakeLists.txt defines where the data is: relative to an installed binary, in the source
+        // tree of a build tree, and the configured install folder.
+        const std::filesystem::path exe = executableFolder();
+        if (!exe.empty())
+        {
+            const std::filesystem::path relative = exe / FLEET_BINDIR_TO_DATADIR;
+            std::error_code ec;
+            if (std::filesystem::is_directory(relative, ec))
+                return relative.lexically_normal().string();
+            if (inside(exe, FLEET_BUILD_DIR))
+                return std::string(FLEET_SOURCE_DIR) + "/data";
+        }
+        return FLEET_INSTALL_DATADIR;
+    }
+
     std::string defaultRlTablePath()
     {
-        const std::string relative = "rl/q_table_default.txt";
-        if (const char *dir = std::getenv("FLEET_DATA_DIR"); dir && *dir)
-            return std::string(dir) + "/" + relative;
-        // The source tree this file was compiled from (allocation/CMakeLists.txt defines FLEET_SOURCE_DIR).
-        return std::string(FLEET_SOURCE_DIR) + "/data/" + relative;
+        return fleetDataDirectory() + "/rl/q_table_default.txt";
     }
 
     std::unique_ptr<Coordinator> makeRlPolicy(const World &world)

@@ -108,8 +108,13 @@ namespace fleet
         long long updates_{0};
     };
 
-    /** \brief The shipped table: $FLEET_DATA_DIR/rl/q_table_default.txt when FLEET_DATA_DIR is set, else
-        data/rl/q_table_default.txt of the source tree fleet was built from. */
+    /** \brief fleet's data folder (what data/ holds in the repository): $FLEET_DATA_DIR when set; else the
+        installed share/fleet found relative to the running executable (bin/../share/fleet, so an installed
+        prefix can be moved); else, for an executable inside the build tree, data/ of the source tree it was
+        built from; else the configured install folder (CMAKE_INSTALL_FULL_DATADIR/fleet). */
+    std::string fleetDataDirectory();
+
+    /** \brief The shipped table: rl/q_table_default.txt in fleetDataDirectory(). */
     std::string defaultRlTablePath();
 
     /** \brief The `rl` policy for \e world at evaluation (epsilon 0, no learning), with the table named by the

@@ -1,5 +1,7 @@
 #include "bench/cli/ScenarioOptions.h"
 
+#include <filesystem>
+
 #include "core/Error.h"
 #include "estimation/EkfLocalizer.h"
 #include "estimation/EstimationConfig.h"
@@ -37,6 +39,8 @@ namespace fleet
             if (!map.empty())
             {
                 sc.map.file = map;
+                // Logs, tables and figures name the map that ran: "default-warehouse@room-32-32-4".
+                sc.name += "@" + std::filesystem::path(map).stem().string();
                 if (sc.robotStarts.size() > 0 && robots == 0)
                     throw InputError("--map", "the scenario gives robot starts for its own map; pass --robots N too");
                 if (!sc.tasks.empty() && tasks < 0)

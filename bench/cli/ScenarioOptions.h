@@ -25,7 +25,8 @@ namespace fleet
             std::string estimation;
 
             void add(CLI::App &app);
-            /** \brief Loads the scenario and applies the overrides (validating them). */
+            /** \brief Loads the scenario and applies the overrides (validating them); with --map the scenario's
+                name becomes NAME@MAPSTEM. */
             Scenario load() const;
             /** \brief Each robot's localizer: the scenario's `estimation:` section with --estimation applied. */
             LocalizerFactory localizer(const World &world) const;

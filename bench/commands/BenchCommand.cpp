@@ -109,6 +109,10 @@ namespace fleet
             for (const std::string &log : contents.incomplete)
                 std::cerr << "fleet bench: " << log
                           << " is the log of a campaign that did not finish (fleet bench --resume finishes it)\n";
+            if (contents.versions.size() > 1)
+                std::cerr << "fleet bench: the logs were written by different fleet builds ("
+                          << contents.versions.front() << ", " << contents.versions.back()
+                          << (contents.versions.size() > 2 ? ", ..." : "") << ")\n";
             std::ostringstream title;
             title << "### Table I - " << contents.experiment << ": " << contents.runs.size() << " runs from "
                   << logs.size() << (logs.size() == 1 ? " log" : " logs");

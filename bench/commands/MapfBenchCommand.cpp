@@ -1,7 +1,9 @@
-// `fleet mapf-bench`: registered MAPF planners (built-in or plugins) x MovingAI instances through the stock
-// ompl::tools::Benchmark over the joint grid space, one OMPL benchmark log per instance, which Debian's
-// ompl_benchmark_statistics turns into a Planner Arena database.
+// `fleet mapf-bench`: registered MAPF planners (built-in or plugins) on the first K agents of a MovingAI scenario
+// for each K given, through the stock ompl::tools::Benchmark over the joint grid space; one OMPL benchmark log
+// for the suite (each run carries its agent count), which Debian's ompl_benchmark_statistics turns into a Planner
+// Arena database; a summary table and plot against the number of agents.
 #include <cctype>
+#include <cmath>
 #include <functional>
 #include <fstream>
 #include <iostream>
@@ -18,7 +20,11 @@
 #include "bench/cli/Progress.h"
 #include "bench/cli/ComponentOptions.h"
 #include "bench/cli/Parse.h"
+#include "bench/report/ContentHash.h"
+#include "bench/report/Figure.h"
 #include "bench/report/FleetBenchmark.h"
+#include "bench/report/MapfSummary.h"
+#include "bench/report/PeakMemory.h"
 #include "core/Error.h"
 #include "core/TravelTimes.h"
 #include "core/io/MapIO.h"
@@ -67,29 +73,32 @@ namespace fleet
             return dot == std::string::npos ? name : name.substr(0, dot);
         }
 
-        /** Runs every configuration on one instance; returns the log's path. */
-        std::string benchmarkInstance(const OccupancyGrid &grid, const std::string &scenPath,
-                                      const std::vector<ScenarioAgent> &agents,
-                                      const std::vector<PlannerConfig> &configs, const ot::Benchmark::Request &request,
-                                      const std::function<void()> &runDone, const std::string &outDir)
+        /** What one instance (the first K agents of the scenario) adds to the experiment. */
+        struct InstanceResult
+        {
+            ot::Benchmark::CompleteExperiment experiment;
+            long socLowerBound{0};
+        };
+
+        /** Runs every configuration on the first K agents; each run is tagged with K, the instance's lower bound
+            and the peak resident memory of the run (bench/report/PeakMemory.h). */
+        InstanceResult benchmarkInstance(const OccupancyGrid &grid, const std::vector<ScenarioAgent> &agents,
+                                         const std::vector<PlannerConfig> &configs,
+                                         const ot::Benchmark::Request &request, const std::function<void()> &runDone)
         {
             planners::MapfProblem problem{grid, {}, {}};
-            long socLowerBound = 0;
+            InstanceResult result;
             for (const ScenarioAgent &a : agents)
             {
                 problem.starts.push_back(a.start);
                 problem.goals.push_back(a.goal);
-                socLowerBound += DistanceField(grid, a.goal).steps(a.start);
+                result.socLowerBound += DistanceField(grid, a.goal).steps(a.start);
             }
             const auto omplProblem = planners::makeOmplProblem(problem, planners::PlannerSpace::Joint);
             og::SimpleSetup ss(omplProblem.si);
             ss.getProblemDefinition()->addStartState(omplProblem.pdef->getStartState(0));
             ss.setGoal(omplProblem.pdef->getGoal());
-            const std::string name = stem(scenPath) + "_k" + std::to_string(agents.size());
-            FleetBenchmark benchmark(ss, name);
-            benchmark.addExperimentParameter("agents", "INTEGER", std::to_string(agents.size()));
-            benchmark.addExperimentParameter("map_cells", "INTEGER", std::to_string(grid.freeCount()));
-            benchmark.addExperimentParameter("soc_lower_bound", "INTEGER", std::to_string(socLowerBound));
+            FleetBenchmark benchmark(ss, "k" + std::to_string(agents.size()));
             ob::PlannerPtr first;
             for (const PlannerConfig &c : configs)
             {
@@ -101,9 +110,12 @@ namespace fleet
                 if (!first)
                     first = planner;
             }
+            PeakMemory peak;
+            benchmark.setPreRunEvent([&peak](const ob::PlannerPtr &) { peak.reset(); });
             // The plan of every run is re-checked (docs/mapf-model.md §3); costs are recorded only for valid plans.
+            const std::string k = std::to_string(agents.size()), lowerBound = std::to_string(result.socLowerBound);
             benchmark.setPostRunEvent(
-                [&problem, &ss, &runDone](const ob::PlannerPtr &, ot::Benchmark::RunProperties &run)
+                [&](const ob::PlannerPtr &, ot::Benchmark::RunProperties &run)
                 {
                     std::string soc, makespan, valid = "0";
                     if (ss.haveExactSolutionPath())
@@ -119,14 +131,71 @@ namespace fleet
                     run["sum_of_costs INTEGER"] = soc;
                     run["makespan INTEGER"] = makespan;
                     run["valid plan BOOLEAN"] = valid;
+                    run["agents INTEGER"] = k;
+                    run["soc_lower_bound INTEGER"] = lowerBound;
+                    std::ostringstream mb;
+                    mb << peak.peakMb();
+                    run["peak_rss REAL"] = mb.str();
+                    run["peak_rss_of_run BOOLEAN"] = peak.resetWorked() ? "1" : "0";
                     runDone();
                 });
             ss.setPlanner(first);  // pitfall 13: no default planner allocation
             benchmark.benchmark(request);
-            const std::string path = outDir + "/" + name + ".log";
-            if (!benchmark.saveResultsToFile(path.c_str()))
-                throw InputError(path, "the benchmark recorded nothing");
-            return path;
+            result.experiment = benchmark.getRecordedExperimentData();
+            return result;
+        }
+
+        /** Appends one instance's runs to the experiment of the whole suite (planners in the same order). */
+        void mergeInstance(ot::Benchmark::CompleteExperiment &suite, const ot::Benchmark::CompleteExperiment &instance)
+        {
+            if (suite.planners.empty())
+            {
+                suite.planners = instance.planners;
+                suite.maxTime = instance.maxTime;
+                suite.maxMem = instance.maxMem;
+                suite.startTime = instance.startTime;
+                suite.seed = instance.seed;
+                suite.host = instance.host;
+                suite.cpuInfo = instance.cpuInfo;
+                suite.setupInfo = instance.setupInfo;
+                suite.totalDuration = instance.totalDuration;
+                return;
+            }
+            suite.totalDuration += instance.totalDuration;
+            for (std::size_t p = 0; p < suite.planners.size(); ++p)
+            {
+                auto &to = suite.planners[p];
+                const auto &from = instance.planners.at(p);
+                to.runs.insert(to.runs.end(), from.runs.begin(), from.runs.end());
+                to.runsProgressData.insert(to.runsProgressData.end(), from.runsProgressData.begin(),
+                                           from.runsProgressData.end());
+            }
+        }
+
+        /** The runs of the suite for the summary table and plot. */
+        std::vector<MapfRunRecord> summaryRecords(const ot::Benchmark::CompleteExperiment &suite)
+        {
+            std::vector<MapfRunRecord> records;
+            auto number = [](const ot::Benchmark::RunProperties &run, const std::string &key)
+            {
+                const auto it = run.find(key);
+                return it == run.end() || it->second.empty() ? std::nan("") : std::stod(it->second);
+            };
+            for (const auto &planner : suite.planners)
+                for (const auto &run : planner.runs)
+                {
+                    MapfRunRecord r;
+                    // OMPL's benchmark names a geometric planner "geometric_<name>"; the table shows the name.
+                    const std::string prefix = "geometric_";
+                    r.planner = planner.name.rfind(prefix, 0) == 0 ? planner.name.substr(prefix.size()) : planner.name;
+                    r.agents = static_cast<int>(number(run, "agents INTEGER"));
+                    r.solved = number(run, "valid plan BOOLEAN") == 1.0;
+                    r.time = number(run, "time REAL");
+                    r.sumOfCosts = r.solved ? number(run, "sum_of_costs INTEGER") : std::nan("");
+                    r.lowerBound = number(run, "soc_lower_bound INTEGER");
+                    records.push_back(r);
+                }
+            return records;
         }
 
         int mapfBenchCommand(const std::vector<std::string> &args)
@@ -145,7 +214,7 @@ namespace fleet
             bool verbose = false;
             app.add_option("--map", mapPath, "MovingAI .map file")->required();
             app.add_option("--scen", scenPath, "MovingAI .scen file")->required();
-            app.add_option("--agents", agentCounts, "agent counts K (first K lines of the .scen), one log each")
+            app.add_option("--agents", agentCounts, "agent counts K (first K lines of the .scen), all in one log")
                 ->required();
             app.add_option("--planner", plannerItems,
                            "planner configuration NAME or NAME:key=value,... (repeatable; default CBS)");
@@ -156,7 +225,14 @@ namespace fleet
                 ->check(CLI::Range(1e-6, 1e6));
             app.add_option("--memory", memoryMb, "MB per run")->capture_default_str()->check(CLI::PositiveNumber);
             app.add_option("--seed", seed, "OMPL random seed recorded in the log")->capture_default_str();
-            app.add_option("--output-dir", outDir, "directory for the logs <scen>_k<K>.log")->capture_default_str();
+            app.add_option("--output-dir", outDir, "directory for the log <scen>.log")->capture_default_str();
+            std::string table, plot;
+            app.add_option("--table", table,
+                           "also write the summary table (per planner and agent count: success rate, mean time, "
+                           "SoC / lower bound) as Markdown to FILE (- for stdout)");
+            app.add_option("--plot", plot,
+                           "also plot success rate, mean time and SoC / lower bound against agents into FILE "
+                           "(.png, .svg or .pdf)");
             app.add_flag("--verbose", verbose, "keep OMPL's informational output");
             bool quiet = false;
             app.add_flag("--quiet", quiet, "no progress line on stderr");
@@ -169,6 +245,10 @@ namespace fleet
                 ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
             plugins.load();
             cli::prepareOutputDirectory(outDir, "--output-dir");  // before any run, not after the first instance
+            const cli::OutputFile tableFile(table, "--table");
+            if (!plot.empty())
+                checkFigurePath(plot);
+            const cli::OutputFile plotFile(plot, "--plot");
             if (plannerItems.empty())
                 plannerItems.push_back("CBS");
             std::vector<PlannerConfig> configs;
@@ -189,14 +269,45 @@ namespace fleet
             request.displayProgress = false;
             cli::Progress progress("fleet mapf-bench", agentCounts.size() * configs.size() * runs, "runs", quiet);
             std::size_t done = 0;
+            // One experiment for the whole suite: every run carries its agent count, so Planner Arena and the
+            // summary plot the planners against the number of agents.
+            const std::string name = stem(scenPath);
+            FleetBenchmarkLog suite(name);
+            auto &exp = suite.experiment();
+            std::string counts;
             for (std::size_t k : agentCounts)
             {
                 const auto agents = scenarioInstance(scenario, k, grid, scenPath);
-                const std::string log = benchmarkInstance(
-                    grid, scenPath, agents, configs, request, [&] { progress.update(++done); }, outDir);
-                std::cout << "fleet mapf-bench: " << log << '\n';
+                mergeInstance(
+                    exp,
+                    benchmarkInstance(grid, agents, configs, request, [&] { progress.update(++done); }).experiment);
+                counts += (counts.empty() ? "" : ",") + std::to_string(k);
             }
             progress.finish();
+            exp.name = name;
+            exp.runCount = runs * static_cast<unsigned int>(agentCounts.size());  // runs of each planner
+            exp.parameters["agent_counts TEXT"] = counts;
+            exp.parameters["map_cells INTEGER"] = std::to_string(grid.freeCount());
+            exp.parameters["map_file TEXT"] = mapPath;
+            exp.parameters["map_hash TEXT"] = fileContentHash(mapPath, "--map");
+            exp.parameters["scen_file TEXT"] = scenPath;
+            exp.parameters["scen_hash TEXT"] = fileContentHash(scenPath, "--scen");
+            exp.setupInfo = "fleet " + std::string(FLEET_VERSION_FULL) + " mapf-bench: map " + mapPath + ", scen " +
+                            scenPath + ", agents " + counts + "\n" + exp.setupInfo;
+            std::ostringstream text;
+            if (!suite.saveResultsToStream(text))
+                throw RuntimeFailure("the OMPL benchmark writer refused the log");
+            const std::string log = outDir + "/" + name + ".log";
+            cli::OutputFile(log, "--output-dir").write(text.str());
+            std::cout << "fleet mapf-bench: " << log << '\n';
+            const auto rows = summarizeMapfRuns(summaryRecords(exp));
+            std::ostringstream title;
+            title << "### " << name << " on " << stem(mapPath) << ": " << runs << (runs == 1 ? " run" : " runs")
+                  << " per planner and agent count, time limit " << timeLimit << " s";
+            if (!table.empty())
+                tableFile.write(mapfSummaryTable(title.str(), rows));
+            if (!plot.empty())
+                drawMapfSummaryPlot(plot, name + " on " + stem(mapPath), rows);
             return 0;
         }
     }  // namespace

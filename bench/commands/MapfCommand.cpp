@@ -1,9 +1,14 @@
 // `fleet mapf`: one MovingAI MAPF instance (first K agents of a .scen) through any registered planner, with the
 // schedule YAML of libMultiRobotPlanning, a JSON summary, a replay page and a PlanViz file.
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <mutex>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 #include <ompl/util/Console.h>
@@ -12,6 +17,7 @@
 #include "bench/cli/ComponentOptions.h"
 #include "bench/cli/Output.h"
 #include "bench/cli/Parse.h"
+#include "bench/cli/Progress.h"
 #include "bench/report/PlanViz.h"
 #include "bench/report/Replay.h"
 #include "core/Error.h"
@@ -47,6 +53,45 @@ namespace fleet
             cli::OutputFile(target, "output").write(text);
         }
 
+        /** solveMapf() with a progress line on stderr while it runs longer than a second: the seconds spent of
+            the time limit (a single solve has no finer measure of progress that every planner reports). */
+        planners::MapfResult solveWithProgress(const std::string &planner, const planners::MapfProblem &problem,
+                                               const std::map<std::string, std::string> &params, double timeLimit,
+                                               bool quiet)
+        {
+            cli::Progress progress("fleet mapf: " + planner + " solving",
+                                   static_cast<std::size_t>(std::ceil(timeLimit)), "s of the time limit", quiet);
+            std::mutex mutex;
+            std::condition_variable wake;
+            bool solving = true;
+            const auto start = std::chrono::steady_clock::now();
+            std::thread watcher(
+                [&]
+                {
+                    std::unique_lock<std::mutex> lock(mutex);
+                    while (!wake.wait_for(lock, std::chrono::milliseconds(200), [&] { return !solving; }))
+                        progress.update(static_cast<std::size_t>(
+                            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
+                });
+            struct Stop  // the watcher ends however solveMapf returns
+            {
+                std::mutex &mutex;
+                std::condition_variable &wake;
+                bool &solving;
+                std::thread &watcher;
+                ~Stop()
+                {
+                    {
+                        std::lock_guard<std::mutex> lock(mutex);
+                        solving = false;
+                    }
+                    wake.notify_all();
+                    watcher.join();
+                }
+            } stop{mutex, wake, solving, watcher};
+            return planners::solveMapf(planner, problem, params, timeLimit);
+        }
+
         int mapfCommand(const std::vector<std::string> &args)
         {
             CLI::App app("Solve a MovingAI MAPF instance (the first K agents of a .scen) with a registered planner.",
@@ -75,8 +120,9 @@ namespace fleet
             app.add_option("--output", output, "write libMultiRobotPlanning's schedule YAML to FILE (- = stdout)");
             app.add_option("--json", json, "write a JSON summary to FILE, or - for stdout");
             app.add_option("--replay", replay, "write an animated replay of the plan, one self-contained HTML file");
-            bool verbose = false;
+            bool verbose = false, quiet = false;
             app.add_flag("--verbose", verbose, "show OMPL's informational messages");
+            app.add_flag("--quiet", quiet, "no progress line on stderr while the planner runs");
             if (const int rc = cli::parse(app, args); rc >= 0)
                 return rc;
             if (!(timeLimit >= 1e-6 && timeLimit <= 1e6))  // also NaN, which the range check lets through
@@ -149,7 +195,7 @@ namespace fleet
                                                                 std::filesystem::path(scenPath).filename().string()
                                                           : std::filesystem::path(instancePath).filename().string();
 
-            const planners::MapfResult result = planners::solveMapf(planner, problem, params, timeLimit);
+            const planners::MapfResult result = solveWithProgress(planner, problem, params, timeLimit, quiet);
             if (!output.empty() && result.solved())
             {
                 std::ostringstream yaml;

@@ -19,8 +19,10 @@ namespace fleet
 {
     namespace
     {
-        /** Evaluation seeds are 1..N (`fleet bench`) and the scenario's seed; training starts far above. */
+        /** Development seeds are 1..1000, report seeds 1001 and up; training starts far above both. */
         constexpr long long kFirstTrainingSeed = 1000000;
+        /** The held-out evaluation runs on report seeds by default. */
+        constexpr long long kFirstReportSeed = 1001;
 
         double seconds(std::chrono::steady_clock::time_point since)
         {
@@ -45,14 +47,15 @@ namespace fleet
             return s;
         }
 
-        /** Held-out check: the trained table, an untrained one (Q = 0) and greedy on evaluation seeds 1..n. */
-        void evaluate(const Scenario &scenario, const cli::ScenarioOptions &so, const qlearning::QTable &trained, int n)
+        /** Held-out check: the trained table, an untrained one (Q = 0) and greedy on seeds first..first+n-1. */
+        void evaluate(const Scenario &scenario, const cli::ScenarioOptions &so, const qlearning::QTable &trained, int n,
+                      long long first)
         {
             auto trainedTable = std::make_shared<qlearning::QTable>(trained);
             auto zeroTable = std::make_shared<qlearning::QTable>(trained.encoding());
             std::vector<double> uTrained, uZero, uGreedy, cTrained, cZero, cGreedy;
             long long unknown = 0, decisions = 0;
-            for (int seed = 1; seed <= n; ++seed)
+            for (long long seed = first; seed < first + n; ++seed)
             {
                 const World world = buildWorld(scenario, static_cast<std::uint64_t>(seed));
                 EpisodeOptions options;
@@ -79,7 +82,8 @@ namespace fleet
                 std::fprintf(stderr, "  %-22s utility %7.1f +- %5.1f   tasks %4.2f +- %4.2f\n", name, su.mean, su.sd,
                              sc.mean, sc.sd);
             };
-            std::fprintf(stderr, "train-rl: held-out evaluation on seeds 1..%d (epsilon 0, mean +- sd):\n", n);
+            std::fprintf(stderr, "train-rl: held-out evaluation on seeds %lld..%lld (epsilon 0, mean +- sd):\n", first,
+                         first + n - 1);
             line("rl (trained table)", uTrained, cTrained);
             line("rl (untrained, Q = 0)", uZero, cZero);
             line("greedy", uGreedy, cGreedy);
@@ -144,14 +148,22 @@ namespace fleet
             app.add_option("--zones-x", ts.encoding.zonesX, "zone columns")->capture_default_str();
             app.add_option("--zones-y", ts.encoding.zonesY, "zone rows")->capture_default_str();
             app.add_option("--evaluate", evaluateEpisodes,
-                           "afterwards, compare the table with an untrained one and greedy on seeds 1..N")
+                           "afterwards, compare the table with an untrained one and greedy on N seeds from "
+                           "--evaluate-seed")
                 ->check(CLI::Range(0, 100000));
+            long long evaluateSeed = kFirstReportSeed;
+            app.add_option("--evaluate-seed", evaluateSeed,
+                           "first seed of --evaluate (default: the report seeds 1001..; below 1000000)")
+                ->capture_default_str()
+                ->check(CLI::Range(1LL, kFirstTrainingSeed - 1));
             if (const int rc = cli::parse(app, args); rc >= 0)
                 return rc;
             const cli::OutputFile outputFile(output, "--output");  // checked before training
             if (seed < kFirstTrainingSeed)
                 throw InputError("--seed", "training seeds start at " + std::to_string(kFirstTrainingSeed) +
                                                " or above, so they stay disjoint from the evaluation seeds 1..N");
+            if (evaluateSeed + evaluateEpisodes > kFirstTrainingSeed)
+                throw InputError("--evaluate", "the evaluation seeds reach the training seeds (1000000 and up)");
             ts.firstSeed = static_cast<std::uint64_t>(seed);
             ts.encoding.validate("--top-k/--zones-x/--zones-y");
             if (so.estimation.empty())
@@ -199,7 +211,7 @@ namespace fleet
                          report.episodes, report.steps, report.decisions, report.explored, report.updates, wall,
                          static_cast<long long>(table.visitedStates()), output.c_str());
             if (evaluateEpisodes > 0)
-                evaluate(scenario, so, table, evaluateEpisodes);
+                evaluate(scenario, so, table, evaluateEpisodes, evaluateSeed);
             return 0;
         }
     }  // namespace

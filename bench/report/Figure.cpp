@@ -355,12 +355,65 @@ namespace fleet
                              "a figure is written as .png, .svg or .pdf (by the file's extension), not '" + ext + "'");
     }
 
+    namespace
+    {
+        void drawEpisode(cairo_t *cr, const World &world, const EpisodeResult &result, const FigureOverlay &overlay,
+                         const std::vector<std::string> &lines, const std::vector<FigureLegendEntry> &rows, int W,
+                         int H, double scale)
+        {
+            constexpr double left = 44, top = 10;
+            const double px = 1.0 / scale;
+            const double legendX = left + W * scale + 10;
+            cairo_save(cr);
+            cairo_translate(cr, left, top);
+            cairo_scale(cr, scale, scale);
+            cairo_rectangle(cr, 0, 0, W, H);  // nothing (rays at max range) spills into the legend
+            cairo_clip(cr);
+            drawCells(cr, world);
+            if (scale >= 8)  // grid lines only where cells are large enough to tell apart
+            {
+                cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+                cairo_set_line_width(cr, 0.02);
+                for (int x = 0; x <= W; ++x)
+                {
+                    cairo_move_to(cr, x, 0);
+                    cairo_line_to(cr, x, H);
+                }
+                for (int y = 0; y <= H; ++y)
+                {
+                    cairo_move_to(cr, 0, y);
+                    cairo_line_to(cr, W, y);
+                }
+                cairo_stroke(cr);
+            }
+            if (overlay.draw)
+                overlay.draw(cr, px);
+            double maxU = 1e-9;
+            for (const Task &t : world.tasks)
+                maxU = std::max(maxU, t.utility);
+            drawPlans(cr, result, px);
+            drawTasks(cr, world, result, maxU, px);
+            drawTrajectories(cr, world, result, px);
+            drawBeliefs(cr, result, px);
+            cairo_restore(cr);
+            cairo_set_source_rgb(cr, 0, 0, 0);
+            cairo_set_line_width(cr, 1);
+            cairo_rectangle(cr, left, top, W * scale, H * scale);
+            cairo_stroke(cr);
+            std::ostringstream time;
+            time << "t = 0 to " << result.metrics.steps * world.scenario.dt << " s (" << result.metrics.steps
+                 << " steps of " << world.scenario.dt << " s)";
+            drawAxes(cr, left, top, W, H, scale, time.str());
+            drawLegend(cr, legendX, lines, rows, world.robotCount());
+        }
+    }  // namespace
+
     void drawEpisodeFigure(const std::string &path, const World &world, const EpisodeResult &result,
                            const std::string &title, const FigureOverlay &overlay)
     {
         checkFigurePath(path);
         const int W = world.grid.width(), H = world.grid.height();
-        const double scale = std::clamp(1400.0 / std::max(W, H), 4.0, 28.0), px = 1.0 / scale;
+        const double scale = std::clamp(1400.0 / std::max(W, H), 4.0, 28.0);
         constexpr double left = 44, top = 10, bottom = 46;
         std::vector<FigureLegendEntry> rows = baseLegend(world);
         rows.insert(rows.end(), overlay.legend.begin(), overlay.legend.end());
@@ -369,54 +422,21 @@ namespace fleet
         const int pw = static_cast<int>(std::ceil(legendX + kLegendWidth + 40));
         const int ph = static_cast<int>(
             std::ceil(std::max(top + H * scale + bottom, legendHeight(lines.size(), rows.size(), world.robotCount()))));
+        renderFigure(path, pw, ph,
+                     [&](cairo_t *cr) { drawEpisode(cr, world, result, overlay, lines, rows, W, H, scale); });
+    }
+
+    void renderFigure(const std::string &path, int width, int height, const std::function<void(cairo_t *)> &draw)
+    {
+        checkFigurePath(path);
         const std::string ext = lowerExtension(path);
-        cairo_surface_t *surface = ext == ".svg"   ? cairo_svg_surface_create(path.c_str(), pw, ph)
-                                   : ext == ".pdf" ? cairo_pdf_surface_create(path.c_str(), pw, ph)
-                                                   : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, pw, ph);
+        cairo_surface_t *surface = ext == ".svg"   ? cairo_svg_surface_create(path.c_str(), width, height)
+                                   : ext == ".pdf" ? cairo_pdf_surface_create(path.c_str(), width, height)
+                                                   : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
         cairo_t *cr = cairo_create(surface);
         cairo_set_source_rgb(cr, 1, 1, 1);
         cairo_paint(cr);
-        cairo_save(cr);
-        cairo_translate(cr, left, top);
-        cairo_scale(cr, scale, scale);
-        cairo_rectangle(cr, 0, 0, W, H);  // nothing (rays at max range) spills into the legend
-        cairo_clip(cr);
-        drawCells(cr, world);
-        if (scale >= 8)  // grid lines only where cells are large enough to tell apart
-        {
-            cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-            cairo_set_line_width(cr, 0.02);
-            for (int x = 0; x <= W; ++x)
-            {
-                cairo_move_to(cr, x, 0);
-                cairo_line_to(cr, x, H);
-            }
-            for (int y = 0; y <= H; ++y)
-            {
-                cairo_move_to(cr, 0, y);
-                cairo_line_to(cr, W, y);
-            }
-            cairo_stroke(cr);
-        }
-        if (overlay.draw)
-            overlay.draw(cr, px);
-        double maxU = 1e-9;
-        for (const Task &t : world.tasks)
-            maxU = std::max(maxU, t.utility);
-        drawPlans(cr, result, px);
-        drawTasks(cr, world, result, maxU, px);
-        drawTrajectories(cr, world, result, px);
-        drawBeliefs(cr, result, px);
-        cairo_restore(cr);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        cairo_set_line_width(cr, 1);
-        cairo_rectangle(cr, left, top, W * scale, H * scale);
-        cairo_stroke(cr);
-        std::ostringstream time;
-        time << "t = 0 to " << result.metrics.steps * world.scenario.dt << " s (" << result.metrics.steps
-             << " steps of " << world.scenario.dt << " s)";
-        drawAxes(cr, left, top, W, H, scale, time.str());
-        drawLegend(cr, legendX, lines, rows, world.robotCount());
+        draw(cr);
         cairo_status_t status = CAIRO_STATUS_SUCCESS;
         if (ext == ".png")
             status = cairo_surface_write_to_png(surface, path.c_str());

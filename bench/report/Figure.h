@@ -40,6 +40,11 @@ namespace fleet
     /** \brief Throws InputError naming \e path unless its extension is .png, .svg or .pdf (the figure formats). */
     void checkFigurePath(const std::string &path);
 
+    /** \brief Creates a \e width x \e height canvas in the format of \e path's extension (PNG, SVG or PDF), paints
+        it white, calls \e draw and writes the file; throws InputError when the format is unknown or the file
+        cannot be written. */
+    void renderFigure(const std::string &path, int width, int height, const std::function<void(cairo_t *)> &draw);
+
     /** \brief Draws an episode like the paper's Fig. 1-2 into a PNG, SVG or PDF (by the extension): obstacles, the
        inflation margin (free in G, blocked in G~), the spawn zone, tasks (marker area by utility, colour by outcome),
        robot starts, every planned path (dashed) and the executed trajectories (solid), LiDAR end points and 95%

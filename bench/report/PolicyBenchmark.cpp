@@ -1,6 +1,7 @@
 #include "bench/report/PolicyBenchmark.h"
 
 #include <chrono>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,12 +14,11 @@
 #include <sstream>
 
 #include <ompl/base/PlannerStatus.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/tools/benchmark/MachineSpecs.h>
 
 #include "bench/cli/Output.h"
+#include "bench/report/ContentHash.h"
 #include "bench/report/FleetBenchmark.h"
 #include "bench/report/OfflineOptimum.h"
 #include "core/Episode.h"
@@ -31,34 +31,11 @@ namespace fleet
     namespace
     {
         namespace ob = ompl::base;
-        namespace og = ompl::geometric;
         namespace ot = ompl::tools;
 
         /** Thrown from the per-step hook when a run passes its wall-clock limit; never escapes the driver. */
         struct EpisodeTimeout
         {
-        };
-
-        /** ompl::tools::Benchmark wants a SimpleSetup to describe; policies have none, so the log owns a trivial
-            one. Declared as the first base so that it exists before Benchmark's constructor stores it. */
-        struct SetupHolder
-        {
-            og::SimpleSetup setup_{std::make_shared<ob::RealVectorStateSpace>(1)};
-        };
-
-        /** \brief The stock benchmark as a container and writer: fleet fills exp_ with the policy runs and
-            reuses OMPL's log writer (with fleet's version line, FleetBenchmark). */
-        class PolicyBenchmarkLog : private SetupHolder, public FleetBenchmark
-        {
-        public:
-            explicit PolicyBenchmarkLog(const std::string &name) : SetupHolder(), FleetBenchmark(setup_, name)
-            {
-            }
-
-            ot::Benchmark::CompleteExperiment &experiment()
-            {
-                return exp_;
-            }
         };
 
         /** Shortest decimal text that reads back as the same double (so logs are bit-exact and short). */
@@ -111,7 +88,32 @@ namespace fleet
         {
             return static_cast<double>(ompl::machine::getProcessMemoryUsage()) / (1024.0 * 1024.0);
         }
+
+        /** The name the built-in scenario reports as its source (core/Scenario.cpp). */
+        const char *const kEmbeddedSource = "<embedded default>";
+
+        /** Experiment properties that name files: logs of the same files given by other paths still pool, since
+            their content hashes agree. */
+        bool namesAFile(const std::string &key)
+        {
+            return key == "scenario_file TEXT" || key == "map_file TEXT";
+        }
     }  // namespace
+
+    std::vector<std::pair<std::string, std::string>> scenarioProperties(const Scenario &scenario)
+    {
+        const bool embedded = scenario.source == kEmbeddedSource;
+        std::vector<std::pair<std::string, std::string>> p;
+        p.push_back({"scenario_file TEXT", scenario.source});
+        p.push_back({"scenario_hash TEXT",
+                     embedded ? contentHash(defaultScenarioText()) : fileContentHash(scenario.source, "scenario")});
+        const bool generated = scenario.map.file.empty();
+        p.push_back(
+            {"map_file TEXT", generated ? "generated (the scenario's warehouse generator)" : scenario.map.file});
+        // Never an empty value: the converter cannot read "name TYPE = " with nothing after it.
+        p.push_back({"map_hash TEXT", generated ? "generated" : fileContentHash(scenario.map.file, "map")});
+        return p;
+    }
 
     const char *toString(RunStatus s)
     {
@@ -232,7 +234,12 @@ namespace fleet
 
     std::string PolicyBenchmark::experimentName() const
     {
-        return scenario_.name;
+        // ompl_benchmark_statistics keeps the last word of the "Experiment NAME" line: no blanks in the name.
+        std::string name = scenario_.name.empty() ? "unnamed" : scenario_.name;
+        for (char &c : name)
+            if (std::isspace(static_cast<unsigned char>(c)))
+                c = '_';
+        return name;
     }
 
     BenchmarkRun PolicyBenchmark::runOne(const BenchmarkPolicy &policy, int episode) const
@@ -422,7 +429,7 @@ namespace fleet
 
     void PolicyBenchmark::writeLog(std::ostream &out) const
     {
-        PolicyBenchmarkLog log(experimentName());
+        FleetBenchmarkLog log(experimentName());
         auto &exp = log.experiment();
         int shardEpisodes = 0;
         for (int e = 0; e < options_.episodes; ++e)
@@ -437,8 +444,11 @@ namespace fleet
         exp.host = ompl::machine::getHostname();
         exp.cpuInfo = ompl::machine::getCPUInfo();
         std::ostringstream setup;
-        setup << "fleet " << FLEET_VERSION << " policy benchmark\n"
-              << "scenario " << scenario_.name << " (" << scenario_.source << ")\n"
+        const auto files = scenarioProperties(scenario_);
+        setup << "fleet " << FLEET_VERSION_FULL << " policy benchmark"
+              << (FLEET_COMMIT_KNOWN ? "" : " (built outside a git checkout: commit unknown)") << "\n"
+              << "scenario " << scenario_.name << " (" << scenario_.source << ", " << files[1].second << ")\n"
+              << "map " << files[2].second << (files[3].second.empty() ? "" : " (" + files[3].second + ")") << "\n"
               << "episodes 0.." << options_.episodes - 1 << ", seeds " << options_.seed << ".."
               << options_.seed + static_cast<std::uint64_t>(options_.episodes - 1) << "\n"
               << "shard " << options_.shard.index << '/' << options_.shard.count << " (episode e in shard e mod "
@@ -457,6 +467,8 @@ namespace fleet
             scenario_.tasks.empty() ? scenario_.taskGenerator.count : static_cast<int>(scenario_.tasks.size()));
         exp.parameters["max_steps INTEGER"] = std::to_string(scenario_.maxSteps);
         exp.parameters["dt REAL"] = real(scenario_.dt);
+        for (const auto &p : files)
+            exp.parameters[p.first] = p.second;
         for (const auto &p : options_.experimentProperties)
             exp.parameters[p.first] = p.second;
         for (const BenchmarkPolicy &policy : policies_)
@@ -539,8 +551,12 @@ namespace fleet
         for (const std::string &path : paths)
         {
             LogReader reader(path);
-            if (reader.next().rfind("fleet version ", 0) != 0)
+            const std::string versionLine = reader.next();
+            if (versionLine.rfind("fleet version ", 0) != 0)
                 reader.fail("not a fleet benchmark log (line 1 is not 'fleet version X')");
+            const std::string version = versionLine.substr(14);
+            if (std::find(contents.versions.begin(), contents.versions.end(), version) == contents.versions.end())
+                contents.versions.push_back(version);
             const std::string experiment = reader.next();
             if (experiment.rfind("Experiment ", 0) != 0)
                 reader.fail("expected 'Experiment NAME'");
@@ -567,11 +583,16 @@ namespace fleet
                 contents.properties = properties;
             else
                 for (const auto &[key, value] : properties)
-                    if (!contents.properties.count(key) || contents.properties.at(key) != value)
+                    if (!namesAFile(key) && (!contents.properties.count(key) || contents.properties.at(key) != value))
                         reader.fail("experiment property " + key.substr(0, key.find(' ')) + " = " + value +
                                     " differs from " + paths.front() + " (" +
                                     (contents.properties.count(key) ? contents.properties.at(key) : "absent") +
                                     "): logs of different campaigns are not pooled");
+            if (!first)
+                for (const auto &[key, value] : contents.properties)
+                    if (!properties.count(key))
+                        reader.fail("experiment property " + key.substr(0, key.find(' ')) + " = " + value + " of " +
+                                    paths.front() + " is absent here: logs of different campaigns are not pooled");
             reader.next();  // Running on
             reader.next();  // Starting at
             for (int block = 0; block < 2; ++block)

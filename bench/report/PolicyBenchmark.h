@@ -109,15 +109,23 @@ namespace fleet
     {
         std::string experiment;                         ///< experiment name of the first log
         std::map<std::string, std::string> properties;  ///< experiment properties ("name TYPE" -> value) of the first
+        std::vector<std::string> versions;              ///< distinct fleet versions (line 1), in order of first log
         std::vector<std::string> incomplete;            ///< logs of campaigns that did not finish
         std::vector<std::string> policies;              ///< planner configurations in order of first appearance
         std::vector<BenchmarkRun> runs;                 ///< in file order
     };
 
+    /** \brief What a log records of the scenario's files, as typed experiment properties: `scenario_file TEXT`
+        (the scenario's source), `scenario_hash TEXT` (contentHash() of the file, or of the embedded default's
+        text), `map_file TEXT` and `map_hash TEXT` (contentHash() of the map file; "generated" for a generated
+        map, whose parameters the scenario hash covers). Throws InputError when a file cannot be read. */
+    std::vector<std::pair<std::string, std::string>> scenarioProperties(const Scenario &scenario);
+
     /** \brief Reads logs written by PolicyBenchmark::writeLog (the OMPL grammar, docs/benchmark-logs.md) back
         into runs, so that the table and plots of a sharded campaign come from its shards' logs. Throws
         InputError naming the file and line on anything else, on logs of different campaigns (another scenario
-        or different experiment properties: episodes, seed, steps, robots, tasks, estimation, ...) and on a run
+        or different experiment properties: scenario and map content hashes, episodes, seed, steps, robots,
+        tasks, estimation, ...; the file paths themselves may differ) and on a run
         (policy, episode) that appears twice. */
     BenchmarkLogContents readBenchmarkLogs(const std::vector<std::string> &paths);
 
@@ -156,7 +164,8 @@ namespace fleet
             line in the setup block); once complete, the campaign's journal (docs/bench.md) is removed. */
         void saveLog(const std::string &path) const;
 
-        /** \brief The experiment's name in the log: the scenario's name. */
+        /** \brief The experiment's name in the log: the scenario's name, blanks replaced by '_' (the converter
+            keeps only the last word of the line). */
         std::string experimentName() const;
 
     private:

@@ -6,6 +6,7 @@
 #include <functional>
 #include <iomanip>
 #include <limits>
+#include <random>
 #include <sstream>
 
 #include "core/MetricTable.h"
@@ -113,6 +114,28 @@ namespace fleet
         return s;
     }
 
+    Summary summarizeCount(const std::vector<double> &values)
+    {
+        Summary s = summarize(values);
+        if (s.n < 2)
+            return s;
+        constexpr int resamples = 10000;
+        std::mt19937_64 rng(20260917ull);  // fixed: the same data give the same interval
+        const auto n = static_cast<std::uint64_t>(values.size());
+        std::vector<double> means(resamples);
+        for (double &m : means)
+        {
+            double sum = 0.0;
+            for (std::uint64_t k = 0; k < n; ++k)
+                sum += values[static_cast<std::size_t>(rng() % n)];  // rng() % n: bias below n / 2^64
+            m = sum / static_cast<double>(n);
+        }
+        std::sort(means.begin(), means.end());
+        s.lo = means[static_cast<std::size_t>(std::floor(0.025 * (resamples - 1)))];
+        s.hi = means[static_cast<std::size_t>(std::ceil(0.975 * (resamples - 1)))];
+        return s;
+    }
+
     std::string formatCell(const Summary &s, int decimals)
     {
         if (s.n == 0)
@@ -134,7 +157,7 @@ namespace fleet
         };
         auto metricRow = [](const MetricDefinition &d)
         {
-            return Row{{d.tableLabel, d.key, d.unit, d.tableDecimals, {}},
+            return Row{{d.tableLabel, d.key, d.unit, d.tableDecimals, d.type == MetricType::Integer, {}},
                        [&d](const BenchmarkRun &r, double &v) { return v = d.value(r.metrics), d.present(r.metrics); }};
         };
         auto runRow = [](MetricSamples samples, double (*of)(const BenchmarkRun &)) {
@@ -146,9 +169,9 @@ namespace fleet
         for (const MetricDefinition &d : metricTable())
             if (!d.tableLabel.empty() && d.reproducible)
                 rows.push_back(metricRow(d));
-        rows.push_back(runRow({"Offline optimum", "offline_optimum", "expected utility", 1, {}},
+        rows.push_back(runRow({"Offline optimum", "offline_optimum", "expected utility", 1, false, {}},
                               [](const BenchmarkRun &r) { return r.offlineOptimum; }));
-        rows.push_back(runRow({"Fraction of optimum", "fraction_of_optimum", "utility / offline optimum", 3, {}},
+        rows.push_back(runRow({"Fraction of optimum", "fraction_of_optimum", "utility / offline optimum", 3, false, {}},
                               [](const BenchmarkRun &r) { return r.fractionOfOptimum(); }));
         for (const MetricDefinition &d : metricTable())
             if (!d.tableLabel.empty() && !d.reproducible && timing)
@@ -185,7 +208,7 @@ namespace fleet
             out << "| " << row.label << " |";
             for (std::size_t p = 0; p < policies.size(); ++p)
             {
-                const Summary s = summarize(row.perPolicy[p]);
+                const Summary s = row.count ? summarizeCount(row.perPolicy[p]) : summarize(row.perPolicy[p]);
                 out << ' ' << formatCell(s, row.decimals);
                 if (p < runsPerPolicy.size() && s.n < runsPerPolicy[p])
                     out << " (n=" << s.n << ')';
@@ -246,8 +269,9 @@ namespace fleet
                 }
         std::ostringstream out;
         out << title << "\n\n" << markdownTable(policies, tableRows(policies, runs, timing), perPolicy);
-        out << "\nCells: mean ± sample standard deviation [95% confidence interval of the mean, Student t with "
-               "n-1 degrees of freedom]; Finish step over the episodes that resolved every task.\n";
+        out << "\nCells: mean ± sample standard deviation [95% confidence interval of the mean: Student t with "
+               "n-1 degrees of freedom; for counts (integer rows) the percentile bootstrap of 10,000 resamples, "
+               "which never leaves the observed range]; Finish step over the episodes that resolved every task.\n";
         out << pairedUtilityDifferences(policies, runs, "greedy");
         for (std::size_t p = 0; p < policies.size(); ++p)
             if (crashed[p] + timedOut[p] > 0)

@@ -22,6 +22,13 @@ namespace fleet
 
     Summary summarize(const std::vector<double> &values);
 
+    /** \brief summarize() for counts (contacts, tasks, misses, steps): the same mean and sd, but the 95% interval
+        of the mean is the percentile bootstrap (the 2.5th and 97.5th percentiles of the means of 10,000
+        resamples with replacement, drawn from a generator with a fixed seed, so the interval is reproducible).
+        A resample mean lies between the smallest and largest value, so the interval never leaves the observed
+        range: it never goes below 0 for a count, where mean +- t s / sqrt(n) does for rare events. */
+    Summary summarizeCount(const std::vector<double> &values);
+
     /** \brief Regularized incomplete beta function I_x(a, b) (continued fraction, modified Lentz). */
     double incompleteBeta(double a, double b, double x);
     /** \brief CDF of Student's t distribution with \e dof degrees of freedom. */
@@ -36,6 +43,7 @@ namespace fleet
         std::string key;    ///< file-name and log key: "total_utility"
         std::string unit;   ///< axis label unit, may be empty
         int decimals{2};
+        bool count{false};  ///< an integer metric: its interval is summarizeCount()'s
         std::vector<std::vector<double>> perPolicy;
     };
 

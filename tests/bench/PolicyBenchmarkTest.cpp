@@ -124,7 +124,7 @@ TEST(PolicyBenchmark, LogParsesAndConvertsIntoRunsWithEveryProperty)
     bench.saveLog(log);
 
     const test::ParsedLog parsed = test::parseLog(log);
-    EXPECT_EQ(parsed.firstLine, std::string("fleet version ") + FLEET_VERSION);
+    EXPECT_EQ(parsed.firstLine, std::string("fleet version ") + FLEET_VERSION_FULL);
     EXPECT_EQ(parsed.experiment, "default-warehouse");
     ASSERT_EQ(parsed.planners.size(), 2u);
     EXPECT_EQ(parsed.planners[0].name, "greedy");
@@ -144,7 +144,7 @@ TEST(PolicyBenchmark, LogParsesAndConvertsIntoRunsWithEveryProperty)
                                    "('tasks_completed', 'total_utility', 'status') ORDER BY name");
     EXPECT_EQ(types, (std::vector<std::string>{"status,ENUM", "tasks_completed,INTEGER", "total_utility,REAL"}));
     EXPECT_EQ(test::query(db, "SELECT version, name, runcount FROM experiments"),
-              (std::vector<std::string>{std::string("\"fleet ") + FLEET_VERSION + "\",default-warehouse,2"}));
+              (std::vector<std::string>{std::string("\"fleet ") + FLEET_VERSION_FULL + "\",default-warehouse,2"}));
 
     // Every run of the database against the driver's record of it: the converter read what was measured.
     const auto rows = test::query(db,

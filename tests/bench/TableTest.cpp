@@ -100,9 +100,10 @@ TEST(Table, MarkdownHasOneRowPerMetricAndOneColumnPerPolicy)
     EXPECT_EQ(tableRows(policies, {a}, true).size(), 14u);
 
     const std::string md = benchmarkTable("T", policies, {a, b, c, crashed}, false);
-    // mean 3, s = sqrt(2), half = 12.7062047 * sqrt(2) / sqrt(2) = 12.706
+    // A count, tasks {2, 4}: mean 3, s = sqrt(2); the bootstrap means are 2, 3, 4 (probabilities 1/4, 1/2, 1/4),
+    // so the interval is [2, 4]. A real, utility {10, 30}: half = t(0.975, 1) * sqrt(200) / sqrt(2) = 127.062.
     EXPECT_NE(md.find("| Metric | p1 | p2 |\n| --- | --- | --- |\n"), std::string::npos) << md;
-    EXPECT_NE(md.find("| Tasks Completed | 3.00 ± 1.41 [-9.71, 15.71] | 5.00 ± n/a (n=1) |"), std::string::npos) << md;
+    EXPECT_NE(md.find("| Tasks Completed | 3.00 ± 1.41 [2.00, 4.00] | 5.00 ± n/a (n=1) |"), std::string::npos) << md;
     EXPECT_NE(md.find("| Total Utility | 20.0 ± 14.1 [-107.1, 147.1] | 7.0 ± n/a (n=1) |"), std::string::npos) << md;
     EXPECT_NE(md.find("| Finish step | 120.0 ± n/a (n=1) |"), std::string::npos) << md;
     EXPECT_NE(md.find("p2: 1 crashed and 0 timed out of 2 runs"), std::string::npos) << md;
@@ -129,8 +130,8 @@ TEST(BoxPlot, FiveNumbersAndOutliers)
 TEST(BoxPlot, WritesOnePngPerMetric)
 {
     const std::string dir = test::tempDir("boxplots") + "/plots";
-    MetricSamples row{"Total Utility", "total_utility", "utility", 1, {{10, 20, 30, 25}, {5, 6}, {}}};
-    MetricSamples flat{"Collisions (events)", "collision_events", "events", 2, {{0, 0}, {0, 0}, {0}}};
+    MetricSamples row{"Total Utility", "total_utility", "utility", 1, false, {{10, 20, 30, 25}, {5, 6}, {}}};
+    MetricSamples flat{"Collisions (events)", "collision_events", "events", 2, true, {{0, 0}, {0, 0}, {0}}};
     const auto paths = writeBoxPlots(dir, {"a", "b", "c"}, {row, flat}, "test");
     ASSERT_EQ(paths.size(), 2u);
     EXPECT_EQ(paths[0], dir + "/total_utility.png");
@@ -181,4 +182,31 @@ TEST(Table, PairedDifferencesMatchEpisodesByIndex)
     EXPECT_NE(text.find("- p: 3.0 ± 3.6 [-6.0, 12.0] (n=3, higher in 2, equal in 1)"), std::string::npos) << text;
     EXPECT_EQ(text.find("- q:"), std::string::npos) << text;
     EXPECT_EQ(pairedUtilityDifferences({"p", "q"}, runs, "greedy"), "");
+}
+
+TEST(Table, CountIntervalsNeverLeaveTheObservedRange)
+{
+    // One contact in 100 episodes: the t interval goes below 0, the bootstrap interval of a count does not.
+    std::vector<double> rare(100, 0.0);
+    rare[17] = 1.0;
+    EXPECT_LT(summarize(rare).lo, 0.0);
+    const Summary r = summarizeCount(rare);
+    EXPECT_DOUBLE_EQ(r.mean, 0.01);
+    EXPECT_DOUBLE_EQ(r.sd, summarize(rare).sd);
+    EXPECT_EQ(r.lo, 0.0);
+    EXPECT_GT(r.hi, 0.0);
+    EXPECT_EQ(summarizeCount(rare).hi, r.hi);  // a fixed seed: the same interval every time
+    // Exact bootstrap distributions worked out by hand. {0, 1}: resample means 0, 1/2, 1 with probabilities
+    // 1/4, 1/2, 1/4, so the 2.5th and 97.5th percentiles are 0 and 1.
+    const Summary two = summarizeCount({0, 1});
+    EXPECT_EQ(two.lo, 0.0);
+    EXPECT_EQ(two.hi, 1.0);
+    // {0, 0, 0, 4}: the mean is k with k ~ Binomial(4, 1/4); P(k <= 2) = 0.949 < 0.975 <= P(k <= 3) = 0.996.
+    const Summary four = summarizeCount({0, 0, 0, 4});
+    EXPECT_EQ(four.lo, 0.0);
+    EXPECT_EQ(four.hi, 3.0);
+    const Summary constant = summarizeCount({2, 2, 2});
+    EXPECT_EQ(constant.lo, 2.0);
+    EXPECT_EQ(constant.hi, 2.0);
+    EXPECT_TRUE(std::isnan(summarizeCount({3}).lo));
 }

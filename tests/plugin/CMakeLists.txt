@@ -1,6 +1,7 @@
-# Out-of-tree tests: install fleet into a temporary prefix, build examples/plugin against it with find_package(fleet),
-# and run the plugin through `fleet mapf --plugin`; and check that a `fleet mapf-bench` log converts with Debian's
-# ompl_benchmark_statistics. Both need the whole project built (every installed target).
+# Tests of the built `fleet` as a whole: install fleet into a temporary prefix, build examples/plugin against it
+# with find_package(fleet) (and against the build tree), and run the plugin through `fleet mapf --plugin`; check
+# that a `fleet mapf-bench` log converts with Debian's ompl_benchmark_statistics; and that `fleet train-rl` with
+# its defaults reproduces the shipped Q-table. They need the whole project built (every installed target).
 set(fleet_plugin_work ${PROJECT_BINARY_DIR}/plugin-test)
 add_test(NAME plugin_install_build_run
     COMMAND ${CMAKE_COMMAND}
@@ -24,3 +25,12 @@ if(FLEET_OMPL_BENCHMARK_STATISTICS AND FLEET_PYTHON3)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/MapfBenchLogTest.cmake)
     set_tests_properties(mapf_bench_log_converts PROPERTIES TIMEOUT 300)
 endif()
+
+# `fleet train-rl` with its defaults reproduces the shipped Q-table byte for byte.
+add_test(NAME rl_train_defaults_reproduce_table
+    COMMAND ${CMAKE_COMMAND}
+        -DFLEET_EXE=$<TARGET_FILE:fleet>
+        -DFLEET_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+        -DWORK=${PROJECT_BINARY_DIR}/rl-table-test
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/RlTableTest.cmake)
+set_tests_properties(rl_train_defaults_reproduce_table PROPERTIES TIMEOUT 600)

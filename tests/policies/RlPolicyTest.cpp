@@ -412,12 +412,24 @@ TEST(RlTraining, SameSettingsGiveTheSameTable)
     EXPECT_FALSE(a == c);
 }
 
-TEST(RlPolicy, ShippedTableWasTrainedWithTheDefaults)
+TEST(RlPolicy, ShippedTableIsWhatTrainingWithTheDefaultsWrites)
 {
+    // `fleet train-rl` with its defaults trains with these settings on the default scenario (the CLI test
+    // rl_train_defaults_reproduce_table checks the command itself); retrain and compare the whole file.
     const std::string path = fleet::defaultRlTablePath();
     EXPECT_EQ(path, fleet::test::sourcePath("data/rl/q_table_default.txt"));
-    const q::QTable t = q::QTable::load(path);
     const q::TrainingSettings defaults;
+    q::TrainingReport report;
+    std::ostringstream retrained;
+    q::train(fleet::defaultScenario(), defaults, report).write(retrained);
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream shipped;
+    shipped << in.rdbuf();
+    ASSERT_FALSE(shipped.str().empty()) << path;
+    EXPECT_TRUE(retrained.str() == shipped.str())
+        << "the shipped table is not what the defaults train today; when the simulator changes what training "
+           "sees, retrain it: fleet train-rl --output data/rl/q_table_default.txt";
+    const q::QTable t = q::QTable::load(path);
     EXPECT_TRUE(t.encoding() == defaults.encoding);
     EXPECT_EQ(t.training().at("episodes"), std::to_string(defaults.episodes));
     EXPECT_EQ(t.training().at("first_seed"), std::to_string(defaults.firstSeed));
