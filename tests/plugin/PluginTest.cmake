@@ -43,7 +43,7 @@ if(NOT EXISTS ${WORK}/build-tree/libfleet_example_plugin.so)
     message(FATAL_ERROR "plugin not built against the build tree")
 endif()
 file(READ ${WORK}/build-tree/CMakeCache.txt cache)
-if(NOT cache MATCHES "fleet_DIR:PATH=${FLEET_BUILD_DIR}")
+if(NOT cache MATCHES "fleet_DIR:[A-Z]*=${FLEET_BUILD_DIR}\n")
     message(FATAL_ERROR "the build-tree plugin did not use the build tree's package")
 endif()
 # The installed binary reads its data from the prefix, found relative to itself: a moved prefix still works, and
