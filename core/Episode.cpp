@@ -92,7 +92,6 @@ namespace fleet
                 , collisions_(world.grid, world.scenario.limits)
                 , actuationRng_(makeRng(world.seed, RandomStream::Actuation))
                 , sensorRng_(makeRng(world.seed, RandomStream::Sensors))
-                , outcomeRng_(makeRng(world.seed, RandomStream::Outcomes))
             {
                 const int n = world.robotCount();
                 robots_.resize(static_cast<std::size_t>(n));
@@ -424,12 +423,21 @@ namespace fleet
                 return {};
             }
 
+            /** Task j's success draw, uniform in [0, 1), from a generator keyed by (seed, j): the same for every
+                policy on the seed, whatever the order in which tasks complete (common random numbers). */
+            double successDraw(int j) const
+            {
+                const std::uint64_t key = mix64(world_.seed) ^ static_cast<std::uint64_t>(RandomStream::Outcomes);
+                std::mt19937_64 rng(mix64(mix64(key) ^ static_cast<std::uint64_t>(j)));
+                return uniform(rng, 0.0, 1.0);
+            }
+
             void completeService(int i)
             {
                 RobotState &r = robots_[static_cast<std::size_t>(i)];
                 const int j = r.view.task;
                 const Task &task = world_.tasks[static_cast<std::size_t>(j)];
-                const bool success = uniform(outcomeRng_, 0.0, 1.0) < task.success;
+                const bool success = successDraw(j) < task.success;
                 if (success)
                 {
                     ++result_.metrics.tasksCompleted;
@@ -446,10 +454,15 @@ namespace fleet
                 RobotState &r = robots_[static_cast<std::size_t>(i)];
                 const Control command = decide(i, step, t);
                 Control executed = command;
+                // Common random numbers: every robot draws its noise at every step, moving or not, so robot i's
+                // noise at step k is the same draw for every policy on the seed (robots advance in id order);
+                // a robot at rest does not drift.
+                const double noiseV = gaussian(actuationRng_, sc_.noise.sigmaV);
+                const double noiseOmega = gaussian(actuationRng_, sc_.noise.sigmaOmega);
                 if (command.v != 0.0 || command.omega != 0.0)
                 {
-                    executed.v += gaussian(actuationRng_, sc_.noise.sigmaV);
-                    executed.omega += gaussian(actuationRng_, sc_.noise.sigmaOmega);
+                    executed.v += noiseV;
+                    executed.omega += noiseOmega;
                 }
                 const Pose next = integrate(r.truth, executed, sc_.dt);
                 // What odometry reports: the commanded control, or, when the step was blocked, no translation
@@ -553,7 +566,7 @@ namespace fleet
             Coordinator &coordinator_;
             const EpisodeOptions &options_;
             CollisionWorld collisions_;
-            std::mt19937_64 actuationRng_, sensorRng_, outcomeRng_;
+            std::mt19937_64 actuationRng_, sensorRng_;
             std::vector<RobotState> robots_;
             std::vector<TaskStatus> tasks_;
             std::vector<int> holder_;
