@@ -101,27 +101,36 @@ namespace fleet
             return estimation::modeName(config.mode);
         }
 
-        /** `--from-logs`: Table I and box plots of runs already recorded (the merged shards of a campaign). */
+        /** `--from-logs`: Table I and box plots of runs already recorded (the merged shards of a campaign); with
+            \e separate, one table per campaign among the logs (and box plots in one sub-folder of \e plots each). */
         int tableFromLogs(const std::vector<std::string> &logs, const cli::OutputFile &table, const std::string &plots,
-                          bool timing)
+                          bool timing, bool separate)
         {
-            const BenchmarkLogContents contents = readBenchmarkLogs(logs);
-            for (const std::string &log : contents.incomplete)
-                std::cerr << "fleet bench: " << log
-                          << " is the log of a campaign that did not finish (fleet bench --resume finishes it)\n";
-            if (contents.versions.size() > 1)
-                std::cerr << "fleet bench: the logs were written by different fleet builds ("
-                          << contents.versions.front() << ", " << contents.versions.back()
-                          << (contents.versions.size() > 2 ? ", ..." : "") << ")\n";
-            std::ostringstream title;
-            title << "### Table I - " << contents.experiment << ": " << contents.runs.size() << " runs from "
-                  << logs.size() << (logs.size() == 1 ? " log" : " logs");
-            const std::string text = benchmarkTable(title.str(), contents.policies, contents.runs, timing);
+            const auto groups = separate ? groupLogsByCampaign(logs) : std::vector<std::vector<std::string>>{logs};
+            std::string text;
+            for (std::size_t g = 0; g < groups.size(); ++g)
+            {
+                const BenchmarkLogContents contents = readBenchmarkLogs(groups[g]);
+                for (const std::string &log : contents.incomplete)
+                    std::cerr << "fleet bench: " << log
+                              << " is the log of a campaign that did not finish (fleet bench --resume finishes it)\n";
+                if (contents.versions.size() > 1)
+                    std::cerr << "fleet bench: the logs were written by different fleet builds ("
+                              << contents.versions.front() << ", " << contents.versions.back()
+                              << (contents.versions.size() > 2 ? ", ..." : "") << ")\n";
+                std::ostringstream title;
+                title << (g > 0 ? "\n" : "") << "### Table I - " << contents.experiment << ": " << contents.runs.size()
+                      << " runs from " << groups[g].size() << (groups[g].size() == 1 ? " log" : " logs");
+                if (groups.size() > 1)
+                    title << " (campaign " << g + 1 << " of " << groups.size() << ")";
+                text += benchmarkTable(title.str(), contents.policies, contents.runs, timing);
+                if (!plots.empty())
+                    writeBoxPlots(groups.size() > 1 ? plots + "/campaign" + std::to_string(g + 1) : plots,
+                                  contents.policies, tableRows(contents.policies, contents.runs, timing),
+                                  contents.experiment);
+            }
             std::cout << text;
             table.write(text);
-            if (!plots.empty())
-                writeBoxPlots(plots, contents.policies, tableRows(contents.policies, contents.runs, timing),
-                              contents.experiment);
             return 0;
         }
 
@@ -157,6 +166,10 @@ namespace fleet
             app.add_option("--from-logs", fromLogs,
                            "run nothing: the table (and --plots) of the runs in these logs, e.g. a campaign's shards")
                 ->check(CLI::ExistingFile);
+            bool separate = false;
+            app.add_flag("--separate-campaigns", separate,
+                         "with --from-logs: logs of different campaigns (scenario, map, settings) are not refused "
+                         "but tabled apart, one Table I each");
             app.add_flag("--timing", timing, "add the planning-time row (wall clock, not reproducible) to the table");
             app.add_flag("--quiet", quiet, "no progress lines on stderr");
             bool resume = false;
@@ -179,8 +192,10 @@ namespace fleet
                                      "runs nothing, so --policies, --allocator and --planner cannot apply");
                 if (!log.empty() || resume)
                     throw InputError("--from-logs", "runs nothing, so --log and --resume cannot apply");
-                return tableFromLogs(fromLogs, tableFile, plots, timing);
+                return tableFromLogs(fromLogs, tableFile, plots, timing, separate);
             }
+            if (separate)
+                throw InputError("--separate-campaigns", "applies only with --from-logs");
             if (options.episodes < 1)
                 throw InputError("--episodes", "must be at least 1, got " + std::to_string(options.episodes));
             options.shard = parseShard(shard);

@@ -544,6 +544,29 @@ namespace fleet
 
     }  // namespace
 
+    std::vector<std::vector<std::string>> groupLogsByCampaign(const std::vector<std::string> &paths)
+    {
+        std::vector<std::pair<std::string, std::vector<std::string>>> groups;  // campaign key, its logs
+        for (const std::string &path : paths)
+        {
+            const BenchmarkLogContents one = readBenchmarkLogs({path});
+            std::string key = one.experiment;
+            for (const auto &[name, value] : one.properties)
+                if (!namesAFile(name))
+                    key += '\n' + name + '=' + value;
+            const auto group =
+                std::find_if(groups.begin(), groups.end(), [&](const auto &g) { return g.first == key; });
+            if (group == groups.end())
+                groups.push_back({key, {path}});
+            else
+                group->second.push_back(path);
+        }
+        std::vector<std::vector<std::string>> out;
+        for (auto &g : groups)
+            out.push_back(std::move(g.second));
+        return out;
+    }
+
     BenchmarkLogContents readBenchmarkLogs(const std::vector<std::string> &paths)
     {
         BenchmarkLogContents contents;

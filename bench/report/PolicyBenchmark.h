@@ -129,6 +129,12 @@ namespace fleet
         (policy, episode) that appears twice. */
     BenchmarkLogContents readBenchmarkLogs(const std::vector<std::string> &paths);
 
+    /** \brief \e paths grouped into campaigns: logs with the same experiment name and the same experiment
+        properties (file paths aside, as readBenchmarkLogs() compares them) share a group; groups and the logs in
+        them keep the order of \e paths. Each group can then be read by readBenchmarkLogs(). Throws InputError
+        as readBenchmarkLogs() does on a log that cannot be read. */
+    std::vector<std::vector<std::string>> groupLogsByCampaign(const std::vector<std::string> &paths);
+
     /** \brief The benchmark of policies behind `fleet bench` (Table I of the paper): every policy runs
         on the same episodes (episode e is the world built from seed S + e: the same map, tasks, starts and
         noise draws for every policy), one run per (episode, policy), and the runs are written as an OMPL

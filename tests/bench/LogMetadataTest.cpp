@@ -115,6 +115,8 @@ TEST(LogMetadata, LogsOfOtherMapsAreNotPooledButOtherPathsToTheSameFileAre)
     // b repeats a's run (same seed and episode) on the same content: pooling it is refused only as a duplicate.
     test::expectInputError([&] { readBenchmarkLogs({a, b}); }, {"already in the logs"});
     test::expectInputError([&] { readBenchmarkLogs({a, c}); }, {"map_hash", "not pooled"});
+    // Told to table campaigns apart, the logs group by content: a and b (the same map by two paths) together.
+    EXPECT_EQ(groupLogsByCampaign({a, c, b}), (std::vector<std::vector<std::string>>{{a, b}, {c}}));
     const BenchmarkLogContents one = readBenchmarkLogs({c});
     EXPECT_EQ(one.versions, (std::vector<std::string>{std::string(FLEET_VERSION) + "+" + FLEET_COMMIT}));
 }
