@@ -33,8 +33,7 @@ TEST(CommonRandomNumbers, ATaskServedByTwoPoliciesHasTheSameOutcome)
         const EpisodeResult b = runPolicy("scoba-cbs", world);
         for (std::size_t j = 0; j < world.tasks.size(); ++j)
         {
-            auto drawn = [](const EpisodeResult &r, std::size_t k)
-            {
+            auto drawn = [](const EpisodeResult &r, std::size_t k) {
                 return r.servedBy[k] >= 0 &&
                        (r.taskStatus[k] == TaskStatus::Succeeded || r.taskStatus[k] == TaskStatus::Failed);
             };
