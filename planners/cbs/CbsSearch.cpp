@@ -129,6 +129,8 @@ namespace fleet
             };
             for (std::size_t k = 0; k < node.conflicts.size(); ++k)
             {
+                if (stop && stop())
+                    return;  // the caller sees the condition and stops
                 const PathConflict &c = node.conflicts[k];
                 const bool ca = cardinalFor(c.a, c, true);
                 const bool cb = cardinalFor(c.b, c, false);
@@ -164,6 +166,8 @@ namespace fleet
             std::vector<WeightedEdge> edges;
             for (const PathConflict &c : node.conflicts)
             {
+                if (stop && stop())
+                    break;  // a cover of fewer edges is still a lower bound
                 const auto pair = std::make_pair(c.a, c.b);
                 if (!tried.insert(pair).second || (cardinalPairs.count(pair) == 0 && !dependent(node, c.a, c.b)))
                     continue;
@@ -549,9 +553,10 @@ namespace fleet
             for (int i = 0; i < k; ++i)
             {
                 // Each agent avoids the ones planned before it, so the root starts with few conflicts.
-                Path *p = plan(*root, i, constraintsFor(*root, i), stop, stopped);
+                Path *p = stop && stop() ? nullptr : plan(*root, i, constraintsFor(*root, i), stop, stopped);
                 if (p == nullptr)
                 {
+                    stopped = stopped || (stop && stop());
                     for (int j = 0; j < i; ++j)
                         table_.remove(root->paths[static_cast<std::size_t>(j)]->cells);
                     result.outcome = stopped ? JointSearchResult::Stopped : JointSearchResult::Exhausted;
@@ -563,9 +568,16 @@ namespace fleet
             }
             removeFromTable(*root, -1);
             for (int i = 0; i < k; ++i)
+            {
+                if (stop && stop())
+                {
+                    result.outcome = JointSearchResult::Stopped;
+                    return result;
+                }
                 for (int j = i + 1; j < k; ++j)
                     appendConflicts(i, root->paths[static_cast<std::size_t>(i)]->cells, j,
                                     root->paths[static_cast<std::size_t>(j)]->cells, root->conflicts);
+            }
             nodes_.push_back(std::move(root));
 
             std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;
@@ -594,6 +606,11 @@ namespace fleet
                 if (!node.evaluated)
                 {
                     evaluate(node, stop);
+                    if (stop && stop())
+                    {
+                        result.outcome = JointSearchResult::Stopped;
+                        return result;
+                    }
                     if (node.g + node.h > top.f)
                     {
                         push(&node);  // its f grew: let cheaper nodes go first

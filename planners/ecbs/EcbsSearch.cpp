@@ -120,9 +120,10 @@ namespace fleet
             bool stopped = false;
             for (int i = 0; i < k; ++i)
             {
-                const Path *p = plan(*root, i, stop, stopped);
+                const Path *p = stop && stop() ? nullptr : plan(*root, i, stop, stopped);
                 if (p == nullptr)
                 {
+                    stopped = stopped || (stop && stop());
                     for (int j = 0; j < i; ++j)
                         table_.remove(root->paths[static_cast<std::size_t>(j)]->cells);
                     result.outcome = stopped ? JointSearchResult::Stopped : JointSearchResult::Exhausted;
@@ -136,9 +137,16 @@ namespace fleet
             for (int i = 0; i < k; ++i)
                 table_.remove(root->paths[static_cast<std::size_t>(i)]->cells);
             for (int i = 0; i < k; ++i)
+            {
+                if (stop && stop())
+                {
+                    result.outcome = JointSearchResult::Stopped;
+                    return result;
+                }
                 for (int j = i + 1; j < k; ++j)
                     appendConflicts(i, root->paths[static_cast<std::size_t>(i)]->cells, j,
                                     root->paths[static_cast<std::size_t>(j)]->cells, root->conflicts);
+            }
             nodes_.push_back(std::move(root));
 
             Heap open;     // by LB: min LB is the bound's base

@@ -56,7 +56,10 @@ namespace fleet
             if (!goals || startState == nullptr || goals->size() != space.agentCount())
                 return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
             const std::vector<Cell> starts = space.cells(startState);
-            const InstanceVerdict verdict = checkInstance(space.grid(), starts, *goals);
+            const std::function<bool()> stop = [&ptc] { return ptc.eval(); };
+            const InstanceVerdict verdict = checkInstance(space.grid(), starts, *goals, stop);
+            if (verdict.kind == InstanceVerdict::Stopped)
+                return ob::PlannerStatus::TIMEOUT;
             if (verdict.kind != InstanceVerdict::Plausible)
             {
                 OMPL_INFORM("%s: %s", getName().c_str(), verdict.reason.c_str());
@@ -66,7 +69,6 @@ namespace fleet
                     return ob::PlannerStatus::INVALID_GOAL;
                 return ob::PlannerStatus::ABORT;
             }
-            const std::function<bool()> stop = [&ptc] { return ptc.eval(); };
             const MapfInstance instance = makeInstance(space.grid(), starts, *goals, stop);
             if (instance.distanceToGoal.size() != instance.agentCount())
                 return ob::PlannerStatus::TIMEOUT;  // stopped while building the distance tables

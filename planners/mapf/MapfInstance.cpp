@@ -101,12 +101,18 @@ namespace fleet
         }
 
         InstanceVerdict checkInstance(const OccupancyGrid &grid, const std::vector<Cell> &starts,
-                                      const std::vector<Cell> &goals)
+                                      const std::vector<Cell> &goals, const std::function<bool()> &stop)
         {
             InstanceVerdict v;
+            const InstanceVerdict stopped{InstanceVerdict::Stopped, "stopped before the instance was checked"};
+            auto stopNow = [&stop] { return stop && stop(); };
+            if (stopNow())
+                return stopped;
             std::map<Cell, std::size_t> startOwner, goalOwner;
             for (std::size_t i = 0; i < starts.size(); ++i)
             {
+                if (stopNow())
+                    return stopped;
                 const std::string who = "agent " + std::to_string(i);
                 if (grid.blocked(starts[i]))
                     return {InstanceVerdict::InvalidStart, who + ": start " + text(starts[i]) + " is blocked"};
@@ -123,6 +129,8 @@ namespace fleet
             std::map<int, std::vector<std::size_t>> byComponentStart;  // path components only
             std::map<int, std::vector<int>> orders;
             const std::vector<int> component = componentLabels(graph);
+            if (stopNow())
+                return stopped;
             for (std::size_t i = 0; i < starts.size(); ++i)
             {
                 if (component[static_cast<std::size_t>(graph.index(starts[i]))] !=
@@ -135,6 +143,8 @@ namespace fleet
             std::map<int, int> componentOf;
             for (std::size_t i = 0; i < starts.size(); ++i)
             {
+                if (stopNow())
+                    return stopped;
                 const int s = graph.index(starts[i]);
                 if (componentOf.count(s) == 0)
                 {

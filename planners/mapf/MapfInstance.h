@@ -42,7 +42,8 @@ namespace fleet
                 Plausible,     ///< nothing found; the search decides
                 InvalidStart,  ///< a start blocked, outside the grid, or shared
                 InvalidGoal,   ///< a goal blocked, outside the grid, shared, or unreachable from its start
-                Unsolvable     ///< proved unsolvable otherwise (agents that must pass each other in a corridor)
+                Unsolvable,    ///< proved unsolvable otherwise (agents that must pass each other in a corridor)
+                Stopped        ///< \e stop fired before the check was done: nothing is known
             };
             Kind kind{Plausible};
             std::string reason;
@@ -57,9 +58,10 @@ namespace fleet
         /** \brief Cheap proofs of unsolvability, so that complete searches (which never end on an unsolvable
             instance: libMRP issues 44, 46) return at once: blocked, shared or unreachable starts and goals; and
             agents in a component of the free space that is a simple path (no branching, no cycle) whose order
-            along it would have to change, which no sequence of moves without swaps can do. */
+            along it would have to change, which no sequence of moves without swaps can do. \e stop, when given, is
+            polled before the check and once per agent in each of its passes; once it fires the verdict is Stopped. */
         InstanceVerdict checkInstance(const OccupancyGrid &grid, const std::vector<Cell> &starts,
-                                      const std::vector<Cell> &goals);
+                                      const std::vector<Cell> &goals, const std::function<bool()> &stop = {});
     }  // namespace planners
 }  // namespace fleet
 

@@ -42,7 +42,7 @@ namespace fleet
             }
         }  // namespace
 
-        std::string checkPlan(const MapfProblem &problem, const std::vector<std::vector<Cell>> &paths)
+        std::string checkPlan(const MapfProblem &problem, const std::vector<std::vector<Cell>> &paths, int window)
         {
             if (paths.size() != problem.agentCount())
                 return "plan has " + std::to_string(paths.size()) + " paths for " +
@@ -56,6 +56,8 @@ namespace fleet
                 horizon = std::max(horizon, paths[i].size());
             }
             const int w = problem.grid.width();
+            if (window >= 0)
+                horizon = std::min(horizon, static_cast<std::size_t>(window) + 1);
             for (std::size_t t = 0; t < horizon; ++t)
             {
                 std::unordered_map<int, std::size_t> occupant;

@@ -54,6 +54,16 @@ namespace fleet
                 return it == props.end() ? -1.0 : std::stod(it->second());
             }
 
+            /** The planner's parameter "window" when it is set (> 0: a windowed plan), else -1. */
+            int plannerWindow(const ob::Planner &planner)
+            {
+                std::string value;
+                if (!planner.params().hasParam("window") || !planner.params().getParam("window", value))
+                    return -1;
+                const int w = std::stoi(value);
+                return w > 0 ? w : -1;
+            }
+
             MapfStatus statusOf(const ob::PlannerStatus &status, bool complete)
             {
                 switch (ob::PlannerStatus::StatusType(status))
@@ -144,7 +154,7 @@ namespace fleet
                 return result;
             }
             result.paths = decodePath(*geometric);
-            const std::string problemText = checkPlan(problem, result.paths);
+            const std::string problemText = checkPlan(problem, result.paths, plannerWindow(*planner));
             if (!problemText.empty())
             {
                 result.status = MapfStatus::Failed;

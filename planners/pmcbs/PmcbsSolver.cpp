@@ -307,6 +307,12 @@ namespace fleet
                 std::vector<int> planned;
                 for (int robot : order_)
                 {
+                    if (outOfTime())
+                    {
+                        result.status = PmcbsStatus::Timeout;
+                        result.message = "time limit reached while building the root";
+                        return nullptr;
+                    }
                     std::vector<RegionVisit> plan;
                     if (!(options_.avoidOthers && planRobot(robot, *root, planned, plan, true)) &&
                         !(options_.avoidOthers && planRobot(robot, *root, planned, plan)) &&
@@ -319,6 +325,12 @@ namespace fleet
                     root->plans[static_cast<std::size_t>(robot)] =
                         std::make_shared<const std::vector<RegionVisit>>(plan);
                     planned.push_back(robot);
+                }
+                if (outOfTime())
+                {
+                    result.status = PmcbsStatus::Timeout;
+                    result.message = "time limit reached while building the root";
+                    return nullptr;
                 }
                 evaluate(*root);
                 return root;

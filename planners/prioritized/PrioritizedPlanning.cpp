@@ -5,18 +5,85 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/Random.h"
 #include "planners/registry/PlannerRegistry.h"
 #include "planners/search/ReservationTable.h"
+#include "planners/search/SafeIntervalTable.h"
+#include "planners/search/Sipp.h"
 #include "planners/search/SpaceTimeSearch.h"
 
 namespace fleet
 {
     namespace planners
     {
+        PrioritizedPass planInOrder(const MapfInstance &instance, const std::vector<std::size_t> &order, bool sipp,
+                                    int window, const std::function<bool()> &stop)
+        {
+            PrioritizedPass pass;
+            pass.paths.resize(instance.agentCount());
+            SafeIntervalTable intervals(sipp ? instance.graph->cellCount() : 0, window);
+            ReservationTable reservations;
+            for (const std::size_t agent : order)
+            {
+                if (stop && stop())
+                {
+                    pass.outcome = JointSearchResult::Stopped;
+                    return pass;
+                }
+                SpaceTimeResult r;
+                if (sipp)
+                {
+                    SippQuery query;
+                    query.start = instance.starts[agent];
+                    query.goal = instance.goals[agent];
+                    query.distances = &instance.distanceToGoal[agent];
+                    query.reservations = &intervals;
+                    r = planners::sipp(*instance.graph, query, stop);
+                }
+                else
+                {
+                    SpaceTimeQuery query;
+                    query.start = instance.starts[agent];
+                    query.goal = instance.goals[agent];
+                    query.distances = &instance.distanceToGoal[agent];
+                    query.constraints = &reservations.constraints();
+                    query.boundByEarliestFinish = true;
+                    query.preferFewerMoves = true;
+                    r = spaceTimeAStar(*instance.graph, query, stop);
+                }
+                pass.expanded += r.expanded;
+                if (r.stopped)
+                {
+                    pass.outcome = JointSearchResult::Stopped;
+                    return pass;
+                }
+                if (!r.found)
+                {
+                    pass.failedAgent = static_cast<int>(agent);
+                    pass.outcome = JointSearchResult::Exhausted;
+                    return pass;
+                }
+                if (sipp)
+                    intervals.reserve(r.path);
+                else
+                    reservations.reserve(r.path);
+                pass.paths[agent] = std::move(r.path);
+            }
+            pass.outcome = JointSearchResult::Solved;
+            return pass;
+        }
+
         PrioritizedPlanning::PrioritizedPlanning(const ob::SpaceInformationPtr &si)
             : JointPlanner(si, "PrioritizedPlanning")
         {
             declareParam<int>("order", this, &PrioritizedPlanning::setOrder, &PrioritizedPlanning::getOrder, "0:1:2");
+            declareParam<bool>("sipp", this, &PrioritizedPlanning::setSipp, &PrioritizedPlanning::getSipp, "0,1");
+            declareParam<int>("restarts", this, &PrioritizedPlanning::setRestarts, &PrioritizedPlanning::getRestarts,
+                              "0:1:1000000");
+            declareParam<unsigned int>("seed", this, &PrioritizedPlanning::setSeed, &PrioritizedPlanning::getSeed,
+                                       "0:1:4294967295");
+            declareParam<int>("window", this, &PrioritizedPlanning::setWindow, &PrioritizedPlanning::getWindow,
+                              "0:1:1000000");
         }
 
         void PrioritizedPlanning::setOrder(int order)
@@ -24,6 +91,29 @@ namespace fleet
             if (order < 0 || order > 2)
                 throw ompl::Exception(getName(), "order must be 0, 1 or 2");
             order_ = order;
+        }
+
+        void PrioritizedPlanning::setSipp(bool v)
+        {
+            if (!v && window_ > 0)
+                throw ompl::Exception(getName(), "window needs sipp=1");
+            sipp_ = v;
+        }
+
+        void PrioritizedPlanning::setRestarts(int n)
+        {
+            if (n < 0)
+                throw ompl::Exception(getName(), "restarts must be >= 0");
+            restarts_ = n;
+        }
+
+        void PrioritizedPlanning::setWindow(int w)
+        {
+            if (w < 0)
+                throw ompl::Exception(getName(), "window must be >= 0 (0: no window)");
+            if (w > 0 && !sipp_)
+                throw ompl::Exception(getName(), "window needs sipp=1");
+            window_ = w;
         }
 
         void PrioritizedPlanning::clear()
@@ -47,40 +137,43 @@ namespace fleet
                 std::stable_sort(order.begin(), order.end(),
                                  [&](std::size_t a, std::size_t b) { return dist(a) < dist(b); });
 
+            std::mt19937_64 rng(mix64(seed_));
             JointSearchResult result;
-            result.paths.resize(k);
-            ReservationTable reservations;
-            for (std::size_t idx = 0; idx < k; ++idx)
+            for (int attempt = 0;; ++attempt)
             {
-                const std::size_t agent = order[idx];
-                SpaceTimeQuery query;
-                query.start = instance.starts[agent];
-                query.goal = instance.goals[agent];
-                query.distances = &instance.distanceToGoal[agent];
-                query.constraints = &reservations.constraints();
-                query.boundByEarliestFinish = true;
-                query.preferFewerMoves = true;
-                const SpaceTimeResult r = spaceTimeAStar(*instance.graph, query, stop);
-                lowLevelExpanded_ += r.expanded;
-                if (r.stopped || stop())
+                PrioritizedPass pass = planInOrder(instance, order, sipp_, window_ > 0 ? window_ : -1, stop);
+                lowLevelExpanded_ += pass.expanded;
+                if (pass.outcome == JointSearchResult::Solved)
+                {
+                    highLevelExpanded_ += static_cast<long>(k);
+                    result.outcome = JointSearchResult::Solved;
+                    result.paths = std::move(pass.paths);
+                    return result;
+                }
+                if (pass.outcome == JointSearchResult::Stopped)
                 {
                     result.outcome = JointSearchResult::Stopped;
                     return result;
                 }
-                if (!r.found)
+                const auto failed = static_cast<std::size_t>(pass.failedAgent);
+                const std::size_t position =
+                    static_cast<std::size_t>(std::find(order.begin(), order.end(), failed) - order.begin());
+                highLevelExpanded_ += static_cast<long>(position);
+                OMPL_INFORM("%s: agent %zu (priority %zu) finds no path around the agents before it%s",
+                            getName().c_str(), failed, position, attempt < restarts_ ? "; trying another order" : "");
+                if (attempt >= restarts_)
                 {
-                    failedAgent_ = static_cast<int>(agent);
-                    OMPL_INFORM("%s: agent %zu (priority %zu) finds no path around the agents before it",
-                                getName().c_str(), agent, idx);
+                    failedAgent_ = pass.failedAgent;
                     result.outcome = JointSearchResult::Exhausted;
                     return result;
                 }
-                reservations.reserve(r.path);
-                result.paths[agent] = r.path;
-                ++highLevelExpanded_;
+                // The agent that failed goes first; the others in a random order (Fisher-Yates, seeded).
+                order.erase(order.begin() + static_cast<std::ptrdiff_t>(position));
+                for (std::size_t i = order.size(); i > 1; --i)
+                    std::swap(order[i - 1],
+                              order[static_cast<std::size_t>(uniformInt(rng, 0, static_cast<int>(i) - 1))]);
+                order.insert(order.begin(), failed);
             }
-            result.outcome = JointSearchResult::Solved;
-            return result;
         }
     }  // namespace planners
 }  // namespace fleet

@@ -55,6 +55,8 @@ namespace fleet
             const auto goal = goalCells(*pdef_);
             if (!goal || goal->size() != 1)
                 return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+            if (ptc.eval())
+                return ob::PlannerStatus::TIMEOUT;
             const Cell from = start->as<GridStateSpace::StateType>()->cell();
             const GridSearchResult r = gridAStarSearch(
                 space->grid(), from, goal->front(), [&ptc] { return ptc.eval(); }, weight_);

@@ -69,6 +69,8 @@ namespace fleet
             const auto goal = goalCells(*pdef_);
             if (!goal || goal->size() != 1)
                 return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+            if (ptc.eval())
+                return ob::PlannerStatus::TIMEOUT;
             const OccupancyGrid &grid = space->grid();
             if (grid.blocked(goal->front()))
                 return ob::PlannerStatus::INVALID_GOAL;

@@ -300,6 +300,23 @@ TEST_P(JointPlannerBattery, HonoursATinyTimeLimit)
     expectTimeLimitHonoured(GetParam(), movingAi("warehouse-10-20-10-2-1", "warehouse-10-20-10-2-1-even-10", 60));
 }
 
+TEST_P(JointPlannerBattery, AnExpiredConditionYieldsTimeout)
+{
+    // A termination condition that is already true when solve() begins: every set-up step polls it, so the answer
+    // is TIMEOUT with no solution, on a tiny instance as on a large one.
+    const std::vector<NamedProblem> cases = {
+        {"one agent", independentInstances().front().problem},
+        {"warehouse-10-20-10-2-1, 200 agents",
+         movingAi("warehouse-10-20-10-2-1", "warehouse-10-20-10-2-1-random-1", 200)}};
+    for (const auto &c : cases)
+    {
+        SCOPED_TRACE(c.name);
+        const BatteryRun run = test::runOnce(GetParam(), c.problem, 0.0);
+        EXPECT_EQ(ob::PlannerStatus::StatusType(run.status), ob::PlannerStatus::TIMEOUT) << describe(run);
+        expectNoSolutionClaimed(c.name, run);
+    }
+}
+
 TEST_P(JointPlannerBattery, Deterministic)
 {
     const MapfProblem p = movingAi("warehouse-10-20-10-2-1", "warehouse-10-20-10-2-1-random-1", 20);
@@ -380,6 +397,14 @@ TEST_P(SingleAgentPlannerBattery, HonoursATinyTimeLimit)
     g.setBlocked(398, 398, true);
     expectTimeLimitHonoured(GetParam(), single(g, {0, 0}, {399, 399}));
     expectTimeLimitHonoured(GetParam(), movingAi("random-64-64-10", "random-64-64-10-random-1", 1));
+}
+
+TEST_P(SingleAgentPlannerBattery, AnExpiredConditionYieldsTimeout)
+{
+    const MapfProblem p = movingAi("random-64-64-10", "random-64-64-10-random-1", 1);
+    const BatteryRun run = test::runOnce(GetParam(), p, 0.0);
+    EXPECT_EQ(ob::PlannerStatus::StatusType(run.status), ob::PlannerStatus::TIMEOUT) << describe(run);
+    expectNoSolutionClaimed("random-64-64-10", run);
 }
 
 TEST_P(SingleAgentPlannerBattery, Deterministic)

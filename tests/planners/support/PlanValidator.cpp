@@ -24,7 +24,7 @@ namespace fleet
         }  // namespace
 
         Verdict validatePlan(const OccupancyGrid &grid, const std::vector<Cell> &starts, const std::vector<Cell> &goals,
-                             const std::vector<std::vector<Cell>> &input)
+                             const std::vector<std::vector<Cell>> &input, long window)
         {
             Verdict v;
             if (input.size() != starts.size())
@@ -69,7 +69,8 @@ namespace fleet
                 const auto &p = paths[i];
                 return p[static_cast<std::size_t>(std::min<long>(t, static_cast<long>(p.size()) - 1))];
             };
-            for (long t = 0; t <= v.makespan; ++t)
+            const long lastChecked = window < 0 ? v.makespan : std::min(window, v.makespan);
+            for (long t = 0; t <= lastChecked; ++t)
                 for (std::size_t i = 0; i < paths.size(); ++i)
                     for (std::size_t j = i + 1; j < paths.size(); ++j)
                     {
@@ -79,7 +80,7 @@ namespace fleet
                                       str(pos(i, t)) + " t=" + std::to_string(t);
                             return v;
                         }
-                        if (t < v.makespan && pos(i, t) == pos(j, t + 1) && pos(j, t) == pos(i, t + 1))
+                        if (t < lastChecked && pos(i, t) == pos(j, t + 1) && pos(j, t) == pos(i, t + 1))
                         {
                             v.error = "swap " + std::to_string(i) + "/" + std::to_string(j) + " t=" + std::to_string(t);
                             return v;

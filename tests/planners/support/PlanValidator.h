@@ -24,9 +24,10 @@ namespace fleet
         /** \brief Validates \e paths (one cell per step; a shorter path holds its last cell) for agents going from
             starts[i] to goals[i] on \e grid: expands, drops trailing goal repeats (c_i = length - 1), checks
             start, goal, free cells, 4-neighbour moves or waits, distinct cells at every step with finished agents
-            held on their goals, and no swap. */
+            held on their goals, and no swap. \e window >= 0: conflicts are looked for only at steps 0 .. window
+            (vertex) and on moves that end by step window (swap). */
         Verdict validatePlan(const OccupancyGrid &grid, const std::vector<Cell> &starts, const std::vector<Cell> &goals,
-                             const std::vector<std::vector<Cell>> &paths);
+                             const std::vector<std::vector<Cell>> &paths, long window = -1);
 
         /** \brief 4-connected BFS distance, -1 when unreachable. */
         int bfsDistance(const OccupancyGrid &grid, Cell from, Cell to);

@@ -1,0 +1,200 @@
+/* fleet: warehouse fleet allocation, planning and simulation. */
+
+#include "planners/search/Sipp.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <queue>
+#include <unordered_map>
+
+namespace fleet
+{
+    namespace planners
+    {
+        namespace
+        {
+            struct Node
+            {
+                int cell;
+                int interval;  // index into the cell's safe intervals
+                int t;         // earliest arrival found
+                int parent;
+                bool dead;
+            };
+            struct Entry
+            {
+                int f;
+                int t;
+                std::uint32_t seq;
+                int idx;
+                bool operator>(const Entry &o) const
+                {
+                    if (f != o.f)
+                        return f > o.f;
+                    if (t != o.t)
+                        return t < o.t;  // later arrivals (deeper) first
+                    return seq > o.seq;
+                }
+            };
+
+            class Search
+            {
+            public:
+                Search(const GridGraph &graph, const SippQuery &q) : graph_(graph), q_(q)
+                {
+                }
+
+                const std::vector<SafeInterval> &intervalsOf(int cell)
+                {
+                    auto it = intervals_.find(cell);
+                    if (it == intervals_.end())
+                    {
+                        std::vector<SafeInterval> v;
+                        q_.reservations->intervals(cell, v);
+                        it = intervals_.emplace(cell, std::move(v)).first;
+                    }
+                    return it->second;
+                }
+                int h(int cell) const
+                {
+                    return (*q_.distances)[static_cast<std::size_t>(cell)];
+                }
+                static std::uint64_t key(int cell, int interval)
+                {
+                    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(cell)) << 32) |
+                           static_cast<std::uint32_t>(interval);
+                }
+
+                SpaceTimeResult run(const std::function<bool()> &stop)
+                {
+                    SpaceTimeResult out;
+                    if (h(q_.start) < 0)
+                        return out;
+                    const auto &goalIntervals = intervalsOf(q_.goal);
+                    if (goalIntervals.empty() || goalIntervals.back().hi != SafeInterval::kForever)
+                        return out;  // the goal is held for ever by a reserved path
+                    floor_ = goalIntervals.back().lo;
+                    const auto &startIntervals = intervalsOf(q_.start);
+                    if (startIntervals.empty() || startIntervals.front().lo != 0)
+                        return out;  // the start is taken at t = 0
+                    offer(q_.start, 0, 0, -1);
+                    while (!open_.empty())
+                    {
+                        const Entry e = open_.top();
+                        open_.pop();
+                        Node &n = nodes_[static_cast<std::size_t>(e.idx)];
+                        if (n.dead)
+                            continue;
+                        n.dead = true;  // expanded
+                        const SafeInterval here = intervalsOf(n.cell)[static_cast<std::size_t>(n.interval)];
+                        if (n.cell == q_.goal && here.hi == SafeInterval::kForever)
+                        {
+                            out.found = true;
+                            out.lowerBound = n.t;
+                            out.expanded = expanded_;
+                            out.path = path(e.idx);
+                            return out;
+                        }
+                        if ((++expanded_ & 1023) == 0 && stop && stop())
+                        {
+                            out.stopped = true;
+                            out.expanded = expanded_;
+                            return out;
+                        }
+                        expand(e.idx, here);
+                    }
+                    out.expanded = expanded_;
+                    return out;
+                }
+
+            private:
+                void offer(int cell, int interval, int t, int parent)
+                {
+                    // A state is kept at its earliest arrival. The deeper-first tie-break can expand a state
+                    // before an earlier arrival at it is found (equal f); that arrival then reopens it.
+                    const std::uint64_t k = key(cell, interval);
+                    const auto it = best_.find(k);
+                    if (it != best_.end())
+                    {
+                        Node &old = nodes_[static_cast<std::size_t>(it->second)];
+                        if (old.t <= t)
+                            return;
+                        old.dead = true;
+                    }
+                    const int idx = static_cast<int>(nodes_.size());
+                    nodes_.push_back({cell, interval, t, parent, false});
+                    best_[k] = idx;
+                    open_.push({std::max(t + h(cell), floor_), t, seq_++, idx});
+                }
+
+                void expand(int idx, const SafeInterval here)
+                {
+                    const Node n = nodes_[static_cast<std::size_t>(idx)];
+                    const int *nb = graph_.neighbours(n.cell);
+                    for (int k = 0; k < graph_.degree(n.cell); ++k)
+                    {
+                        const int v = nb[k];
+                        if (h(v) < 0)
+                            continue;
+                        const std::vector<SafeInterval> &iv = intervalsOf(v);
+                        for (std::size_t j = 0; j < iv.size(); ++j)
+                        {
+                            const SafeInterval there = iv[j];
+                            // Depart at d in [t, here.hi], arrive d + 1 in [there.lo, there.hi].
+                            if (here.hi != SafeInterval::kForever && there.lo > here.hi + 1)
+                                break;
+                            if (there.hi != SafeInterval::kForever && there.hi < n.t + 1)
+                                continue;
+                            int d = std::max(n.t, there.lo - 1);
+                            const long latest = std::min<long>(here.hi, there.hi == SafeInterval::kForever
+                                                                            ? SafeInterval::kForever
+                                                                            : static_cast<long>(there.hi) - 1);
+                            while (d <= latest && q_.reservations->moveForbidden(n.cell, v, d))
+                                ++d;
+                            if (d > latest)
+                                continue;
+                            offer(v, static_cast<int>(j), d + 1, idx);
+                        }
+                    }
+                }
+
+                CellPath path(int idx) const
+                {
+                    std::vector<int> chain;
+                    for (int i = idx; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent)
+                        chain.push_back(i);
+                    std::reverse(chain.begin(), chain.end());
+                    CellPath p;
+                    for (std::size_t k = 0; k < chain.size(); ++k)
+                    {
+                        const Node &n = nodes_[static_cast<std::size_t>(chain[k])];
+                        if (k > 0)
+                        {
+                            const Node &prev = nodes_[static_cast<std::size_t>(chain[k - 1])];
+                            while (static_cast<int>(p.size()) < n.t)
+                                p.push_back(prev.cell);  // wait until the departure at n.t - 1
+                        }
+                        p.push_back(n.cell);
+                    }
+                    return p;
+                }
+
+                const GridGraph &graph_;
+                const SippQuery &q_;
+                std::unordered_map<int, std::vector<SafeInterval>> intervals_;
+                std::vector<Node> nodes_;
+                std::unordered_map<std::uint64_t, int> best_;  // state -> node of its earliest arrival so far
+                std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+                std::uint32_t seq_{0};
+                long expanded_{0};
+                int floor_{0};
+            };
+        }  // namespace
+
+        SpaceTimeResult sipp(const GridGraph &graph, const SippQuery &query, const std::function<bool()> &stop)
+        {
+            Search search(graph, query);
+            return search.run(stop);
+        }
+    }  // namespace planners
+}  // namespace fleet
