@@ -95,7 +95,7 @@ namespace fleet
                             out.path = path(e.idx);
                             return out;
                         }
-                        if ((++expanded_ & 1023) == 0 && stop && stop())
+                        if ((++expanded_ & 127) == 0 && stop && stop())
                         {
                             out.stopped = true;
                             out.expanded = expanded_;
@@ -121,10 +121,13 @@ namespace fleet
                             return;
                         old.dead = true;
                     }
+                    const int f = std::max(t + h(cell), floor_);
+                    if (f > q_.costLimit)
+                        return;
                     const int idx = static_cast<int>(nodes_.size());
                     nodes_.push_back({cell, interval, t, parent, false});
                     best_[k] = idx;
-                    open_.push({std::max(t + h(cell), floor_), t, seq_++, idx});
+                    open_.push({f, t, seq_++, idx});
                 }
 
                 void expand(int idx, const SafeInterval here)
@@ -137,7 +140,10 @@ namespace fleet
                         if (h(v) < 0)
                             continue;
                         const std::vector<SafeInterval> &iv = intervalsOf(v);
-                        for (std::size_t j = 0; j < iv.size(); ++j)
+                        // The first interval still open at t + 1 (intervals are sorted and disjoint).
+                        const auto first = std::lower_bound(iv.begin(), iv.end(), n.t + 1,
+                                                            [](const SafeInterval &i, int t) { return i.hi < t; });
+                        for (auto j = static_cast<std::size_t>(first - iv.begin()); j < iv.size(); ++j)
                         {
                             const SafeInterval there = iv[j];
                             // Depart at d in [t, here.hi], arrive d + 1 in [there.lo, there.hi].

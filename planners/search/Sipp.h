@@ -4,6 +4,7 @@
 #define FLEET_PLANNERS_SEARCH_SIPP_
 
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "planners/mapf/GridGraph.h"
@@ -22,6 +23,9 @@ namespace fleet
             int goal{0};
             const std::vector<int> *distances{nullptr};
             const SafeIntervalTable *reservations{nullptr};
+            /** \brief Paths costing more are not wanted: states with f above it are pruned (found = false then
+                means no path within the limit). */
+            int costLimit{std::numeric_limits<int>::max()};
         };
 
         /** \brief Safe interval path planning (Phillips and Likhachev, ICRA 2011) on the 4-connected grid graph with
@@ -31,7 +35,7 @@ namespace fleet
             interval. f = max(t + distance, start of the goal's unbounded interval); ties go to later arrivals. The
             path's cost is optimal against the reservations (the same as spaceTimeAStar's under the equivalent
             ReservationTable), and the search is finite: an unsolvable query ends with found = false. Memory
-            grows with the states visited, which are at most the safe intervals. \e stop is polled every 1,024
+            grows with the states visited, which are at most the safe intervals. \e stop is polled every 128
             expansions. */
         SpaceTimeResult sipp(const GridGraph &graph, const SippQuery &query, const std::function<bool()> &stop = {});
     }  // namespace planners

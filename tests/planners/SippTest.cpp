@@ -124,7 +124,7 @@ TEST(SafeIntervalTable, IntervalsAndRelease)
     EXPECT_EQ(iv[1].hi, SafeInterval::kForever);
     table.intervals(2, iv);
     ASSERT_EQ(iv.size(), 1u);
-    EXPECT_EQ(iv[0].hi, 2);  // held from t = 3 on
+    EXPECT_EQ(iv[0].hi, 2);                      // held from t = 3 on
     EXPECT_TRUE(table.moveForbidden(1, 0, 0));   // swap of the move 0 -> 1 at t = 0
     EXPECT_TRUE(table.moveForbidden(2, 1, 2));   // swap of 1 -> 2 at t = 2
     EXPECT_FALSE(table.moveForbidden(1, 0, 1));  // a wait forbids no move
@@ -171,8 +171,7 @@ TEST(WindowedPrioritizedPlanning, ConflictFreeWithinTheWindowOnly)
 
     for (const int window : {2, 5, 10})
     {
-        const MapfProblem p =
-            test::movingAiProblem("warehouse-10-20-10-2-1", "warehouse-10-20-10-2-1-random-1", 300);
+        const MapfProblem p = test::movingAiProblem("warehouse-10-20-10-2-1", "warehouse-10-20-10-2-1-random-1", 300);
         const MapfResult r = solveMapf("PrioritizedPlanning", p, {{"window", std::to_string(window)}}, 60.0);
         ASSERT_TRUE(r.solved()) << r.message;
         const test::Verdict v = test::validatePlan(p.grid, p.starts, p.goals, r.paths, window);

@@ -1,0 +1,462 @@
+/* fleet: warehouse fleet allocation, planning and simulation. */
+
+#include "planners/lns/LNS.h"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "core/Random.h"
+#include "planners/lacam/LacamSearch.h"
+#include "planners/prioritized/PrioritizedPlanning.h"
+#include "planners/registry/PlannerRegistry.h"
+#include "planners/search/SafeIntervalTable.h"
+#include "planners/search/Sipp.h"
+
+namespace fleet
+{
+    namespace planners
+    {
+        namespace
+        {
+            std::string secondsText(double seconds)
+            {
+                std::ostringstream out;
+                out.precision(17);
+                out << seconds;
+                return out.str();
+            }
+
+            long costOf(const CellPath &p)
+            {
+                return static_cast<long>(p.size()) - 1;
+            }
+
+            /** Where the current plan's agents are: (cell, step) -> agent before arrival, and the agents that
+                visit each cell (once per step spent there), kept in step with the plan. */
+            class Occupancy
+            {
+            public:
+                explicit Occupancy(int cells)
+                    : goalHolder_(static_cast<std::size_t>(cells), -1), visitors_(static_cast<std::size_t>(cells))
+                {
+                }
+                void add(int agent, const CellPath &p)
+                {
+                    for (std::size_t t = 0; t + 1 < p.size(); ++t)
+                    {
+                        at_[key(p[t], static_cast<int>(t))] = agent;
+                        visitors_[static_cast<std::size_t>(p[t])].push_back(agent);
+                    }
+                    goalHolder_[static_cast<std::size_t>(p.back())] = agent;
+                    arrival_[agent] = costOf(p);
+                    visitors_[static_cast<std::size_t>(p.back())].push_back(agent);
+                }
+                void remove(int agent, const CellPath &p)
+                {
+                    for (std::size_t t = 0; t + 1 < p.size(); ++t)
+                    {
+                        at_.erase(key(p[t], static_cast<int>(t)));
+                        eraseOne(visitors_[static_cast<std::size_t>(p[t])], agent);
+                    }
+                    goalHolder_[static_cast<std::size_t>(p.back())] = -1;
+                    eraseOne(visitors_[static_cast<std::size_t>(p.back())], agent);
+                }
+                /** The agent on \e cell at step \e t, or -1. */
+                int agentAt(int cell, int t) const
+                {
+                    const auto it = at_.find(key(cell, t));
+                    if (it != at_.end())
+                        return it->second;
+                    const int g = goalHolder_[static_cast<std::size_t>(cell)];
+                    return g >= 0 && arrival_.at(g) <= t ? g : -1;
+                }
+                const std::vector<int> &visitors(int cell) const
+                {
+                    return visitors_[static_cast<std::size_t>(cell)];
+                }
+
+            private:
+                static std::uint64_t key(int cell, int t)
+                {
+                    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(t)) << 32) |
+                           static_cast<std::uint32_t>(cell);
+                }
+                static void eraseOne(std::vector<int> &v, int agent)
+                {
+                    const auto it = std::find(v.begin(), v.end(), agent);
+                    if (it != v.end())
+                    {
+                        *it = v.back();
+                        v.pop_back();
+                    }
+                }
+                std::unordered_map<std::uint64_t, int> at_;
+                std::vector<int> goalHolder_;
+                std::unordered_map<int, long> arrival_;
+                std::vector<std::vector<int>> visitors_;
+            };
+
+            enum Heuristic
+            {
+                RandomWalk = 0,
+                Intersection = 1,
+                Region = 2,
+                HeuristicCount = 3
+            };
+
+            class Neighbourhoods
+            {
+            public:
+                Neighbourhoods(const MapfInstance &inst, const std::vector<CellPath> &paths, const Occupancy &occ,
+                               std::mt19937_64 &rng, std::size_t size)
+                    : inst_(inst), paths_(paths), occ_(occ), rng_(rng), size_(std::min(size, inst.agentCount()))
+                {
+                    for (int c = 0; c < inst.graph->cellCount(); ++c)
+                        if (inst.graph->free(c))
+                        {
+                            freeCells_.push_back(c);
+                            if (inst.graph->degree(c) >= 3)
+                                junctions_.push_back(c);
+                        }
+                }
+
+                std::vector<int> pick(Heuristic h)
+                {
+                    std::vector<int> out;
+                    if (h == RandomWalk)
+                        randomWalk(out);
+                    else if (h == Intersection && !junctions_.empty())
+                        byCells(out, junctionsNear(junctions_[draw(junctions_.size())]));
+                    else
+                        region(out);
+                    return out;
+                }
+
+            private:
+                std::size_t draw(std::size_t n)
+                {
+                    return static_cast<std::size_t>(uniformInt(rng_, 0, static_cast<int>(n) - 1));
+                }
+                long delay(std::size_t a) const
+                {
+                    return costOf(paths_[a]) - inst_.distance(a, inst_.starts[a]);
+                }
+
+                static void addUnique(std::vector<int> &out, int agent)
+                {
+                    if (agent >= 0 && std::find(out.begin(), out.end(), agent) == out.end())
+                        out.push_back(agent);
+                }
+
+                void randomWalk(std::vector<int> &out)
+                {
+                    // The most delayed agent not picked lately (a tabu set, emptied once every agent was in it).
+                    int a = -1;
+                    for (std::size_t i = 0; i < paths_.size(); ++i)
+                        if (tabu_.count(static_cast<int>(i)) == 0 &&
+                            (a < 0 || delay(i) > delay(static_cast<std::size_t>(a))))
+                            a = static_cast<int>(i);
+                    if (a < 0 || delay(static_cast<std::size_t>(a)) == 0)
+                    {
+                        tabu_.clear();
+                        a = static_cast<int>(draw(paths_.size()));
+                    }
+                    tabu_.insert(a);
+                    out.push_back(a);
+                    const auto ua = static_cast<std::size_t>(a);
+                    const CellPath &p = paths_[ua];
+                    const long cost = costOf(p);
+                    for (int walk = 0; walk < 10 && out.size() < size_; ++walk)
+                    {
+                        int t = static_cast<int>(draw(p.size()));
+                        int c = p[static_cast<std::size_t>(t)];
+                        // A walk that could still reach the goal earlier than the current path does.
+                        while (t < cost && out.size() < size_)
+                        {
+                            const int degree = inst_.graph->degree(c);
+                            const int k = uniformInt(rng_, 0, degree);
+                            const int next = k == degree ? c : inst_.graph->neighbours(c)[k];
+                            if (t + 1 + inst_.distance(ua, next) > cost)
+                                break;
+                            ++t;
+                            c = next;
+                            addUnique(out, occ_.agentAt(c, t));
+                        }
+                    }
+                }
+
+                std::vector<int> junctionsNear(int from) const
+                {
+                    std::vector<int> found = {from};
+                    std::unordered_set<int> seen = {from};
+                    std::vector<int> queue = {from};
+                    for (std::size_t head = 0; head < queue.size() && found.size() < 4 * size_; ++head)
+                        for (int k = 0; k < inst_.graph->degree(queue[head]); ++k)
+                        {
+                            const int v = inst_.graph->neighbours(queue[head])[k];
+                            if (!seen.insert(v).second)
+                                continue;
+                            queue.push_back(v);
+                            if (inst_.graph->degree(v) >= 3)
+                                found.push_back(v);
+                        }
+                    return found;
+                }
+
+                void byCells(std::vector<int> &out, const std::vector<int> &cells)
+                {
+                    for (int c : cells)
+                    {
+                        std::vector<int> v = occ_.visitors(c);
+                        std::sort(v.begin(), v.end());
+                        v.erase(std::unique(v.begin(), v.end()), v.end());
+                        for (std::size_t i = v.size(); i > 1; --i)
+                            std::swap(v[i - 1], v[draw(i)]);
+                        for (int a : v)
+                        {
+                            if (out.size() >= size_)
+                                return;
+                            addUnique(out, a);
+                        }
+                    }
+                }
+
+                void region(std::vector<int> &out)
+                {
+                    const Cell centre = inst_.graph->cell(freeCells_[draw(freeCells_.size())]);
+                    const int width = inst_.graph->width();
+                    const int height = inst_.graph->cellCount() / width;
+                    for (int r = 1; out.size() < size_ && r <= std::max(width, height); r *= 2)
+                    {
+                        std::vector<int> cells;
+                        for (int y = std::max(0, centre.y - r); y <= std::min(height - 1, centre.y + r); ++y)
+                            for (int x = std::max(0, centre.x - r); x <= std::min(width - 1, centre.x + r); ++x)
+                                if (inst_.graph->free(y * width + x))
+                                    cells.push_back(y * width + x);
+                        byCells(out, cells);
+                    }
+                }
+
+                const MapfInstance &inst_;
+                const std::vector<CellPath> &paths_;
+                const Occupancy &occ_;
+                std::mt19937_64 &rng_;
+                std::size_t size_;
+                std::vector<int> freeCells_;
+                std::vector<int> junctions_;
+                std::unordered_set<int> tabu_;
+            };
+        }  // namespace
+
+        LNS::LNS(const ob::SpaceInformationPtr &si) : JointPlanner(si, "LNS")
+        {
+            specs_.optimizingPaths = true;
+            declareParam<int>("init", this, &LNS::setInit, &LNS::getInit, "0:1:1");
+            declareParam<int>("neighbourhood", this, &LNS::setNeighbourhood, &LNS::getNeighbourhood, "2:1:128");
+            declareParam<double>("reaction", this, &LNS::setReaction, &LNS::getReaction, "0.:0.01:1.");
+            declareParam<bool>("anytime", this, &LNS::setAnytime, &LNS::getAnytime, "0,1");
+            declareParam<int>("iterations", this, &LNS::setIterations, &LNS::getIterations, "0:1:100000000");
+            declareParam<unsigned int>("seed", this, &LNS::setSeed, &LNS::getSeed, "0:1:4294967295");
+            addPlannerProgressProperty("best sum of costs INTEGER",
+                                       [this] { return std::to_string(bestSumOfCosts_.load()); });
+            addPlannerProgressProperty("first solution time REAL",
+                                       [this] { return secondsText(firstSolutionSeconds_.load()); });
+            addPlannerProgressProperty("best solution time REAL",
+                                       [this] { return secondsText(bestSolutionSeconds_.load()); });
+            addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterationsDone_.load()); });
+        }
+
+        void LNS::setInit(int v)
+        {
+            if (v != 0 && v != 1)
+                throw ompl::Exception(getName(), "init must be 0 (LaCAM) or 1 (PrioritizedPlanning)");
+            init_ = v;
+        }
+
+        void LNS::setNeighbourhood(int n)
+        {
+            if (n < 2 || n > 128)
+                throw ompl::Exception(getName(), "neighbourhood must be in 2 .. 128");
+            neighbourhood_ = n;
+        }
+
+        void LNS::setReaction(double r)
+        {
+            if (!(r >= 0.0 && r <= 1.0))
+                throw ompl::Exception(getName(), "reaction must be in [0, 1]");
+            reaction_ = r;
+        }
+
+        void LNS::setIterations(int n)
+        {
+            if (n < 0)
+                throw ompl::Exception(getName(), "iterations must be >= 0");
+            iterations_ = n;
+        }
+
+        void LNS::resetRecords()
+        {
+            bestSumOfCosts_ = -1;
+            firstSolutionSeconds_ = -1.0;
+            bestSolutionSeconds_ = -1.0;
+            iterationsDone_ = 0;
+        }
+
+        void LNS::clear()
+        {
+            JointPlanner::clear();
+            resetRecords();
+        }
+
+        ob::PlannerStatus LNS::solve(const ob::PlannerTerminationCondition &ptc)
+        {
+            solveStart_ = std::chrono::steady_clock::now();
+            resetRecords();
+            return JointPlanner::solve(ptc);
+        }
+
+        JointSearchResult LNS::solveInstance(const MapfInstance &instance, const std::function<bool()> &stop)
+        {
+            auto elapsed = [this]
+            { return std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart_).count(); };
+            const std::size_t k = instance.agentCount();
+            JointSearchResult result;
+            // The initial plan.
+            if (init_ == 0)
+            {
+                LacamSearch::Options options;
+                options.anytime = false;
+                options.seed = seed_;
+                options.clockStart = solveStart_;
+                std::atomic<long> nodes{0}, calls{0}, soc{-1};
+                std::atomic<double> first{-1.0}, best{-1.0};
+                LacamSearch search(instance, options, LacamCounters{nodes, calls, soc, first, best});
+                result = search.run(stop);
+            }
+            else
+            {
+                std::vector<std::size_t> order(k);
+                std::iota(order.begin(), order.end(), 0);
+                PrioritizedPass pass = planInOrder(instance, order, true, -1, stop);
+                lowLevelExpanded_ += pass.expanded;
+                result.outcome = pass.outcome;
+                result.paths = std::move(pass.paths);
+            }
+            if (result.outcome != JointSearchResult::Solved)
+                return result;
+            std::vector<CellPath> &paths = result.paths;
+            long soc = 0;
+            for (const CellPath &p : paths)
+                soc += costOf(p);
+            bestSumOfCosts_ = soc;
+            firstSolutionSeconds_ = bestSolutionSeconds_ = elapsed();
+
+            SafeIntervalTable table(instance.graph->cellCount());
+            Occupancy occupancy(instance.graph->cellCount());
+            for (std::size_t a = 0; a < k; ++a)
+            {
+                if ((a & 63) == 0 && stop())
+                    return result;  // the initial plan, unimproved
+                table.reserve(paths[a]);
+                occupancy.add(static_cast<int>(a), paths[a]);
+            }
+            std::mt19937_64 rng(mix64(seed_ ^ 0x4c4e53ULL));
+            Neighbourhoods neighbourhoods(instance, paths, occupancy, rng, static_cast<std::size_t>(neighbourhood_));
+            double weights[HeuristicCount] = {1.0, 1.0, 1.0};
+            for (long it = 0; anytime_ ? !stop() : it < iterations_; ++it)
+            {
+                if (!anytime_ && stop())
+                    break;  // the best plan so far is still a plan
+                // Roulette over the adaptive weights.
+                const double total = weights[0] + weights[1] + weights[2];
+                double r = uniform(rng, 0.0, total);
+                int h = 0;
+                while (h < HeuristicCount - 1 && r >= weights[h])
+                    r -= weights[h++];
+                const std::vector<int> group = neighbourhoods.pick(static_cast<Heuristic>(h));
+                ++highLevelExpanded_;
+                iterationsDone_ = it + 1;
+                if (group.size() < 2)
+                    continue;
+                long oldCost = 0;
+                for (int a : group)
+                {
+                    const auto ua = static_cast<std::size_t>(a);
+                    oldCost += costOf(paths[ua]);
+                    table.release(paths[ua]);
+                }
+                std::vector<int> order = group;
+                for (std::size_t i = order.size(); i > 1; --i)
+                    std::swap(order[i - 1],
+                              order[static_cast<std::size_t>(uniformInt(rng, 0, static_cast<int>(i) - 1))]);
+                std::vector<CellPath> fresh;
+                long newCost = 0;
+                long lowerRest = 0;  // BFS distances of the agents not replanned yet
+                for (int a : group)
+                    lowerRest +=
+                        instance.distance(static_cast<std::size_t>(a), instance.starts[static_cast<std::size_t>(a)]);
+                bool ok = true;
+                for (int a : order)
+                {
+                    const auto ua = static_cast<std::size_t>(a);
+                    lowerRest -= instance.distance(ua, instance.starts[ua]);
+                    SippQuery q{instance.starts[ua], instance.goals[ua], &instance.distanceToGoal[ua], &table};
+                    // Only a path that can still make the neighbourhood cheaper is of use.
+                    q.costLimit = static_cast<int>(
+                        std::min<long>(oldCost - 1 - newCost - lowerRest, std::numeric_limits<int>::max()));
+                    SpaceTimeResult s = sipp(*instance.graph, q, stop);
+                    lowLevelExpanded_ += s.expanded;
+                    if (!s.found || s.stopped)
+                    {
+                        ok = false;
+                        break;
+                    }
+                    newCost += costOf(s.path);
+                    table.reserve(s.path);
+                    fresh.push_back(std::move(s.path));
+                    if (newCost >= oldCost)
+                    {
+                        ok = false;  // no better than before already
+                        break;
+                    }
+                }
+                const bool better = ok && newCost < oldCost;
+                for (const CellPath &p : fresh)
+                    table.release(p);
+                if (better)
+                    for (std::size_t i = 0; i < order.size(); ++i)
+                    {
+                        const auto ua = static_cast<std::size_t>(order[i]);
+                        occupancy.remove(order[i], paths[ua]);
+                        paths[ua] = std::move(fresh[i]);
+                        occupancy.add(order[i], paths[ua]);
+                    }
+                for (int a : group)
+                    table.reserve(paths[static_cast<std::size_t>(a)]);
+                weights[h] =
+                    reaction_ * static_cast<double>(better ? oldCost - newCost : 0) + (1.0 - reaction_) * weights[h];
+                weights[h] = std::max(weights[h], 1e-3);  // every heuristic keeps a chance
+                if (better)
+                {
+                    soc -= oldCost - newCost;
+                    bestSumOfCosts_ = soc;
+                    bestSolutionSeconds_ = elapsed();
+                }
+            }
+            return result;
+        }
+    }  // namespace planners
+}  // namespace fleet
+
+FLEET_REGISTER_PLANNER(LNS, (fleet::planners::PlannerInfo{
+                                "LNS",
+                                "anytime: improves an initial plan (LaCAM or prioritized planning) by large "
+                                "neighbourhood search until the termination condition; suboptimal, complete with "
+                                "init=0 (LaCAM)",
+                                fleet::planners::PlannerSpace::Joint, true,
+                                [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
+                                { return std::make_shared<fleet::planners::LNS>(si); }}));

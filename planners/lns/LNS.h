@@ -1,0 +1,110 @@
+/* fleet: warehouse fleet allocation, planning and simulation. */
+
+#ifndef FLEET_PLANNERS_LNS_LNS_
+#define FLEET_PLANNERS_LNS_LNS_
+
+#include <atomic>
+#include <chrono>
+#include <string>
+
+#include "planners/mapf/JointPlanner.h"
+
+namespace fleet
+{
+    namespace planners
+    {
+        OMPL_CLASS_FORWARD(LNS);
+
+        /**
+           @anchor LNS
+           @par Short description
+           MAPF-LNS (Li, Chen, Harabor, Stuckey, Koenig, IJCAI 2021): anytime improvement of a plan by large
+           neighbourhood search. The initial plan comes from LaCAM (`init=0`, complete, anytime off) or from
+           prioritized planning by SIPP (`init=1`). Each iteration picks a neighbourhood of `neighbourhood` agents by
+           one of three heuristics, chosen by roulette over adaptive weights (ALNS: a heuristic's weight moves toward
+           the cost it saved, with reaction factor `reaction`):
+           - random walk (agent-based): the agent with the largest delay (cost minus BFS distance) not picked
+             lately, plus the agents met by random space-time walks from its path that could shorten it;
+           - intersection (map-based): agents visiting the junction cells (degree >= 3) found by a breadth-first
+             search from a random junction;
+           - map region: agents visiting a square region around a random free cell, grown until it holds enough.
+           The neighbourhood's paths are removed, and its agents are replanned in a random order by SIPP against the
+           rest (a SafeIntervalTable); the new paths are kept when their sum of costs is lower, else the old ones
+           are restored. With `anytime` on (the default) it iterates until the termination condition fires and
+           returns the best plan; with it off it runs exactly `iterations` iterations (so the result does not depend
+           on the machine's speed). Progress properties: "best sum of costs INTEGER", "first solution time REAL",
+           "best solution time REAL" (seconds since solve() began; -1 before), "iterations INTEGER".
+           "high level expanded" counts iterations, "low level expanded" SIPP expansions.
+           @par Parameters
+           `init` (0 LaCAM, 1 PrioritizedPlanning), `neighbourhood` (2 .. 128, 8), `reaction` (0 .. 1, 0.01),
+           `anytime` (0/1, 1), `iterations` (used with anytime off, 100), `seed`.
+           @par External documentation
+           J. Li, Z. Chen, D. Harabor, P. J. Stuckey, S. Koenig, Anytime Multi-Agent Path Finding via Large
+           Neighborhood Search, IJCAI 2021. M. Phillips, M. Likhachev, SIPP, ICRA 2011.
+        */
+        class LNS : public JointPlanner
+        {
+        public:
+            explicit LNS(const ob::SpaceInformationPtr &si);
+
+            ob::PlannerStatus solve(const ob::PlannerTerminationCondition &ptc) override;
+            void clear() override;
+
+            void setInit(int v);
+            int getInit() const
+            {
+                return init_;
+            }
+            void setNeighbourhood(int n);
+            int getNeighbourhood() const
+            {
+                return neighbourhood_;
+            }
+            void setReaction(double r);
+            double getReaction() const
+            {
+                return reaction_;
+            }
+            void setAnytime(bool v)
+            {
+                anytime_ = v;
+            }
+            bool getAnytime() const
+            {
+                return anytime_;
+            }
+            void setIterations(int n);
+            int getIterations() const
+            {
+                return iterations_;
+            }
+            void setSeed(unsigned int seed)
+            {
+                seed_ = seed;
+            }
+            unsigned int getSeed() const
+            {
+                return seed_;
+            }
+
+        protected:
+            JointSearchResult solveInstance(const MapfInstance &instance, const std::function<bool()> &stop) override;
+
+        private:
+            void resetRecords();
+            int init_{0};
+            int neighbourhood_{8};
+            double reaction_{0.01};
+            bool anytime_{true};
+            int iterations_{100};
+            unsigned int seed_{0};
+            std::chrono::steady_clock::time_point solveStart_;
+            std::atomic<long> bestSumOfCosts_{-1};
+            std::atomic<double> firstSolutionSeconds_{-1.0};
+            std::atomic<double> bestSolutionSeconds_{-1.0};
+            std::atomic<long> iterationsDone_{0};
+        };
+    }  // namespace planners
+}  // namespace fleet
+
+#endif

@@ -1,0 +1,115 @@
+// LNS: against the brute-force joint-space oracle on random tiny instances (valid plans through the independent
+// validator, solved wherever the oracle solves), never worse than its initial plan (LaCAM's first plan, the same
+// planner run alone), improvements on a MovingAI instance, the best sum of costs never rising while it runs
+// (the progress property sampled from another thread), and prioritized planning as the initial plan.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <random>
+#include <thread>
+
+#include <ompl/base/PlannerData.h>
+
+#include "planners/mapf/MapfSetup.h"
+#include "planners/mapf/SolveMapf.h"
+#include "planners/registry/PlannerRegistry.h"
+#include "tests/planners/support/MapfInstances.h"
+#include "tests/planners/support/PlanValidator.h"
+
+using namespace fleet;
+using namespace fleet::planners;
+namespace ob = ompl::base;
+
+TEST(LNS, AgreesWithBruteForceOnRandomTinyInstances)
+{
+    std::mt19937_64 rng(91);
+    int solved = 0, unsolvable = 0;
+    for (int trial = 0; trial < 60; ++trial)
+    {
+        const int agents = 2 + trial % 3;
+        const MapfProblem p = agents == 2   ? test::randomTiny(rng, 4, 3, 2, 2 + trial % 3)
+                              : agents == 3 ? test::randomTiny(rng, 3, 3, 3, trial % 2)
+                                            : test::randomTiny(rng, 3, 3, 4, 1 + trial % 2);
+        const auto oracle = test::bruteForceSoc(p.grid, p.starts, p.goals, agents == 2 ? 8 : 4);
+        const MapfResult r = test::solveChecked(
+            "LNS", p, {{"anytime", "0"}, {"iterations", "50"}, {"seed", std::to_string(trial)}}, 30.0);
+        if (!oracle)
+        {
+            EXPECT_EQ(r.status, MapfStatus::Infeasible) << "trial " << trial << ": " << r.message;
+            ++unsolvable;
+            continue;
+        }
+        ASSERT_TRUE(r.solved()) << "trial " << trial << ": " << r.message;
+        EXPECT_GE(r.sumOfCosts, *oracle) << "trial " << trial;
+        ++solved;
+    }
+    EXPECT_GT(solved, 30);
+    EXPECT_GT(unsolvable, 2);
+}
+
+TEST(LNS, ImprovesOnItsInitialPlanAndNeverWorsensIt)
+{
+    const MapfProblem p = test::movingAiProblem("random-32-32-10", "random-32-32-10-random-1", 150);
+    const MapfResult lacam = test::solveChecked("LaCAM", p, {{"anytime", "0"}}, 30.0);
+    ASSERT_TRUE(lacam.solved()) << lacam.message;
+    const MapfResult none = test::solveChecked("LNS", p, {{"anytime", "0"}, {"iterations", "0"}}, 30.0);
+    ASSERT_TRUE(none.solved()) << none.message;
+    EXPECT_EQ(none.paths, lacam.paths) << "without iterations LNS returns LaCAM's first plan";
+    long previous = none.sumOfCosts;
+    for (const char *iterations : {"20", "200", "1000"})
+    {
+        const MapfResult r = test::solveChecked("LNS", p, {{"anytime", "0"}, {"iterations", iterations}}, 30.0);
+        ASSERT_TRUE(r.solved()) << r.message;
+        EXPECT_LE(r.sumOfCosts, previous) << iterations << " iterations (same seed: a continuation)";
+        previous = r.sumOfCosts;
+    }
+    EXPECT_LT(previous, none.sumOfCosts) << "1,000 iterations found nothing better on 150 agents";
+}
+
+TEST(LNS, PrioritizedInitialPlan)
+{
+    const MapfProblem p = test::movingAiProblem("warehouse-10-20-10-2-1", "warehouse-10-20-10-2-1-random-1", 200);
+    const MapfResult pp = test::solveChecked("PrioritizedPlanning", p, {}, 30.0);
+    ASSERT_TRUE(pp.solved()) << pp.message;
+    const MapfResult r = test::solveChecked("LNS", p, {{"init", "1"}, {"anytime", "0"}, {"iterations", "300"}}, 30.0);
+    ASSERT_TRUE(r.solved()) << r.message;
+    EXPECT_LE(r.sumOfCosts, pp.sumOfCosts);
+}
+
+TEST(LNS, BestSumOfCostsNeverRisesWhileItRuns)
+{
+    const MapfProblem p = test::movingAiProblem("random-32-32-10", "random-32-32-10-random-1", 150);
+    const MapfOmplProblem problem = makeOmplProblem(p, PlannerSpace::Joint);
+    ob::PlannerPtr planner = PlannerRegistry::instance().create("LNS", problem.si);
+    planner->setProblemDefinition(problem.pdef);
+    planner->setup();
+    const auto property = planner->getPlannerProgressProperties().at("best sum of costs INTEGER");
+    std::atomic<bool> done{false};
+    std::vector<long> sampled;
+    std::thread sampler(
+        [&]
+        {
+            while (!done)
+            {
+                sampled.push_back(std::stol(property()));
+                std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            }
+        });
+    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(1.5));
+    done = true;
+    sampler.join();
+    ASSERT_EQ(ob::PlannerStatus::StatusType(status), ob::PlannerStatus::EXACT_SOLUTION);
+    long previous = -1;
+    for (long s : sampled)
+    {
+        if (previous >= 0)
+        {
+            EXPECT_GE(s, 0) << "the best sum of costs went back to none";
+            EXPECT_LE(s, previous);
+        }
+        previous = s;
+    }
+    ob::PlannerData data(problem.si);
+    planner->getPlannerData(data);
+    EXPECT_EQ(data.properties["reported sum of costs INTEGER"], property());
+}
