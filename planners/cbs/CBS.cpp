@@ -20,6 +20,7 @@ namespace fleet
             declareParam<bool>("rectangle_reasoning", this, &CBS::setRectangleReasoning, &CBS::getRectangleReasoning,
                                "0,1");
             declareParam<int>("heuristic", this, &CBS::setHeuristic, &CBS::getHeuristic, "0:1:3");
+            declareParam<int>("window", this, &CBS::setWindow, &CBS::getWindow, "0:1:1000000");
         }
 
         void CBS::setHeuristic(int h)
@@ -29,6 +30,13 @@ namespace fleet
             options_.conflictGraphHeuristic = h >= 1;
             options_.dependencyGraph = h == 2;
             options_.weightedDependencyGraph = h == 3;
+        }
+
+        void CBS::setWindow(int w)
+        {
+            if (w < 0)
+                throw ompl::Exception(getName(), "window must be >= 0 (0: no window)");
+            options_.window = w > 0 ? w : -1;
         }
 
         JointSearchResult CBS::solveInstance(const MapfInstance &instance, const std::function<bool()> &stop)

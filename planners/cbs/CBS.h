@@ -27,7 +27,9 @@ namespace fleet
            corridor reasoning (Li et al., ICAPS 2020: range constraints on a corridor's ends) and rectangle
            reasoning (Li et al., AAAI 2019: barrier constraints on a rectangle's exit sides).
            Parameters: `prioritize_conflicts`, `bypass`, `heuristic` (0 none, 1 CG, 2 DG, 3 WDG),
-           `target_reasoning`, `corridor_reasoning`, `rectangle_reasoning`.
+           `target_reasoning`, `corridor_reasoning`, `rectangle_reasoning`, `window` (0 = none; W > 0: windowed
+           planning as in RHCR, Li et al. AAAI 2021: conflicts resolved only at steps 0 .. W, paths may conflict
+           later; no optimality is claimed for the windowed plan).
            @par External documentation
            G. Sharon, R. Stern, A. Felner, N. Sturtevant, Conflict-based search for optimal multi-agent
            pathfinding, Artificial Intelligence 219, 2015. DOI: 10.1016/j.artint.2014.11.006 \n
@@ -96,6 +98,13 @@ namespace fleet
                 if (!options_.conflictGraphHeuristic)
                     return 0;
                 return options_.weightedDependencyGraph ? 3 : (options_.dependencyGraph ? 2 : 1);
+            }
+            /** \brief 0 = no window; W > 0: conflicts resolved only at steps 0 .. W (RHCR); the plan is then
+                optimal only for the windowed conflicts. */
+            void setWindow(int w);
+            int getWindow() const
+            {
+                return options_.window > 0 ? options_.window : 0;
             }
 
         protected:

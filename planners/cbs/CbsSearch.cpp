@@ -92,7 +92,7 @@ namespace fleet
                     continue;
                 const int lo = std::min(agent, j), hi = std::max(agent, j);
                 appendConflicts(lo, node.paths[static_cast<std::size_t>(lo)]->cells, hi,
-                                node.paths[static_cast<std::size_t>(hi)]->cells, out);
+                                node.paths[static_cast<std::size_t>(hi)]->cells, out, 1 << 30, options_.window);
             }
         }
 
@@ -576,7 +576,8 @@ namespace fleet
                 }
                 for (int j = i + 1; j < k; ++j)
                     appendConflicts(i, root->paths[static_cast<std::size_t>(i)]->cells, j,
-                                    root->paths[static_cast<std::size_t>(j)]->cells, root->conflicts);
+                                    root->paths[static_cast<std::size_t>(j)]->cells, root->conflicts, 1 << 30,
+                                    options_.window);
             }
             nodes_.push_back(std::move(root));
 

@@ -33,6 +33,7 @@ namespace fleet
             bool targetReasoning{true};     ///< split target conflicts on the finished agent's arrival (Li et al. 2020)
             bool corridorReasoning{true};   ///< split corridor conflicts by range constraints (Li et al. 2020)
             bool rectangleReasoning{true};  ///< split rectangle conflicts by barrier constraints (Li et al. 2019)
+            int window{-1};  ///< >= 0: conflicts resolved only at steps 0 .. window (RHCR, Li et al. AAAI 2021)
         };
 
         /** \brief The two-level search of Conflict-Based Search (Sharon, Stern, Felner, Sturtevant, AIJ 2015) with

@@ -13,6 +13,7 @@ namespace fleet
         {
             declareParam<double>("w", this, &ECBS::setW, &ECBS::getW, "1.:0.01:5.");
             declareParam<bool>("bypass", this, &ECBS::setBypass, &ECBS::getBypass, "0,1");
+            declareParam<int>("window", this, &ECBS::setWindow, &ECBS::getWindow, "0:1:1000000");
             addPlannerProgressProperty("sum of costs lower bound INTEGER",
                                        [this] { return std::to_string(lowerBound_.load()); });
         }
@@ -24,9 +25,17 @@ namespace fleet
             w_ = w;
         }
 
+        void ECBS::setWindow(int w)
+        {
+            if (w < 0)
+                throw ompl::Exception(getName(), "window must be >= 0 (0: no window)");
+            window_ = w;
+        }
+
         JointSearchResult ECBS::solveInstance(const MapfInstance &instance, const std::function<bool()> &stop)
         {
             EcbsSearch search(instance, w_, bypass_, highLevelExpanded_, lowLevelExpanded_);
+            search.setWindow(window_ > 0 ? window_ : -1);
             JointSearchResult r = search.run(stop);
             lowerBound_ = search.lowerBound();
             return r;

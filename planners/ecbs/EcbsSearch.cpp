@@ -84,7 +84,7 @@ namespace fleet
                     continue;
                 const int lo = std::min(c.agent, j), hi = std::max(c.agent, j);
                 appendConflicts(lo, child->paths[static_cast<std::size_t>(lo)]->cells, hi,
-                                child->paths[static_cast<std::size_t>(hi)]->cells, child->conflicts);
+                                child->paths[static_cast<std::size_t>(hi)]->cells, child->conflicts, 1 << 30, window_);
             }
             child->id = static_cast<long>(nodes_.size());
             nodes_.push_back(std::move(child));
@@ -145,7 +145,7 @@ namespace fleet
                 }
                 for (int j = i + 1; j < k; ++j)
                     appendConflicts(i, root->paths[static_cast<std::size_t>(i)]->cells, j,
-                                    root->paths[static_cast<std::size_t>(j)]->cells, root->conflicts);
+                                    root->paths[static_cast<std::size_t>(j)]->cells, root->conflicts, 1 << 30, window_);
             }
             nodes_.push_back(std::move(root));
 

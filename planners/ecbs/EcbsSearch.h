@@ -33,6 +33,11 @@ namespace fleet
             ~EcbsSearch();
 
             JointSearchResult run(const std::function<bool()> &stop);
+            /** \brief >= 0: conflicts resolved only at steps 0 .. \e window (RHCR); -1 (default): all. */
+            void setWindow(int window)
+            {
+                window_ = window;
+            }
             /** \brief min LB over open nodes when the search ended: SoC* >= this (the certificate of the bound). */
             long lowerBound() const
             {
@@ -76,6 +81,7 @@ namespace fleet
             const MapfInstance &instance_;
             double w_;
             bool bypass_;
+            int window_{-1};
             std::atomic<long> &highLevelExpanded_;
             std::atomic<long> &lowLevelExpanded_;
             ConflictTable table_;

@@ -2,25 +2,12 @@
 
 #include "planners/lacam/LaCAM.h"
 
-#include <sstream>
-
 #include "planners/registry/PlannerRegistry.h"
 
 namespace fleet
 {
     namespace planners
     {
-        namespace
-        {
-            std::string secondsText(double seconds)
-            {
-                std::ostringstream out;
-                out.precision(17);
-                out << seconds;
-                return out.str();
-            }
-        }  // namespace
-
         LaCAM::LaCAM(const ob::SpaceInformationPtr &si) : JointPlanner(si, "LaCAM")
         {
             specs_.optimizingPaths = true;
@@ -29,12 +16,7 @@ namespace fleet
             declareParam<bool>("dodge", this, &LaCAM::setDodge, &LaCAM::getDodge, "0,1");
             declareParam<double>("restart", this, &LaCAM::setRestart, &LaCAM::getRestart, "0.:0.001:1.");
             declareParam<unsigned int>("seed", this, &LaCAM::setSeed, &LaCAM::getSeed, "0:1:4294967295");
-            addPlannerProgressProperty("best sum of costs INTEGER",
-                                       [this] { return std::to_string(bestSumOfCosts_.load()); });
-            addPlannerProgressProperty("first solution time REAL",
-                                       [this] { return secondsText(firstSolutionSeconds_.load()); });
-            addPlannerProgressProperty("best solution time REAL",
-                                       [this] { return secondsText(bestSolutionSeconds_.load()); });
+            addAnytimeProgressProperties(bestSumOfCosts_, firstSolutionSeconds_, bestSolutionSeconds_);
         }
 
         void LaCAM::setRestart(double p)

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
-#include <sstream>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -22,13 +21,6 @@ namespace fleet
     {
         namespace
         {
-            std::string secondsText(double seconds)
-            {
-                std::ostringstream out;
-                out.precision(17);
-                out << seconds;
-                return out.str();
-            }
 
             long costOf(const CellPath &p)
             {
@@ -261,12 +253,7 @@ namespace fleet
             declareParam<bool>("anytime", this, &LNS::setAnytime, &LNS::getAnytime, "0,1");
             declareParam<int>("iterations", this, &LNS::setIterations, &LNS::getIterations, "0:1:100000000");
             declareParam<unsigned int>("seed", this, &LNS::setSeed, &LNS::getSeed, "0:1:4294967295");
-            addPlannerProgressProperty("best sum of costs INTEGER",
-                                       [this] { return std::to_string(bestSumOfCosts_.load()); });
-            addPlannerProgressProperty("first solution time REAL",
-                                       [this] { return secondsText(firstSolutionSeconds_.load()); });
-            addPlannerProgressProperty("best solution time REAL",
-                                       [this] { return secondsText(bestSolutionSeconds_.load()); });
+            addAnytimeProgressProperties(bestSumOfCosts_, firstSolutionSeconds_, bestSolutionSeconds_);
             addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterationsDone_.load()); });
         }
 

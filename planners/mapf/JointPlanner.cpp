@@ -3,6 +3,7 @@
 #include "planners/mapf/JointPlanner.h"
 
 #include <algorithm>
+#include <sstream>
 
 #include <ompl/base/PlannerData.h>
 
@@ -22,6 +23,25 @@ namespace fleet
                                        [this] { return std::to_string(highLevelExpanded_.load()); });
             addPlannerProgressProperty("low level expanded INTEGER",
                                        [this] { return std::to_string(lowLevelExpanded_.load()); });
+        }
+
+        void JointPlanner::addAnytimeProgressProperties(const std::atomic<long> &bestSumOfCosts,
+                                                        const std::atomic<double> &firstSolutionSeconds,
+                                                        const std::atomic<double> &bestSolutionSeconds)
+        {
+            auto text = [](double seconds)
+            {
+                std::ostringstream out;
+                out.precision(17);
+                out << seconds;
+                return out.str();
+            };
+            addPlannerProgressProperty("best sum of costs INTEGER",
+                                       [&bestSumOfCosts] { return std::to_string(bestSumOfCosts.load()); });
+            addPlannerProgressProperty("first solution time REAL",
+                                       [&firstSolutionSeconds, text] { return text(firstSolutionSeconds.load()); });
+            addPlannerProgressProperty("best solution time REAL",
+                                       [&bestSolutionSeconds, text] { return text(bestSolutionSeconds.load()); });
         }
 
         void JointPlanner::clear()

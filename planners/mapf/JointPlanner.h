@@ -59,6 +59,13 @@ namespace fleet
             virtual JointSearchResult solveInstance(const MapfInstance &instance,
                                                     const std::function<bool()> &stop) = 0;
 
+            /** \brief Declares the progress properties of an anytime planner: "best sum of costs INTEGER" (-1 before
+                the first plan), "first solution time REAL" and "best solution time REAL" (seconds, -1 before), read
+                from the given atomics (solveMapf reports "first solution time REAL" as first_solution_s). */
+            void addAnytimeProgressProperties(const std::atomic<long> &bestSumOfCosts,
+                                              const std::atomic<double> &firstSolutionSeconds,
+                                              const std::atomic<double> &bestSolutionSeconds);
+
             std::atomic<long> highLevelExpanded_{0};
             std::atomic<long> lowLevelExpanded_{0};
             std::atomic<long> sumOfCosts_{-1};

@@ -9,9 +9,11 @@ namespace fleet
     namespace planners
     {
         int appendConflicts(int a, const CellPath &pa, int b, const CellPath &pb, std::vector<PathConflict> &out,
-                            int limit)
+                            int limit, int window)
         {
-            const int horizon = static_cast<int>(std::max(pa.size(), pb.size()));
+            int horizon = static_cast<int>(std::max(pa.size(), pb.size()));
+            if (window >= 0)
+                horizon = std::min(horizon, window + 1);
             int n = 0;
             for (int t = 0; t < horizon && n < limit; ++t)
             {

@@ -36,9 +36,10 @@ namespace fleet
         }
 
         /** \brief Appends every conflict between path \e pa of agent a and \e pb of agent b, in time order;
-            stops after \e limit conflicts. Returns how many were appended. */
+            stops after \e limit conflicts. \e window >= 0 (windowed planning): only vertex conflicts at steps
+            0 .. window and swaps on moves that end by then. Returns how many were appended. */
         int appendConflicts(int a, const CellPath &pa, int b, const CellPath &pb, std::vector<PathConflict> &out,
-                            int limit = 1 << 30);
+                            int limit = 1 << 30, int window = -1);
     }  // namespace planners
 }  // namespace fleet
 

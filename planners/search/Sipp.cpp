@@ -152,6 +152,8 @@ namespace fleet
                             if (there.hi != SafeInterval::kForever && there.hi < n.t + 1)
                                 continue;
                             int d = std::max(n.t, there.lo - 1);
+                            if (std::max(d + 1 + h(v), floor_) > q_.costLimit)
+                                break;  // later intervals are reached later still
                             const long latest = std::min<long>(here.hi, there.hi == SafeInterval::kForever
                                                                             ? SafeInterval::kForever
                                                                             : static_cast<long>(there.hi) - 1);

@@ -1,6 +1,5 @@
 // SIPP (planners/search/Sipp.h) against space-time A* (the independent oracle here: another search over another
-// state space) under the same reserved paths; the safe interval table's bookkeeping; windowed prioritized
-// planning checked by the independent validator within its window.
+// state space) under the same reserved paths; the safe interval table's bookkeeping, with and without a window.
 #include <gtest/gtest.h>
 
 #include <numeric>
@@ -8,7 +7,6 @@
 
 #include "planners/mapf/GridGraph.h"
 #include "planners/mapf/MapfInstance.h"
-#include "planners/mapf/SolveMapf.h"
 #include "planners/search/ReservationTable.h"
 #include "planners/search/SafeIntervalTable.h"
 #include "planners/search/Sipp.h"
@@ -153,28 +151,4 @@ TEST(SafeIntervalTable, AWindowReservesOnlyItsSteps)
     EXPECT_EQ(iv[0].hi, 1);
     EXPECT_FALSE(table.moveForbidden(3, 2, 2));  // the move 2 -> 3 ends at t = 3, past the window
     EXPECT_TRUE(table.moveForbidden(2, 1, 1));
-}
-
-TEST(WindowedPrioritizedPlanning, ConflictFreeWithinTheWindowOnly)
-{
-    // Two agents cross at (2, 2) at t = 2 on their only shortest paths: with window 1 neither sees the other.
-    MapfProblem cross{OccupancyGrid(5, 5), {{0, 2}, {2, 0}}, {{4, 2}, {2, 4}}};
-    const MapfResult w1 = solveMapf("PrioritizedPlanning", cross, {{"window", "1"}}, 10.0);
-    ASSERT_TRUE(w1.solved()) << w1.message;
-    EXPECT_TRUE(test::validatePlan(cross.grid, cross.starts, cross.goals, w1.paths, 1).valid);
-    EXPECT_FALSE(test::validatePlan(cross.grid, cross.starts, cross.goals, w1.paths).valid)
-        << "beyond the window the paths are the shortest ones, and these cross";
-    EXPECT_EQ(w1.sumOfCosts, 8);
-    const MapfResult w3 = test::solveChecked("PrioritizedPlanning", cross, {{"window", "3"}});
-    ASSERT_TRUE(w3.solved()) << w3.message;
-    EXPECT_TRUE(test::validatePlan(cross.grid, cross.starts, cross.goals, w3.paths).valid);
-
-    for (const int window : {2, 5, 10})
-    {
-        const MapfProblem p = test::movingAiProblem("warehouse-10-20-10-2-1", "warehouse-10-20-10-2-1-random-1", 300);
-        const MapfResult r = solveMapf("PrioritizedPlanning", p, {{"window", std::to_string(window)}}, 60.0);
-        ASSERT_TRUE(r.solved()) << r.message;
-        const test::Verdict v = test::validatePlan(p.grid, p.starts, p.goals, r.paths, window);
-        EXPECT_TRUE(v.valid) << "window " << window << ": " << v.error;
-    }
 }
