@@ -121,8 +121,18 @@ namespace fleet
                 if (options_.holdGoalForever && !cellExact_)
                     ro.ownRegionCells.push_back(robots[i].goal);
             }
+            if (stop())
+            {
+                out.outcome = JointSearchResult::Stopped;
+                return out;
+            }
             auto graph = std::make_shared<const RegionGraph>(space.grid(), ro);
             graph_ = graph;
+            if (stop())
+            {
+                out.outcome = JointSearchResult::Stopped;
+                return out;
+            }
             PmcbsOptions opt = options_;
             if (cellExact_)
                 opt.margin = std::max(1, opt.margin);  // a margin of 1 is what rules out swaps between cells

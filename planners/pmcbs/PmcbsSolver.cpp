@@ -222,6 +222,8 @@ namespace fleet
                 std::set<std::pair<int, int>> starts;
                 std::map<int, int> goalDemand;
                 std::set<std::pair<int, int>> goals;
+                // The checks that need no search first, then the capacity sum, then reachability (one Dijkstra per
+                // goal region, polling the termination condition).
                 for (std::size_t i = 0; i < robots_.size(); ++i)
                 {
                     const auto &r = robots_[i];
@@ -236,12 +238,6 @@ namespace fleet
                         throw InputError(who, "starts on the same cell as another robot");
                     if (r.service < 0)
                         throw InputError(who, "negative service time");
-                    if (sipp_.heuristic(graph_.regionOf(r.start), graph_.regionOf(r.goal)) >= kForever)
-                    {
-                        result.status = PmcbsStatus::Unsolvable;
-                        result.message = who + ": goal not reachable from its start";
-                        return false;
-                    }
                     if (options_.holdGoalForever)
                     {
                         if (!goals.insert({r.goal.x, r.goal.y}).second)
@@ -269,6 +265,22 @@ namespace fleet
                                      std::to_string(graph_.options().cellsPerRobot) +
                                      "); size it for the fleet (RegionGraphOptions::fleetSize)";
                     return false;
+                }
+                for (std::size_t i = 0; i < robots_.size(); ++i)
+                {
+                    if (outOfTime())
+                    {
+                        result.status = PmcbsStatus::Timeout;
+                        result.message = "time limit reached in the pre-check";
+                        return false;
+                    }
+                    const auto &r = robots_[i];
+                    if (sipp_.heuristic(graph_.regionOf(r.start), graph_.regionOf(r.goal)) >= kForever)
+                    {
+                        result.status = PmcbsStatus::Unsolvable;
+                        result.message = "PMCBS robot " + std::to_string(i) + ": goal not reachable from its start";
+                        return false;
+                    }
                 }
                 return true;
             }

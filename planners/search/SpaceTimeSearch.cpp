@@ -21,6 +21,9 @@ namespace fleet
                 bool closed;
             };
 
+            /** Largest dense table of visited states (two 4-byte arrays per state). */
+            constexpr std::size_t kMaxDenseStates = std::size_t(1) << 25;
+
             /** The parts the A* and the focal search share: node pool, merged states, successors. */
             class SearchCore
             {
@@ -37,14 +40,13 @@ namespace fleet
                     nodes_.reserve(1024);
                     const std::size_t dense =
                         static_cast<std::size_t>(cap_ + 1) * static_cast<std::size_t>(graph.cellCount());
-                    if (q.workspace != nullptr && dense <= (std::size_t(1) << 25))
+                    if (q.workspace != nullptr && dense <= kMaxDenseStates)
                     {
                         ws_ = q.workspace;
                         if (ws_->stamp.size() < dense)
                         {
                             // Grow geometrically: the horizon creeps up over a CBS run.
-                            const std::size_t size =
-                                std::min(std::max(dense, 2 * ws_->stamp.size()), std::size_t(1) << 25);
+                            const std::size_t size = std::min(std::max(dense, 2 * ws_->stamp.size()), kMaxDenseStates);
                             ws_->stamp.assign(size, 0);
                             ws_->node.assign(size, 0);
                             ws_->generation = 0;
@@ -269,6 +271,11 @@ namespace fleet
             SpaceTimeResult fail;
             if (unsolvableAtOnce(query))
                 return fail;
+            if (stop && stop())
+            {
+                fail.stopped = true;  // before the set-up, which may have to grow the workspace
+                return fail;
+            }
             SearchCore core(graph, query);
             std::priority_queue<AStarEntry, std::vector<AStarEntry>, std::greater<AStarEntry>> open;
             std::uint32_t seq = 0;
@@ -340,6 +347,11 @@ namespace fleet
             SpaceTimeResult fail;
             if (unsolvableAtOnce(query))
                 return fail;
+            if (stop && stop())
+            {
+                fail.stopped = true;  // before the set-up, which may have to grow the workspace
+                return fail;
+            }
             SearchCore core(graph, query);
             // f values are small integers and f_min never decreases (consistent heuristic): live nodes are counted
             // per f, and nodes above the focal bound wait in per-f buckets, so only the focal list is a heap.
