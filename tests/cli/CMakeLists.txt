@@ -14,7 +14,7 @@ function(fleet_cli_case name rc text)
     set_tests_properties(cli_${name} PROPERTIES TIMEOUT 120)
 endfunction()
 
-set(joint "joint planners: CBS, ECBS, LaCAM, PMCBS, PrioritizedPlanning")
+set(joint "joint planners: CBS, ECBS, LNS, LaCAM, PMCBS, PrioritizedPlanning")
 fleet_cli_case(run_unknown_planner 2 "--planner: unknown planner 'Nonexistent' (${joint})"
     run --planner Nonexistent)
 fleet_cli_case(run_single_agent_planner 2 "--planner: GridAStar is a single-agent planner"

@@ -202,12 +202,12 @@ TEST(CoordinatedPolicy, PlannerNamesAndParametersAreChecked)
         [] {
             fleet::CoordinatedPolicy("scoba-cbs", {"scoba", {}}, {"Nonexistent", {}});
         },
-        {"--planner", "Nonexistent", "joint planners: CBS, ECBS, LaCAM, PMCBS, PrioritizedPlanning"});
+        {"--planner", "Nonexistent", "joint planners: CBS, ECBS, LNS, LaCAM, PMCBS, PrioritizedPlanning"});
     fleet::test::expectInputError(
         [] {
             fleet::CoordinatedPolicy("scoba-cbs", {"scoba", {}}, {"GridAStar", {}});
         },
-        {"--planner", "single-agent", "joint planner (CBS, ECBS, LaCAM, PMCBS, PrioritizedPlanning)"});
+        {"--planner", "single-agent", "joint planner (CBS, ECBS, LNS, LaCAM, PMCBS, PrioritizedPlanning)"});
     const fleet::World w = pocketWorld();
     fleet::CoordinatedPolicy ecbs("scoba-cbs", {"scoba", {}}, {"ECBS", {}});
     ecbs.setPlannerParams({{"w", "1.5"}});
