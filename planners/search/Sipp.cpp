@@ -32,7 +32,7 @@ namespace fleet
                     if (f != o.f)
                         return f > o.f;
                     if (t != o.t)
-                        return t < o.t;  // later arrivals (deeper) first
+                        return t > o.t;  // earlier arrivals first: fewer states reopened
                     return seq > o.seq;
                 }
             };
@@ -110,8 +110,10 @@ namespace fleet
             private:
                 void offer(int cell, int interval, int t, int parent)
                 {
-                    // A state is kept at its earliest arrival. The deeper-first tie-break can expand a state
-                    // before an earlier arrival at it is found (equal f); that arrival then reopens it.
+                    // A state is kept at its earliest arrival; an earlier arrival found after the state was expanded
+                    // reopens it (with f non-decreasing along paths and earlier arrivals first among equal f this
+                    // does not happen, but the search stays correct if it does). Later arrivals first made the
+                    // search reopen states and expand about three times as many on warehouse instances.
                     const std::uint64_t k = key(cell, interval);
                     const auto it = best_.find(k);
                     if (it != best_.end())

@@ -32,7 +32,7 @@ namespace fleet
             unit steps: A* over (cell, safe interval) states, each reached at its earliest arrival (waiting is free
             inside an interval), moves into a neighbour's interval at the first departure that leaves both
             intervals safe and does not swap with a reserved move. The agent finishes on its goal's last, unbounded
-            interval. f = max(t + distance, start of the goal's unbounded interval); ties go to later arrivals. The
+            interval. f = max(t + distance, start of the goal's unbounded interval); ties go to earlier arrivals. The
             path's cost is optimal against the reservations (the same as spaceTimeAStar's under the equivalent
             ReservationTable), and the search is finite: an unsolvable query ends with found = false. Memory
             grows with the states visited, which are at most the safe intervals. \e stop is polled every 128
