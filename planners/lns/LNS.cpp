@@ -104,8 +104,13 @@ namespace fleet
             {
             public:
                 Neighbourhoods(const MapfInstance &inst, const std::vector<CellPath> &paths, const Occupancy &occ,
-                               std::mt19937_64 &rng, std::size_t size)
-                    : inst_(inst), paths_(paths), occ_(occ), rng_(rng), size_(std::min(size, inst.agentCount()))
+                               std::mt19937_64 &rng, std::size_t size, int walks)
+                    : inst_(inst)
+                    , paths_(paths)
+                    , occ_(occ)
+                    , rng_(rng)
+                    , size_(std::min(size, inst.agentCount()))
+                    , walks_(walks)
                 {
                     for (int c = 0; c < inst.graph->cellCount(); ++c)
                         if (inst.graph->free(c))
@@ -162,7 +167,7 @@ namespace fleet
                     const auto ua = static_cast<std::size_t>(a);
                     const CellPath &p = paths_[ua];
                     const long cost = costOf(p);
-                    for (int walk = 0; walk < 10 && out.size() < size_; ++walk)
+                    for (int walk = 0; walk < walks_ && out.size() < size_; ++walk)
                     {
                         int t = static_cast<int>(draw(p.size()));
                         int c = p[static_cast<std::size_t>(t)];
@@ -238,6 +243,7 @@ namespace fleet
                 const Occupancy &occ_;
                 std::mt19937_64 &rng_;
                 std::size_t size_;
+                int walks_;
                 std::vector<int> freeCells_;
                 std::vector<int> junctions_;
                 std::unordered_set<int> tabu_;
@@ -250,6 +256,7 @@ namespace fleet
             declareParam<int>("init", this, &LNS::setInit, &LNS::getInit, "0:1:1");
             declareParam<int>("neighbourhood", this, &LNS::setNeighbourhood, &LNS::getNeighbourhood, "2:1:128");
             declareParam<double>("reaction", this, &LNS::setReaction, &LNS::getReaction, "0.:0.01:1.");
+            declareParam<int>("walks", this, &LNS::setWalks, &LNS::getWalks, "1:1:1000");
             declareParam<bool>("anytime", this, &LNS::setAnytime, &LNS::getAnytime, "0,1");
             declareParam<int>("iterations", this, &LNS::setIterations, &LNS::getIterations, "0:1:100000000");
             declareParam<unsigned int>("seed", this, &LNS::setSeed, &LNS::getSeed, "0:1:4294967295");
@@ -276,6 +283,13 @@ namespace fleet
             if (!(r >= 0.0 && r <= 1.0))
                 throw ompl::Exception(getName(), "reaction must be in [0, 1]");
             reaction_ = r;
+        }
+
+        void LNS::setWalks(int n)
+        {
+            if (n < 1 || n > 1000)
+                throw ompl::Exception(getName(), "walks must be in 1 .. 1000");
+            walks_ = n;
         }
 
         void LNS::setIterations(int n)
@@ -352,7 +366,8 @@ namespace fleet
                 occupancy.add(static_cast<int>(a), paths[a]);
             }
             std::mt19937_64 rng(mix64(seed_ ^ 0x4c4e53ULL));
-            Neighbourhoods neighbourhoods(instance, paths, occupancy, rng, static_cast<std::size_t>(neighbourhood_));
+            Neighbourhoods neighbourhoods(instance, paths, occupancy, rng, static_cast<std::size_t>(neighbourhood_),
+                                          walks_);
             double weights[HeuristicCount] = {1.0, 1.0, 1.0};
             for (long it = 0; anytime_ ? !stop() : it < iterations_; ++it)
             {

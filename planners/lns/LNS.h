@@ -24,7 +24,8 @@ namespace fleet
            one of three heuristics, chosen by roulette over adaptive weights (ALNS: a heuristic's weight moves toward
            the cost it saved, with reaction factor `reaction`):
            - random walk (agent-based): the agent with the largest delay (cost minus BFS distance) not picked
-             lately, plus the agents met by random space-time walks from its path that could shorten it;
+             lately, plus the agents met by up to `walks` random space-time walks from its path that could shorten
+             it;
            - intersection (map-based): agents visiting the junction cells (degree >= 3) found by a breadth-first
              search from a random junction;
            - map region: agents visiting a square region around a random free cell, grown until it holds enough.
@@ -37,6 +38,7 @@ namespace fleet
            "high level expanded" counts iterations, "low level expanded" SIPP expansions.
            @par Parameters
            `init` (0 LaCAM, 1 PrioritizedPlanning), `neighbourhood` (2 .. 128, 8), `reaction` (0 .. 1, 0.01),
+           `walks` (1 .. 1000, 10),
            `anytime` (0/1, 1), `iterations` (used with anytime off, 100), `seed`.
            @par External documentation
            J. Li, Z. Chen, D. Harabor, P. J. Stuckey, S. Koenig, Anytime Multi-Agent Path Finding via Large
@@ -64,6 +66,12 @@ namespace fleet
             double getReaction() const
             {
                 return reaction_;
+            }
+            /** \brief Random walks from the chosen agent's path per random-walk neighbourhood. */
+            void setWalks(int n);
+            int getWalks() const
+            {
+                return walks_;
             }
             void setAnytime(bool v)
             {
@@ -95,6 +103,7 @@ namespace fleet
             int init_{0};
             int neighbourhood_{8};
             double reaction_{0.01};
+            int walks_{10};
             bool anytime_{true};
             int iterations_{100};
             unsigned int seed_{0};
