@@ -3,6 +3,7 @@
 #include "planners/mapf/JointPlanner.h"
 
 #include <algorithm>
+#include <sstream>
 
 #include <ompl/base/PlannerData.h>
 
@@ -22,6 +23,25 @@ namespace fleet
                                        [this] { return std::to_string(highLevelExpanded_.load()); });
             addPlannerProgressProperty("low level expanded INTEGER",
                                        [this] { return std::to_string(lowLevelExpanded_.load()); });
+        }
+
+        void JointPlanner::addAnytimeProgressProperties(const std::atomic<long> &bestSumOfCosts,
+                                                        const std::atomic<double> &firstSolutionSeconds,
+                                                        const std::atomic<double> &bestSolutionSeconds)
+        {
+            auto text = [](double seconds)
+            {
+                std::ostringstream out;
+                out.precision(17);
+                out << seconds;
+                return out.str();
+            };
+            addPlannerProgressProperty("best sum of costs INTEGER",
+                                       [&bestSumOfCosts] { return std::to_string(bestSumOfCosts.load()); });
+            addPlannerProgressProperty("first solution time REAL",
+                                       [&firstSolutionSeconds, text] { return text(firstSolutionSeconds.load()); });
+            addPlannerProgressProperty("best solution time REAL",
+                                       [&bestSolutionSeconds, text] { return text(bestSolutionSeconds.load()); });
         }
 
         void JointPlanner::clear()
@@ -56,7 +76,10 @@ namespace fleet
             if (!goals || startState == nullptr || goals->size() != space.agentCount())
                 return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
             const std::vector<Cell> starts = space.cells(startState);
-            const InstanceVerdict verdict = checkInstance(space.grid(), starts, *goals);
+            const std::function<bool()> stop = [&ptc] { return ptc.eval(); };
+            const InstanceVerdict verdict = checkInstance(space.grid(), starts, *goals, stop);
+            if (verdict.kind == InstanceVerdict::Stopped)
+                return ob::PlannerStatus::TIMEOUT;
             if (verdict.kind != InstanceVerdict::Plausible)
             {
                 OMPL_INFORM("%s: %s", getName().c_str(), verdict.reason.c_str());
@@ -66,7 +89,6 @@ namespace fleet
                     return ob::PlannerStatus::INVALID_GOAL;
                 return ob::PlannerStatus::ABORT;
             }
-            const std::function<bool()> stop = [&ptc] { return ptc.eval(); };
             const MapfInstance instance = makeInstance(space.grid(), starts, *goals, stop);
             if (instance.distanceToGoal.size() != instance.agentCount())
                 return ob::PlannerStatus::TIMEOUT;  // stopped while building the distance tables
