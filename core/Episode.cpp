@@ -77,6 +77,13 @@ namespace fleet
             std::optional<Vec2> backOff;  // cell centre the robot retreats to after bumping into an obstacle
         };
 
+        /** Nearest-rank percentile: the index of the ceil(q n)-th smallest of \e n sorted values. */
+        std::size_t percentileRank(std::size_t n, double q)
+        {
+            const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(n) - 1e-9));
+            return std::clamp<std::size_t>(rank, 1, n) - 1;
+        }
+
         /** Reverted steps in a row after which a robot backs off to the centre of its cell. */
         constexpr int kBumpSteps = 3;
 
@@ -119,10 +126,12 @@ namespace fleet
 
             EpisodeResult run()
             {
+                const auto begin = std::chrono::steady_clock::now();
                 coordinator_.reset(world_);
                 requestReplan(ReplanReason::Start);
                 int step = 0;
-                for (; step < sc_.maxSteps && !allResolved(); ++step)
+                // A task stream runs for its whole horizon: more tasks may arrive after all known ones are resolved.
+                for (; step < sc_.maxSteps && (sc_.stream.enabled || !allResolved()); ++step)
                 {
                     const double t = step * sc_.dt;
                     updateTasks(step, t);
@@ -135,6 +144,8 @@ namespace fleet
                         result_.metrics.finishStep = step + 1;
                 }
                 finish(step);
+                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+                result_.metrics.realtimeFactor = wall > 0 ? step * sc_.dt / wall : 0.0;
                 return std::move(result_);
             }
 
@@ -166,7 +177,23 @@ namespace fleet
                     rs.plan = RobotPlan{};
                 }
                 holder_[ju] = -1;
+                if (world_.revealPool > 0)
+                    --revealedOpen_;
                 requestReplan(ReplanReason::TaskResolved);
+            }
+
+            /** The pool rule of a League of Robot Runners problem: the next hidden tasks, in order, become open
+                until revealPool tasks are revealed and unresolved. */
+            void revealFromPool(int step)
+            {
+                while (revealedOpen_ < world_.revealPool && nextReveal_ < tasks_.size())
+                {
+                    released_[nextReveal_] = true;
+                    tasks_[nextReveal_++] = TaskStatus::Open;
+                    ++revealedOpen_;
+                    if (step > 0)
+                        requestReplan(ReplanReason::TaskReleased);
+                }
             }
 
             /** Releases, reveals and expiries at time t. */
@@ -175,7 +202,7 @@ namespace fleet
                 for (std::size_t j = 0; j < tasks_.size(); ++j)
                 {
                     const Task &task = world_.tasks[j];
-                    if (!released_[j] && t >= task.release)
+                    if (world_.revealPool == 0 && !released_[j] && t >= task.release)
                     {
                         released_[j] = true;
                         if (tasks_[j] == TaskStatus::Hidden)
@@ -185,9 +212,13 @@ namespace fleet
                     }
                     const bool pending = tasks_[j] == TaskStatus::Hidden || tasks_[j] == TaskStatus::Open ||
                                          tasks_[j] == TaskStatus::Held;
+                    if (pending && released_[j] == false && world_.revealPool > 0)
+                        continue;  // hidden in the pool: its window starts when it is revealed
                     if (pending && t + task.duration > task.deadline + 1e-9)
                         resolveTask(static_cast<int>(j), TaskStatus::Expired);
                 }
+                if (world_.revealPool > 0)
+                    revealFromPool(step);
             }
 
             Snapshot snapshot(int step, double t, ReplanReason reason) const
@@ -528,12 +559,36 @@ namespace fleet
                     }
             }
 
+            /** Throughput over the simulated time, the tasks still open, and the per-event planning times. */
+            void lifelongMetrics(int steps)
+            {
+                EpisodeMetrics &m = result_.metrics;
+                const double minutes = steps * sc_.dt / 60.0;
+                m.throughputPerMinute = minutes > 0 ? m.tasksCompleted / minutes : 0.0;
+                m.utilityPerMinute = minutes > 0 ? m.totalUtility / minutes : 0.0;
+                m.openTasksAtEnd = static_cast<int>(std::count_if(
+                    tasks_.begin(), tasks_.end(),
+                    [](TaskStatus s)
+                    { return s == TaskStatus::Open || s == TaskStatus::Held || s == TaskStatus::InService; }));
+                std::vector<double> times;
+                for (const ReplanEvent &e : result_.replanEvents)
+                    times.push_back(e.planningSeconds);
+                std::sort(times.begin(), times.end());
+                if (!times.empty())
+                {
+                    m.planningTimeMean = m.planningTime / static_cast<double>(times.size());
+                    m.planningTimeP95 = times[percentileRank(times.size(), 0.95)];
+                    m.planningTimeMax = times.back();
+                }
+            }
+
             void finish(int steps)
             {
                 EpisodeMetrics &m = result_.metrics;
                 m.steps = steps;
                 m.utilityPerDistance = m.distance > 0 ? m.totalUtility / m.distance : 0.0;
                 m.utilityPerStep = steps > 0 ? m.totalUtility / steps : 0.0;
+                lifelongMetrics(steps);
                 if (errorSamples_ > 0)
                 {
                     m.positionRmse = std::sqrt(squaredPosition_ / errorSamples_);
@@ -558,6 +613,8 @@ namespace fleet
             std::vector<TaskStatus> tasks_;
             std::vector<int> holder_;
             std::vector<bool> released_;
+            std::size_t nextReveal_{0};  // the next task the pool rule reveals
+            int revealedOpen_{0};        // revealed, unresolved tasks under the pool rule
             std::vector<bool> inContact_;
             double squaredPosition_{0.0}, squaredHeading_{0.0}, neesSum_{0.0};
             long errorSamples_{0};

@@ -79,7 +79,7 @@ namespace fleet
                     .absent("- (not all tasks resolved)"),
                 Row(&M::deadlineMisses, "deadline_misses", "tasks", "deadline misses").table("Deadline misses", 2),
                 Row(&M::tasksFailed, "tasks_failed", "tasks", "failed services (success draw)"),
-                Row(&M::obstacleHits, "obstacle_hits", "steps", "obstacle hits (reverted steps)")
+                Row(&M::obstacleHits, "obstacle_contacts", "steps", "obstacle contacts (steps)")
                     .table("Obstacle contacts (reverted steps)", 2),
                 Row(&M::replans, "replans", "events", "replanning events"),
                 Row(&M::plannerFallbacks, "planner_fallbacks", "events", "planner fallbacks")
@@ -87,8 +87,26 @@ namespace fleet
                 Row(&M::positionRmse, "position_rmse", "cells", "position RMSE (cells)", 4),
                 Row(&M::headingRmse, "heading_rmse", "rad", "heading RMSE (rad)", 4),
                 Row(&M::meanNees, "mean_nees", "", "mean NEES (3-D)", 3).absent("- (estimation off)"),
+                Row(&M::throughputPerMinute, "throughput_per_minute", "tasks per minute", "throughput (tasks / min)", 3)
+                    .table("Throughput (tasks/min)", 3),
+                Row(&M::utilityPerMinute, "utility_per_minute", "utility per minute", "utility / min", 2)
+                    .table("Utility/min", 2),
+                Row(&M::openTasksAtEnd, "open_tasks_at_end", "tasks", "tasks open at the end")
+                    .table("Open tasks at end", 2),
                 Row(&M::planningTime, "planning_time", "s", "planning time (s)", 4)
                     .table("Planning time (s)", 4)
+                    .wallClock(),
+                Row(&M::planningTimeMean, "planning_time_mean", "s", "planning / event, mean (s)", 5)
+                    .table("Planning time/event, mean (s)", 5)
+                    .wallClock(),
+                Row(&M::planningTimeP95, "planning_time_p95", "s", "planning / event, p95 (s)", 5)
+                    .table("Planning time/event, p95 (s)", 5)
+                    .wallClock(),
+                Row(&M::planningTimeMax, "planning_time_max", "s", "planning / event, max (s)", 5)
+                    .table("Planning time/event, max (s)", 5)
+                    .wallClock(),
+                Row(&M::realtimeFactor, "realtime_factor", "simulated s per wall s", "real-time factor", 2)
+                    .table("Real-time factor", 2)
                     .wallClock(),
             };
             std::vector<MetricDefinition> table;

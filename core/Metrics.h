@@ -24,6 +24,15 @@ namespace fleet
         double positionRmse{0.0};        ///< RMS of |belief mean - true position| over robots and steps
         double headingRmse{0.0};         ///< RMS of the wrapped heading error
         double meanNees{0.0};            ///< mean of e' P^-1 e over robots and steps (NaN when P is not invertible)
+
+        // Lifelong figures: throughput over the simulated time, what is left open, per-event planning time.
+        double throughputPerMinute{0.0};  ///< tasks completed per simulated minute (steps x dt)
+        double utilityPerMinute{0.0};     ///< U_tot per simulated minute
+        int openTasksAtEnd{0};            ///< tasks released (revealed) but not resolved at the last step
+        double planningTimeMean{0.0};     ///< wall-clock seconds of one replanning event, mean over the events
+        double planningTimeP95{0.0};      ///< 95th percentile (nearest rank) of the per-event seconds
+        double planningTimeMax{0.0};      ///< slowest replanning event (s)
+        double realtimeFactor{0.0};       ///< simulated seconds per wall-clock second of the whole episode
     };
 }  // namespace fleet
 

@@ -1,5 +1,7 @@
 #include "core/Scenario.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -52,23 +54,33 @@ namespace fleet
                 f.integer(g, "seed", s + "seed", static_cast<int>(p.seed), 0, std::numeric_limits<int>::max()));
         }
 
-        void readMap(const YamlFields &f, const YAML::Node &m, const std::string &baseDir, MapSource &out)
+        std::string relativeTo(const std::string &baseDir, const std::string &file)
+        {
+            return !file.empty() && file[0] != '/' && !baseDir.empty() ? baseDir + "/" + file : file;
+        }
+
+        void readMap(const YamlFields &f, const YAML::Node &m, const std::string &baseDir, Scenario &sc)
         {
             if (!m)
                 return;
-            f.onlyKeys(m, "map", {"file", "generator"});
+            MapSource &out = sc.map;
+            f.onlyKeys(m, "map", {"file", "generator", "lorr"});
             const YAML::Node file = f.child(m, "file", "map.file", false);
             const YAML::Node gen = f.child(m, "generator", "map.generator", false);
-            if (file && gen)
-                f.fail(m, "map", "give either 'file' or 'generator', not both");
+            const YAML::Node lorr = f.child(m, "lorr", "map.lorr", false);
+            if ((file ? 1 : 0) + (gen ? 1 : 0) + (lorr ? 1 : 0) > 1)
+                f.fail(m, "map", "give one of 'file', 'generator' and 'lorr'");
             if (file)
-            {
-                out.file = f.string(file, "map.file");
-                if (!out.file.empty() && out.file[0] != '/' && !baseDir.empty())
-                    out.file = baseDir + "/" + out.file;
-            }
+                out.file = relativeTo(baseDir, f.string(file, "map.file"));
             else if (gen)
                 readGenerator(f, gen, out.generator);
+            else if (lorr)
+            {
+                out.lorr = std::make_shared<const LorrProblem>(
+                    readLorrProblem(relativeTo(baseDir, f.string(lorr, "map.lorr"))));
+                out.file = out.lorr->mapFile;
+                sc.robotCount = out.lorr->teamSize;
+            }
         }
 
         void readRobots(const YamlFields &f, const YAML::Node &r, Scenario &sc)
@@ -77,6 +89,8 @@ namespace fleet
                 return;
             f.onlyKeys(r, "robots", {"count", "starts"});
             const YAML::Node starts = f.child(r, "starts", "robots.starts", false);
+            if (starts && sc.map.lorr)
+                f.fail(starts, "robots.starts", "the League of Robot Runners problem (map.lorr) gives the starts");
             if (starts)
             {
                 f.list(starts, "robots.starts", true);
@@ -93,6 +107,10 @@ namespace fleet
             }
             else
                 sc.robotCount = f.integer(r, "count", "robots.count", sc.robotCount, 1, 100000);
+            if (sc.map.lorr && static_cast<std::size_t>(sc.robotCount) > sc.map.lorr->agents.size())
+                f.fail(r["count"], "robots.count",
+                       "the League of Robot Runners problem lists " + std::to_string(sc.map.lorr->agents.size()) +
+                           " agents");
         }
 
         void readLimits(const YamlFields &f, const YAML::Node &l, RobotLimits &lim)
@@ -167,13 +185,104 @@ namespace fleet
             return task;
         }
 
+        /** `tasks.zones`: name -> [[x, y, width, height], ...]. */
+        std::vector<TaskZone> readZones(const YamlFields &f, const YAML::Node &z)
+        {
+            std::vector<TaskZone> zones;
+            if (!z)
+                return zones;
+            if (!z.IsMap())
+                f.fail(z, "tasks.zones", "expected a mapping of zone names to lists of [x, y, width, height]");
+            for (const auto &kv : z)
+            {
+                TaskZone zone;
+                zone.name = kv.first.as<std::string>();
+                const std::string path = "tasks.zones." + zone.name;
+                f.list(kv.second, path, true);
+                for (std::size_t i = 0; i < kv.second.size(); ++i)
+                {
+                    const auto v = f.integers(kv.second[i], YamlFields::index(path, i), 4, 0, 1000000);
+                    if (v[2] < 1 || v[3] < 1)
+                        f.fail(kv.second[i], YamlFields::index(path, i), "width and height must be at least 1");
+                    zone.rects.push_back({v[0], v[1], v[2], v[3]});
+                }
+                zones.push_back(zone);
+            }
+            return zones;
+        }
+
+        /** `tasks.stream`: lifelong arrivals (docs/scenario.md, "Lifelong tasks"). */
+        void readStream(const YamlFields &f, const YAML::Node &t, Scenario &sc)
+        {
+            const YAML::Node s = f.child(t, "stream", "tasks.stream", false);
+            const YAML::Node zonesNode = f.child(t, "zones", "tasks.zones", false);
+            const std::vector<TaskZone> zones = readZones(f, zonesNode);
+            if (!s)
+            {
+                if (zonesNode)
+                    f.fail(zonesNode, "tasks.zones", "zones are used by tasks.stream.zones; there is no stream");
+                return;
+            }
+            f.onlyKeys(s, "tasks.stream", {"horizon", "arrivals", "zones"});
+            for (const char *key : {"count", "list", "release"})
+                if (t[key])
+                    f.fail(t[key], std::string("tasks.") + key,
+                           "a stream draws its tasks over time (tasks.stream): remove this key");
+            if (t["reveal"] && !sc.revealAtRelease)
+                f.fail(t["reveal"], "tasks.reveal", "stream tasks are revealed at their release: remove this key");
+            TaskStream &st = sc.stream;
+            st.enabled = true;
+            sc.revealAtRelease = true;
+            st.horizon =
+                f.number(f.child(s, "horizon", "tasks.stream.horizon", true), "tasks.stream.horizon", 0.0, 1e7, true);
+            sc.maxSteps = static_cast<int>(std::ceil(st.horizon / sc.dt - 1e-9));
+            const YAML::Node arrivals = f.child(s, "arrivals", "tasks.stream.arrivals", !sc.map.lorr);
+            if (arrivals && sc.map.lorr)
+                f.fail(arrivals, "tasks.stream.arrivals",
+                       "the League of Robot Runners problem (map.lorr) gives the tasks and their order");
+            if (arrivals)
+            {
+                f.onlyKeys(arrivals, "tasks.stream.arrivals", {"poisson", "times"});
+                const YAML::Node rate = f.child(arrivals, "poisson", "tasks.stream.arrivals.poisson", false);
+                const YAML::Node times = f.child(arrivals, "times", "tasks.stream.arrivals.times", false);
+                if ((rate ? 1 : 0) + (times ? 1 : 0) != 1)
+                    f.fail(arrivals, "tasks.stream.arrivals", "give one of 'poisson' (tasks per second) and 'times'");
+                if (rate)
+                    st.rate = f.number(rate, "tasks.stream.arrivals.poisson", 0.0, 1e4, true);
+                else
+                {
+                    st.releaseTimes = f.numbers(times, "tasks.stream.arrivals.times", 0, 0.0, st.horizon);
+                    if (!std::is_sorted(st.releaseTimes.begin(), st.releaseTimes.end()))
+                        f.fail(times, "tasks.stream.arrivals.times", "release times must be in increasing order");
+                }
+            }
+            if (const YAML::Node names = f.child(s, "zones", "tasks.stream.zones", false); names)
+            {
+                if (sc.map.lorr)
+                    f.fail(names, "tasks.stream.zones", "the League of Robot Runners problem gives the task cells");
+                f.list(names, "tasks.stream.zones", true);
+                for (std::size_t i = 0; i < names.size(); ++i)
+                {
+                    const std::string name = f.string(names[i], YamlFields::index("tasks.stream.zones", i));
+                    const auto z = std::find_if(zones.begin(), zones.end(),
+                                                [&](const TaskZone &zone) { return zone.name == name; });
+                    if (z == zones.end())
+                        f.fail(names[i], YamlFields::index("tasks.stream.zones", i),
+                               "no zone '" + name + "' in tasks.zones");
+                    st.zones.push_back(*z);
+                }
+            }
+            else if (zonesNode)
+                f.fail(zonesNode, "tasks.zones", "no zone is named in tasks.stream.zones");
+        }
+
         void readTasks(const YamlFields &f, const YAML::Node &t, Scenario &sc)
         {
             if (!t)
                 return;
-            f.onlyKeys(
-                t, "tasks",
-                {"count", "release", "duration", "utility", "success", "slack", "avoid_spawn_zone", "list", "reveal"});
+            f.onlyKeys(t, "tasks",
+                       {"count", "release", "duration", "utility", "success", "slack", "avoid_spawn_zone", "list",
+                        "reveal", "stream", "zones"});
             TaskGeneratorParams &g = sc.taskGenerator;
             if (const YAML::Node list = f.child(t, "list", "tasks.list", false); list.IsDefined())
             {
@@ -198,6 +307,7 @@ namespace fleet
             g.avoidSpawnZone = f.boolean(t, "avoid_spawn_zone", "tasks.avoid_spawn_zone", g.avoidSpawnZone);
             if (const YAML::Node rv = f.child(t, "reveal", "tasks.reveal", false); rv.IsDefined())
                 sc.revealAtRelease = f.choice(rv, "tasks.reveal", {"at_start", "at_release"}) == 1;
+            readStream(f, t, sc);
         }
 
         Scenario fromNode(const YAML::Node &root, const std::string &name, const std::string &baseDir)
@@ -214,13 +324,19 @@ namespace fleet
                 static_cast<std::uint64_t>(f.integer(root, "seed", "seed", 1, 0, std::numeric_limits<int>::max()));
             sc.dt = f.number(root, "dt", "dt", sc.dt, 0.0, 10.0, true);
             sc.maxSteps = f.integer(root, "max_steps", "max_steps", sc.maxSteps, 1, 100000000);
+            const YAML::Node maxSteps = root["max_steps"];
             auto section = [&](const char *key) { return f.child(root, key, key, false); };
-            readMap(f, section("map"), baseDir, sc.map);
+            readMap(f, section("map"), baseDir, sc);
             readRobots(f, section("robots"), sc);
             readLimits(f, section("limits"), sc.limits);
             readController(f, section("controller"), sc.controller);
             readNoise(f, section("noise"), sc.noise);
             readTasks(f, section("tasks"), sc);
+            if (sc.map.lorr && !sc.stream.enabled)
+                f.fail(root["tasks"], "tasks.stream",
+                       "a League of Robot Runners problem (map.lorr) needs tasks.stream");
+            if (sc.stream.enabled && maxSteps)
+                f.fail(maxSteps, "max_steps", "a task stream's episode lasts tasks.stream.horizon: remove this key");
             // Raw sections for the libraries that read them (assigning a missing node would throw).
             if (root["estimation"])
                 sc.estimation = root["estimation"];

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "core/Pose.h"
 #include "core/Task.h"
 #include "core/WarehouseGenerator.h"
+#include "core/io/LorrProblem.h"
 
 namespace fleet
 {
@@ -66,11 +68,35 @@ namespace fleet
         bool avoidSpawnZone{true};
     };
 
+    /** \brief A named set of cell rectangles task locations can be drawn from (`tasks.zones`). */
+    struct TaskZone
+    {
+        std::string name;
+        std::vector<CellRect> rects;
+    };
+
+    /** \brief Lifelong tasks (`tasks.stream`): tasks keep arriving for \e horizon simulated seconds, which is also
+        the episode's length; each becomes known to the policies at its release. Arrivals are a Poisson process
+        (\e rate per second), a list of release times, or, with a League of Robot Runners problem, the problem's
+        task file revealed in order. Locations, durations, utilities, success probabilities and deadlines are drawn
+        as by TaskGeneratorParams, from the world's task generator. */
+    struct TaskStream
+    {
+        bool enabled{false};
+        double horizon{0.0};               ///< episode length and end of the arrivals (s)
+        double rate{0.0};                  ///< Poisson arrivals per second (0: releaseTimes or the LoRR file)
+        std::vector<double> releaseTimes;  ///< given release times, sorted
+        std::vector<TaskZone> zones;       ///< draw locations from these zones' cells (empty: every free cell)
+    };
+
     /** \brief Where the map comes from: a file (MovingAI, ROS YAML, ASCII) or the warehouse generator. */
     struct MapSource
     {
         std::string file;  ///< empty: generate
         WarehouseParams generator;
+        /** A League of Robot Runners problem (`map.lorr`): its map is \e file, its agents the robot starts and its
+            task file the task stream. */
+        std::shared_ptr<const LorrProblem> lorr;
     };
 
     /** \brief Everything an episode needs, as read from a scenario YAML (see docs/scenario.md). */
@@ -84,6 +110,7 @@ namespace fleet
         std::vector<Task> tasks;        ///< given tasks, else generated per seed
         TaskGeneratorParams taskGenerator;
         bool revealAtRelease{false};  ///< tasks become known to the policy only at their release time
+        TaskStream stream;            ///< lifelong tasks instead of a fixed list (stream.enabled)
         RobotLimits limits;
         ControllerGains controller;
         ActuationNoise noise;

@@ -131,20 +131,49 @@ namespace fleet
             }
         }
 
-        std::vector<Task> drawTasks(const World &w, const std::vector<int> &labels, std::mt19937_64 &rng)
+        /** The cells generated tasks may lie on: free, reachable from some start, not a start cell, outside the
+            spawn zone when asked, and inside one of \e zones when any are given. */
+        std::vector<Cell> taskCells(const World &w, const std::vector<int> &labels, const std::vector<TaskZone> &zones)
         {
             const TaskGeneratorParams &g = w.scenario.taskGenerator;
             std::vector<Cell> pool;
             for (const Cell &c : cellsOf(w.planning, labels, -1))
             {
                 const bool spawn = w.spawnZone && g.avoidSpawnZone && w.spawnZone->contains(c);
+                const bool inZone = zones.empty() || std::any_of(zones.begin(), zones.end(),
+                                                                 [&](const TaskZone &z) {
+                                                                     return std::any_of(z.rects.begin(), z.rects.end(),
+                                                                                        [&](const CellRect &r)
+                                                                                        { return r.contains(c); });
+                                                                 });
+                if (spawn || !inZone)
+                    continue;
                 const bool occupied = std::any_of(w.starts.begin(), w.starts.end(),
                                                   [&](const Pose &s) {
                                                       return cellOf({s.x, s.y}) == c;
                                                   });
-                if (!spawn && !occupied && earliestArrival(w, c))
+                if (!occupied && earliestArrival(w, c))
                     pool.push_back(c);
             }
+            return pool;
+        }
+
+        /** Duration, utility, success and deadline of a task released at \e t.release on \e t.cell (§III-J's
+            generator: the deadline is the earliest finish some robot can reach from its start plus a slack). */
+        void drawTaskValues(const World &w, Task &t, std::mt19937_64 &rng)
+        {
+            const TaskGeneratorParams &g = w.scenario.taskGenerator;
+            t.duration = uniform(rng, g.durationMin, g.durationMax);
+            t.utility = uniform(rng, g.utilityMin, g.utilityMax);
+            t.success = uniform(rng, g.successMin, g.successMax);
+            const double finish = std::max(t.release, *earliestArrival(w, t.cell)) + t.duration;
+            t.deadline = finish + uniform(rng, g.slackMin, g.slackMax);
+        }
+
+        std::vector<Task> drawTasks(const World &w, const std::vector<int> &labels, std::mt19937_64 &rng)
+        {
+            const TaskGeneratorParams &g = w.scenario.taskGenerator;
+            std::vector<Cell> pool = taskCells(w, labels, {});
             if (static_cast<int>(pool.size()) < g.count)
                 throw InputError(w.scenario.source + ": tasks.count",
                                  std::to_string(g.count) + " tasks need distinct reachable free cells; the map has " +
@@ -158,13 +187,111 @@ namespace fleet
                 t.cell = pool[static_cast<std::size_t>(k)];
                 pool.erase(pool.begin() + k);
                 t.release = uniform(rng, g.releaseMin, g.releaseMax);
-                t.duration = uniform(rng, g.durationMin, g.durationMax);
-                t.utility = uniform(rng, g.utilityMin, g.utilityMax);
-                t.success = uniform(rng, g.successMin, g.successMax);
-                const double finish = std::max(t.release, *earliestArrival(w, t.cell)) + t.duration;
-                t.deadline = finish + uniform(rng, g.slackMin, g.slackMax);
+                drawTaskValues(w, t, rng);
                 tasks.push_back(t);
             }
+            return tasks;
+        }
+
+        /** Most tasks a stream may generate (a larger rate x horizon is an input error, not an exhausted memory). */
+        constexpr std::size_t kMaxStreamTasks = 2000000;
+
+        /** The tasks of a stream: release times from the Poisson process (exponential gaps of mean 1 / rate) or
+            the given list, each with a location drawn uniformly (with replacement) from the stream's cells and
+            values as drawTasks() draws them. */
+        std::vector<Task> drawStreamTasks(const World &w, const std::vector<int> &labels, std::mt19937_64 &rng)
+        {
+            const TaskStream &st = w.scenario.stream;
+            const std::vector<Cell> pool = taskCells(w, labels, st.zones);
+            if (pool.empty())
+                throw InputError(w.scenario.source + (st.zones.empty() ? ": tasks.stream" : ": tasks.stream.zones"),
+                                 "no free cell reachable by a robot to draw task locations from");
+            std::vector<Task> tasks;
+            double release = 0.0;
+            for (std::size_t k = 0;; ++k)
+            {
+                if (st.rate > 0)
+                {
+                    release += -std::log(1.0 - uniform(rng, 0.0, 1.0)) / st.rate;
+                    if (release >= st.horizon)
+                        break;
+                }
+                else if (k < st.releaseTimes.size())
+                    release = st.releaseTimes[k];
+                else
+                    break;
+                if (tasks.size() == kMaxStreamTasks)
+                    throw InputError(w.scenario.source + ": tasks.stream.arrivals",
+                                     "more than " + std::to_string(kMaxStreamTasks) + " tasks in the horizon");
+                Task t;
+                t.id = static_cast<int>(k);
+                t.release = release;
+                t.cell = pool[static_cast<std::size_t>(uniformInt(rng, 0, static_cast<int>(pool.size()) - 1))];
+                drawTaskValues(w, t, rng);
+                tasks.push_back(t);
+            }
+            return tasks;
+        }
+
+        /** The robot starts of a League of Robot Runners problem: its first robotCount agents, at their cell
+            centres, facing +x. */
+        std::vector<Pose> lorrStarts(const World &w)
+        {
+            const LorrProblem &p = *w.scenario.map.lorr;
+            if (static_cast<std::size_t>(w.scenario.robotCount) > p.agents.size())
+                throw InputError(w.scenario.source + ": robots.count", std::to_string(w.scenario.robotCount) +
+                                                                           " robots, but the League of Robot Runners "
+                                                                           "problem lists " +
+                                                                           std::to_string(p.agents.size()) + " agents");
+            std::vector<Pose> starts;
+            for (int i = 0; i < w.scenario.robotCount; ++i)
+            {
+                const int index = p.agents[static_cast<std::size_t>(i)];
+                const std::string field = p.source + ": agentFile: agent " + std::to_string(i);
+                if (index >= w.grid.cellCount())
+                    throw InputError(field, "cell index " + std::to_string(index) + " is outside the " +
+                                                std::to_string(w.grid.width()) + " x " +
+                                                std::to_string(w.grid.height()) + " map");
+                const Cell c = lorrCell(index, w.grid.width());
+                if (w.planning.blocked(c))
+                    throw InputError(field, "start " + cellText(c) + " is inside an obstacle of the inflated grid");
+                const Vec2 centre = cellCentre(c);
+                starts.push_back({centre.x, centre.y, 0.0});
+            }
+            return starts;
+        }
+
+        /** The tasks of a League of Robot Runners problem in file order, one per errand (a task of several errands
+            becomes consecutive tasks). Each is available from the start (it is revealed by the pool rule), has a
+            duration, utility and success probability drawn from the scenario's ranges, and a deadline after the
+            episode's end: unfinished ones stay open. */
+        std::vector<Task> lorrTasks(const World &w, std::mt19937_64 &rng)
+        {
+            const LorrProblem &p = *w.scenario.map.lorr;
+            const TaskGeneratorParams &g = w.scenario.taskGenerator;
+            std::vector<Task> tasks;
+            for (std::size_t k = 0; k < p.tasks.size(); ++k)
+                for (const int index : p.tasks[k])
+                {
+                    const std::string field = p.source + ": taskFile: task " + std::to_string(k);
+                    if (index >= w.grid.cellCount())
+                        throw InputError(field, "cell index " + std::to_string(index) + " is outside the " +
+                                                    std::to_string(w.grid.width()) + " x " +
+                                                    std::to_string(w.grid.height()) + " map");
+                    Task t;
+                    t.id = static_cast<int>(tasks.size());
+                    t.cell = lorrCell(index, w.grid.width());
+                    if (w.planning.blocked(t.cell))
+                        throw InputError(field,
+                                         "cell " + cellText(t.cell) + " is inside an obstacle of the inflated grid");
+                    if (!earliestArrival(w, t.cell))
+                        throw InputError(field, "cell " + cellText(t.cell) + " cannot be reached by any robot");
+                    t.duration = uniform(rng, g.durationMin, g.durationMax);
+                    t.utility = uniform(rng, g.utilityMin, g.utilityMax);
+                    t.success = uniform(rng, g.successMin, g.successMax);
+                    t.deadline = w.scenario.stream.horizon + t.duration + 1.0;
+                    tasks.push_back(t);
+                }
             return tasks;
         }
     }  // namespace
@@ -246,7 +373,12 @@ namespace fleet
 
         std::vector<int> labels;
         const int components = labelComponents(w.planning, labels);
-        if (!scenario.robotStarts.empty())
+        if (scenario.map.lorr)
+        {
+            w.starts = lorrStarts(w);
+            checkStarts(w);
+        }
+        else if (!scenario.robotStarts.empty())
         {
             w.starts = scenario.robotStarts;
             checkStarts(w);
@@ -256,7 +388,18 @@ namespace fleet
             auto rng = makeRng(seed, RandomStream::Starts);
             w.starts = drawStarts(w, labels, components, rng);
         }
-        if (!scenario.tasks.empty())
+        if (scenario.map.lorr)
+        {
+            auto rng = makeRng(seed, RandomStream::Tasks);
+            w.tasks = lorrTasks(w, rng);
+            w.revealPool = scenario.map.lorr->revealPool(w.robotCount());
+        }
+        else if (scenario.stream.enabled)
+        {
+            auto rng = makeRng(seed, RandomStream::Tasks);
+            w.tasks = drawStreamTasks(w, labels, rng);
+        }
+        else if (!scenario.tasks.empty())
         {
             w.tasks = scenario.tasks;
             checkTasks(w);

@@ -24,6 +24,9 @@ namespace fleet
         std::vector<Pose> starts;
         std::vector<Task> tasks;
         std::unique_ptr<TravelTimes> travel;
+        /** With a League of Robot Runners problem: how many tasks are revealed at any time (the next hidden one,
+            in order, whenever one is resolved); 0: tasks are revealed by their release times. */
+        int revealPool{0};
 
         int robotCount() const
         {

@@ -12,8 +12,14 @@ namespace fleet
         {
             app.add_option("scenario", scenario, "scenario YAML (default: the embedded default scenario)");
             app.add_option("--map", map, "map file replacing the scenario's (.map, .yaml ROS map, .grid)");
-            app.add_option("--robots", robots, "number of robots (starts drawn per seed)")
-                ->check(CLI::Range(1, 100000));
+            if (robotList)
+                app.add_option("--robots", robotCounts,
+                               "numbers of robots, comma-separated: one campaign per number (starts drawn per seed)")
+                    ->delimiter(',')
+                    ->check(CLI::Range(1, 100000));
+            else
+                app.add_option("--robots", robots, "number of robots (starts drawn per seed)")
+                    ->check(CLI::Range(1, 100000));
             app.add_option("--tasks", tasks, "number of generated tasks")->check(CLI::Range(0, 1000000));
             app.add_option("--steps", steps, "maximum number of steps")->check(CLI::Range(1, 100000000));
             app.add_option("--estimation", estimation,
@@ -47,6 +53,8 @@ namespace fleet
                 sc.robotStarts.clear();
                 sc.robotCount = robots;
             }
+            if (tasks >= 0 && sc.stream.enabled)
+                throw InputError("--tasks", "the scenario's tasks are a stream (tasks.stream); change its arrivals");
             if (tasks >= 0)
             {
                 sc.tasks.clear();

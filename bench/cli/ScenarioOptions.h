@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 #include "core/Localizer.h"
 #include "core/Scenario.h"
@@ -20,6 +21,10 @@ namespace fleet
             std::string scenario;
             std::string map;
             int robots{0};
+            /** \brief Set before add(): `--robots` takes a comma-separated list into \e robotCounts (`fleet bench`
+                runs one campaign per count, setting \e robots to each before load()). */
+            bool robotList{false};
+            std::vector<int> robotCounts;
             int tasks{-1};
             int steps{0};
             std::string estimation;

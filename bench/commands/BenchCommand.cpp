@@ -1,6 +1,7 @@
 // `fleet bench`: every policy on the same episodes through OMPL's benchmark log, Table I as Markdown, box plots
 // (paper Table I).
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -15,6 +16,7 @@
 #include "bench/report/PolicyBenchmark.h"
 #include "bench/report/Table.h"
 #include "core/Error.h"
+#include "core/MetricTable.h"
 #include "estimation/EstimationConfig.h"
 
 namespace fleet
@@ -121,11 +123,133 @@ namespace fleet
             return 0;
         }
 
+        /** The log of the campaign with \e robots robots when --robots lists several: FILE.log -> FILE-robots-N.log. */
+        std::string campaignLog(const std::string &log, int robots, bool several)
+        {
+            if (log.empty() || !several)
+                return log;
+            const auto slash = log.find_last_of('/');
+            const auto dot = log.find_last_of('.');
+            const bool ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+            const std::string tag = "-robots-" + std::to_string(robots);
+            return ext ? log.substr(0, dot) + tag + log.substr(dot) : log + tag;
+        }
+
+        /** The metrics of the scale table (`--robots`): throughput, both kinds of contact, tasks left open, and with
+            --timing the planning time per event and the real-time factor. */
+        const std::vector<std::string> &scaleKeys(bool timing)
+        {
+            static const std::vector<std::string> reproducible{"throughput_per_minute", "collision_events",
+                                                               "collision_steps", "obstacle_contacts",
+                                                               "open_tasks_at_end"};
+            static const std::vector<std::string> all = []
+            {
+                std::vector<std::string> k = reproducible;
+                k.insert(k.end(), {"planning_time_p95", "planning_time_max", "realtime_factor"});
+                return k;
+            }();
+            return timing ? all : reproducible;
+        }
+
+        /** One row per (robot count, policy): the mean of each scale metric over the completed runs. */
+        void appendScaleRows(std::ostringstream &out, int robots, const std::vector<std::string> &policies,
+                             const std::vector<BenchmarkRun> &runs, bool timing)
+        {
+            for (const std::string &policy : policies)
+            {
+                int completed = 0, total = 0;
+                std::vector<double> sums(scaleKeys(timing).size(), 0.0);
+                for (const BenchmarkRun &r : runs)
+                {
+                    if (r.policy != policy)
+                        continue;
+                    ++total;
+                    if (r.status != RunStatus::Completed)
+                        continue;
+                    ++completed;
+                    for (std::size_t k = 0; k < sums.size(); ++k)
+                        sums[k] += findMetric(scaleKeys(timing)[k])->value(r.metrics);
+                }
+                out << "| " << robots << " | " << policy << " | " << completed << "/" << total;
+                for (std::size_t k = 0; k < sums.size(); ++k)
+                {
+                    const MetricDefinition &d = *findMetric(scaleKeys(timing)[k]);
+                    out << " | ";
+                    if (completed == 0)
+                        out << "-";
+                    else
+                        out << std::fixed << std::setprecision(d.type == MetricType::Integer ? 2 : d.tableDecimals)
+                            << sums[k] / completed;
+                }
+                out << " |\n";
+            }
+        }
+
+        std::string scaleHeader(const std::string &scenario, bool timing)
+        {
+            std::ostringstream out;
+            out << "### Scale - " << scenario
+                << ": mean per episode over the completed runs\n\n| Robots | Policy | Runs";
+            for (const std::string &key : scaleKeys(timing))
+                out << " | " << findMetric(key)->tableLabel;
+            out << " |\n| ---";
+            for (std::size_t k = 0; k < scaleKeys(timing).size() + 2; ++k)
+                out << " | ---";
+            out << " |\n";
+            return out.str();
+        }
+
+        /** One campaign: the policies on the episodes of \e scenario; prints and returns its Table I (box plots
+            into \e plots when set), and hands back the runs and policy names. */
+        std::string runCampaign(const Scenario &scenario, const cli::ScenarioOptions &scenarioOptions,
+                                const std::string &policyList, const cli::PolicyComponentOptions &components,
+                                const PolicyOptions &policyOptions, PolicyBenchmarkOptions options, bool timing,
+                                bool quiet, const std::string &plots, std::vector<BenchmarkRun> &runs,
+                                std::vector<std::string> &names)
+        {
+            std::vector<BenchmarkPolicy> selected = selectPolicies(policyList);
+            if (components.given())
+            {
+                BenchmarkPolicy composed = composedPolicy(policyOptions);
+                if (policyList.empty())
+                    selected = dropUnavailable(std::move(selected), scenario, options.seed);
+                for (const BenchmarkPolicy &p : selected)
+                    if (p.name == composed.name)
+                        throw InputError("--policies",
+                                         "'" + p.name + "' is listed and also given by --allocator/--planner");
+                selected.push_back(std::move(composed));
+            }
+            else if (policyList.empty())
+                selected = dropUnavailable(std::move(selected), scenario, options.seed);
+            options.localizer = [&scenarioOptions](const World &world) { return scenarioOptions.localizer(world); };
+            options.progress = quiet ? nullptr : &std::cerr;
+            options.experimentProperties.push_back({"estimation TEXT", estimationMode(scenario, scenarioOptions)});
+            PolicyBenchmark benchmark(scenario, std::move(selected), options);
+            benchmark.run();  // writes the log (checkpoints, then the whole campaign)
+
+            std::ostringstream title;
+            title << "### Table I - " << scenario.name;
+            if (scenarioOptions.robots > 0)
+                title << ", " << scenario.robotCount << " robots";
+            title << ": " << options.episodes << " episodes, seeds " << options.seed << ".."
+                  << options.seed + static_cast<std::uint64_t>(options.episodes - 1);
+            if (options.shard.count > 1)
+                title << ", shard " << options.shard.index << '/' << options.shard.count;
+            names = benchmark.policyNames();
+            runs = benchmark.runs();
+            const std::string text = benchmarkTable(title.str(), names, runs, timing);
+            std::cout << text;
+            if (!plots.empty())
+                writeBoxPlots(plots, names, tableRows(names, runs, timing), scenario.name);
+            return text;
+        }
+
         int benchCommand(const std::vector<std::string> &args)
         {
             CLI::App app("Benchmark policies on the same episodes: OMPL benchmark log, Table I, box plots.",
                          "fleet bench");
             cli::ScenarioOptions scenarioOptions;
+            scenarioOptions.robotList = true;
             scenarioOptions.add(app);
             PolicyBenchmarkOptions options;
             std::string policyList, log, table, plots, shard = "0/1";
@@ -180,47 +304,50 @@ namespace fleet
             if (options.episodes < 1)
                 throw InputError("--episodes", "must be at least 1, got " + std::to_string(options.episodes));
             options.shard = parseShard(shard);
+            options.resume = resume;
             if (!(options.episodeTimeLimit > 0))
                 throw InputError("--episode-time-limit", "must be positive");
 
+            const std::vector<int> robotCounts =
+                scenarioOptions.robotCounts.empty() ? std::vector<int>{0} : scenarioOptions.robotCounts;
+            if (robotCounts.size() > 1 && !plots.empty())
+                throw InputError("--plots", "draws the box plots of one campaign: give one --robots value");
+
             plugins.load();
             const PolicyOptions policyOptions = components.parse();
-            const Scenario scenario = scenarioOptions.load();
-            std::vector<BenchmarkPolicy> selected = selectPolicies(policyList);
-            if (components.given())
+            const auto baseProperties = options.experimentProperties;
+            std::ostringstream tables, scale;
+            for (const int robots : robotCounts)
             {
-                BenchmarkPolicy composed = composedPolicy(policyOptions);
-                if (policyList.empty())
-                    selected = dropUnavailable(std::move(selected), scenario, options.seed);
-                for (const BenchmarkPolicy &p : selected)
-                    if (p.name == composed.name)
-                        throw InputError("--policies",
-                                         "'" + p.name + "' is listed and also given by --allocator/--planner");
-                selected.push_back(std::move(composed));
+                scenarioOptions.robots = robots;
+                const Scenario scenario = scenarioOptions.load();
+                if (scale.tellp() == 0 && robots > 0)
+                    scale << scaleHeader(scenario.name, timing);
+                options.experimentProperties = baseProperties;
+                if (robots > 0)
+                    options.experimentProperties.push_back({"robots INTEGER", std::to_string(robots)});
+                options.logPath = campaignLog(log, robots, robotCounts.size() > 1);
+                std::vector<BenchmarkRun> runs;
+                std::vector<std::string> names;
+                tables << runCampaign(scenario, scenarioOptions, policyList, components, policyOptions, options, timing,
+                                      quiet, plots, runs, names);
+                if (robots > 0)
+                    appendScaleRows(scale, robots, names, runs, timing);
             }
-            else if (policyList.empty())
-                selected = dropUnavailable(std::move(selected), scenario, options.seed);
-            options.localizer = [&scenarioOptions](const World &world) { return scenarioOptions.localizer(world); };
-            options.progress = quiet ? nullptr : &std::cerr;
-            options.logPath = log;
-            options.resume = resume;
-            options.experimentProperties.push_back({"estimation TEXT", estimationMode(scenario, scenarioOptions)});
-            PolicyBenchmark benchmark(scenario, std::move(selected), options);
-            benchmark.run();  // writes the log (checkpoints, then the whole campaign)
-
-            std::ostringstream title;
-            title << "### Table I - " << scenario.name << ": " << options.episodes << " episodes, seeds "
-                  << options.seed << ".." << options.seed + static_cast<std::uint64_t>(options.episodes - 1);
-            if (options.shard.count > 1)
-                title << ", shard " << options.shard.index << '/' << options.shard.count;
-            const auto names = benchmark.policyNames();
-            const std::string text = benchmarkTable(title.str(), names, benchmark.runs(), timing);
-            std::cout << text;
-            tableFile.write(text);
-            if (!plots.empty())
-                writeBoxPlots(plots, names, tableRows(names, benchmark.runs(), timing), scenario.name);
+            if (scale.tellp() > 0)
+            {
+                scale << "\nThroughput in tasks completed per simulated minute; contacts per episode";
+                if (timing)
+                    scale
+                        << "; planning time per replanning event (wall clock); real-time factor = simulated s / wall s";
+                scale << ".\n";
+                tables << '\n' << scale.str();
+                std::cout << '\n' << scale.str();
+            }
+            tableFile.write(tables.str());
             return 0;
         }
+
     }  // namespace
 
     FLEET_REGISTER_COMMAND(bench, "bench",

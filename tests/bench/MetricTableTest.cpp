@@ -215,10 +215,26 @@ TEST(MetricTable, HandWrittenExpectations)
     std::vector<std::string> labels;
     for (const MetricSamples &row : tableRows({"p"}, {run}, true))
         labels.push_back(row.label);
-    EXPECT_EQ(labels, (std::vector<std::string>{"Tasks Completed", "Total Utility", "Total Distance",
-                                                "Collisions (events)", "Collisions (steps)", "Utility/Distance",
-                                                "Utility/Step", "Finish step", "Deadline misses",
-                                                "Obstacle contacts (reverted steps)", "Planner fallbacks (events)",
-                                                "Offline optimum", "Fraction of optimum", "Planning time (s)"}));
+    EXPECT_EQ(labels, (std::vector<std::string>{"Tasks Completed",
+                                                "Total Utility",
+                                                "Total Distance",
+                                                "Collisions (events)",
+                                                "Collisions (steps)",
+                                                "Utility/Distance",
+                                                "Utility/Step",
+                                                "Finish step",
+                                                "Deadline misses",
+                                                "Obstacle contacts (reverted steps)",
+                                                "Planner fallbacks (events)",
+                                                "Throughput (tasks/min)",
+                                                "Utility/min",
+                                                "Open tasks at end",
+                                                "Offline optimum",
+                                                "Fraction of optimum",
+                                                "Planning time (s)",
+                                                "Planning time/event, mean (s)",
+                                                "Planning time/event, p95 (s)",
+                                                "Planning time/event, max (s)",
+                                                "Real-time factor"}));
     EXPECT_TRUE(tableRows({"p"}, {run}, true)[7].perPolicy[0].empty());  // no finish step to average
 }

@@ -12,6 +12,7 @@
 #include "allocation/policies/Policy.h"
 #include "bench/report/PolicyBenchmark.h"
 #include "core/Error.h"
+#include "core/MetricTable.h"
 #include "fleet/Version.h"
 #include "tests/bench/BenchTestSupport.h"
 #include "tests/support/TestData.h"
@@ -98,14 +99,20 @@ namespace
         return names;
     }
 
+    /** Whether a column ("planning_time") or log key ("planning_time REAL") is a wall-clock metric. */
+    bool isWallClock(const std::string &column)
+    {
+        const fleet::MetricDefinition *d = fleet::findMetric(column.substr(0, column.find(' ')));
+        return d && !d->reproducible;
+    }
+
     /** The runs of a database as sorted CSV lines: planner name, then every column that is not wall-clock or an
         id (ids differ between one database and a merge of several). */
     std::vector<std::string> reproducibleRuns(const std::string &db)
     {
         std::string columns = "p.name";
         for (const std::string &c : runColumns(db))
-            if (c != "id" && c != "experimentid" && c != "plannerid" && c != "time" && c != "memory" &&
-                c != "planning_time")
+            if (c != "id" && c != "experimentid" && c != "plannerid" && c != "time" && c != "memory" && !isWallClock(c))
                 columns += ", r." + c;
         auto rows =
             test::query(db, "SELECT " + columns +
@@ -302,7 +309,7 @@ TEST(PolicyBenchmark, SameSeedSameLogApartFromWallClock)
                 lines.push_back(p.name + " " + l);
             for (std::size_t r = 0; r < p.runs.size(); ++r)
                 for (std::size_t k = 0; k < p.keys.size(); ++k)
-                    if (p.keys[k] != "time REAL" && p.keys[k] != "memory REAL" && p.keys[k] != "planning_time REAL")
+                    if (p.keys[k] != "time REAL" && p.keys[k] != "memory REAL" && !isWallClock(p.keys[k]))
                         lines.push_back(p.name + " " + std::to_string(r) + " " + p.keys[k] + "=" + p.runs[r][k]);
         }
         return lines;
@@ -401,7 +408,9 @@ namespace
             auto p = runProperties(r);
             p.erase("time REAL");
             p.erase("memory REAL");
-            p.erase("planning_time REAL");
+            for (const fleet::MetricDefinition &d : fleet::metricTable())
+                if (!d.reproducible)
+                    p.erase(d.logKey());
             std::string line = r.policy;
             for (const auto &kv : p)
                 line += ";" + kv.first + "=" + kv.second;

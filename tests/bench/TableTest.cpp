@@ -83,7 +83,7 @@ TEST(Table, MarkdownHasOneRowPerMetricAndOneColumnPerPolicy)
     crashed.offlineOptimum = 5;
     const std::vector<std::string> policies = {"p1", "p2"};
     const auto rows = tableRows(policies, {a, b, c, crashed}, false);
-    ASSERT_EQ(rows.size(), 13u);
+    ASSERT_EQ(rows.size(), 16u);
     EXPECT_EQ(rows[0].label, "Tasks Completed");
     EXPECT_EQ(rows[0].perPolicy[0], (std::vector<double>{2, 4}));
     EXPECT_EQ(rows[0].perPolicy[1], (std::vector<double>{5}));
@@ -91,13 +91,15 @@ TEST(Table, MarkdownHasOneRowPerMetricAndOneColumnPerPolicy)
     EXPECT_EQ(rows[7].perPolicy[0], (std::vector<double>{120}));
     EXPECT_EQ(rows[9].label, "Obstacle contacts (reverted steps)");
     EXPECT_EQ(rows[10].label, "Planner fallbacks (events)");
-    EXPECT_EQ(rows[11].label, "Offline optimum");
-    EXPECT_EQ(rows[11].perPolicy[0], (std::vector<double>{20, 40}));
-    EXPECT_TRUE(rows[11].perPolicy[1].empty());
-    EXPECT_EQ(rows[12].label, "Fraction of optimum");
-    EXPECT_EQ(rows[12].perPolicy[0], (std::vector<double>{0.5, 0.75}));
-    EXPECT_TRUE(rows[12].perPolicy[1].empty());
-    EXPECT_EQ(tableRows(policies, {a}, true).size(), 14u);
+    EXPECT_EQ(rows[11].label, "Throughput (tasks/min)");
+    EXPECT_EQ(rows[13].label, "Open tasks at end");
+    EXPECT_EQ(rows[14].label, "Offline optimum");
+    EXPECT_EQ(rows[14].perPolicy[0], (std::vector<double>{20, 40}));
+    EXPECT_TRUE(rows[14].perPolicy[1].empty());
+    EXPECT_EQ(rows[15].label, "Fraction of optimum");
+    EXPECT_EQ(rows[15].perPolicy[0], (std::vector<double>{0.5, 0.75}));
+    EXPECT_TRUE(rows[15].perPolicy[1].empty());
+    EXPECT_EQ(tableRows(policies, {a}, true).size(), 21u);  // + planning time, per event (3), real-time factor
 
     const std::string md = benchmarkTable("T", policies, {a, b, c, crashed}, false);
     // mean 3, s = sqrt(2), half = 12.7062047 * sqrt(2) / sqrt(2) = 12.706

@@ -87,6 +87,10 @@ TEST(Episode, HandBuiltEpisodeMetricsMatchHandComputation)
     EXPECT_EQ(m.finishStep, 49);
     EXPECT_NEAR(m.utilityPerDistance, 10.0 / 3.8, 1e-9);
     EXPECT_NEAR(m.utilityPerStep, 10.0 / 49, 1e-12);
+    // 49 steps of 0.1 s are 4.9 / 60 simulated minutes; every task is resolved, none open.
+    EXPECT_NEAR(m.throughputPerMinute, 1 / (4.9 / 60), 1e-9);
+    EXPECT_NEAR(m.utilityPerMinute, 10 / (4.9 / 60), 1e-9);
+    EXPECT_EQ(m.openTasksAtEnd, 0);
     // Task 1 (deadline 2, duration 1) can no longer finish once t > 1: expired, a deadline miss.
     EXPECT_EQ(m.deadlineMisses, 1);
     EXPECT_EQ(r.taskStatus[1], fleet::TaskStatus::Expired);
