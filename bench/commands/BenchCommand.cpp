@@ -315,7 +315,6 @@ namespace fleet
 
             plugins.load();
             const PolicyOptions policyOptions = components.parse();
-            const auto baseProperties = options.experimentProperties;
             std::ostringstream tables, scale;
             for (const int robots : robotCounts)
             {
@@ -323,9 +322,6 @@ namespace fleet
                 const Scenario scenario = scenarioOptions.load();
                 if (scale.tellp() == 0 && robots > 0)
                     scale << scaleHeader(scenario.name, timing);
-                options.experimentProperties = baseProperties;
-                if (robots > 0)
-                    options.experimentProperties.push_back({"robots INTEGER", std::to_string(robots)});
                 options.logPath = campaignLog(log, robots, robotCounts.size() > 1);
                 std::vector<BenchmarkRun> runs;
                 std::vector<std::string> names;
