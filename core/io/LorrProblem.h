@@ -16,9 +16,9 @@ namespace fleet
         row 0 the map's first line (fleet's y = row, x = column). Paths in the JSON are relative to its folder. */
     struct LorrProblem
     {
-        std::string source;    ///< the problem JSON
-        std::string mapFile;   ///< resolved path of the map
-        int teamSize{0};       ///< robots of the problem (the first teamSize agents)
+        std::string source;   ///< the problem JSON
+        std::string mapFile;  ///< resolved path of the map
+        int teamSize{0};      ///< robots of the problem (the first teamSize agents)
         double numTasksReveal{1.0};
         std::vector<int> agents;              ///< start cell index per agent, in file order
         std::vector<std::vector<int>> tasks;  ///< per task its errand cell indices, in the order they are done

@@ -130,10 +130,9 @@ TEST(Lifelong, EpisodeRunsTheHorizonAndCountsOpenTasksAndThroughput)
 
 TEST(Lifelong, PlanningTimeStatisticsAreThoseOfTheEvents)
 {
-    const fleet::World w =
-        fleet::buildWorld(streamScenario("    horizon: 20\n    arrivals: {times: [1, 2, 3, 4, 5, 6, 7]}\n",
-                                         "  slack: [1000, 1000]\n"),
-                          1);
+    const fleet::World w = fleet::buildWorld(
+        streamScenario("    horizon: 20\n    arrivals: {times: [1, 2, 3, 4, 5, 6, 7]}\n", "  slack: [1000, 1000]\n"),
+        1);
     Idle idle;
     const auto r = fleet::runEpisode(w, idle);
     const auto &m = r.metrics;
@@ -185,7 +184,8 @@ TEST(Lifelong, BadStreamsAreLocatedErrors)
         {"s.yaml:5", "tasks.stream.zones[0]", "no zone 'nowhere'"});
     expectInputError([] { parse("tasks:\n  zones:\n    a: [[1, 1, 0, 1]]\n"); }, {"s.yaml:3", "tasks.zones.a[0]"});
     expectInputError(
-        [] { parse("tasks:\n  stream:\n    horizon: 10\n    arrivals: {poisson: 1}\n  zones:\n    a: [[1, 1, 2, 2]]\n"); },
+        []
+        { parse("tasks:\n  stream:\n    horizon: 10\n    arrivals: {poisson: 1}\n  zones:\n    a: [[1, 1, 2, 2]]\n"); },
         {"tasks.zones", "no zone is named"});
     // A zone entirely inside shelves or walls has no cell to draw from.
     expectInputError(

@@ -129,10 +129,10 @@ TEST(LorrProblem, TasksAreRevealedInFileOrderKeepingThePoolFull)
 TEST(LorrProblem, ResolvedTasksRevealTheNextInOrder)
 {
     // Pool of 1 (numTasksReveal 0.5 x 2 robots); a task that is resolved makes room for the next one.
-    const std::string problem = writeProblem(
-        "next", "2\n0\n14\n", "3\n4\n10\n2\n",
-        "{\"mapFile\": \"tiny.map\", \"agentFile\": \"tiny.agents\", \"taskFile\": \"tiny.tasks\", "
-        "\"teamSize\": 2, \"numTasksReveal\": 0.5}");
+    const std::string problem =
+        writeProblem("next", "2\n0\n14\n", "3\n4\n10\n2\n",
+                     "{\"mapFile\": \"tiny.map\", \"agentFile\": \"tiny.agents\", \"taskFile\": \"tiny.tasks\", "
+                     "\"teamSize\": 2, \"numTasksReveal\": 0.5}");
     fleet::Scenario sc = fleet::parseScenario(scenarioText(problem), "s.yaml", ".");
     fleet::World w = fleet::buildWorld(sc, 1);
     ASSERT_EQ(w.revealPool, 1);
@@ -177,17 +177,14 @@ TEST(LorrProblem, MalformedFilesAreLocatedErrors)
     expectInputError([&] { fleet::parseScenario("map:\n  lorr: " + ok + "\n", "s.yaml", "."); },
                      {"s.yaml", "tasks.stream", "League of Robot Runners"});
     expectInputError(
-        [&]
-        {
-            fleet::parseScenario("map:\n  lorr: " + ok + "\nrobots:\n  starts: [[0.5, 0.5, 0]]\n", "s.yaml", ".");
-        },
+        [&] { fleet::parseScenario("map:\n  lorr: " + ok + "\nrobots:\n  starts: [[0.5, 0.5, 0]]\n", "s.yaml", "."); },
         {"s.yaml:4", "robots.starts"});
     expectInputError(
         [&]
         {
             fleet::parseScenario(
-                "map:\n  lorr: " + ok + "\ntasks:\n  stream:\n    horizon: 10\n    arrivals: {poisson: 1}\n",
-                "s.yaml", ".");
+                "map:\n  lorr: " + ok + "\ntasks:\n  stream:\n    horizon: 10\n    arrivals: {poisson: 1}\n", "s.yaml",
+                ".");
         },
         {"s.yaml:6", "tasks.stream.arrivals", "League of Robot Runners"});
 }
