@@ -543,11 +543,14 @@ namespace fleet
             void countSeparations()
             {
                 const std::size_t n = robots_.size();
+                const double d = sc_.limits.deltaMin;
                 for (std::size_t a = 0; a < n; ++a)
                     for (std::size_t b = a + 1; b < n; ++b)
                     {
-                        const bool close = std::hypot(robots_[a].truth.x - robots_[b].truth.x,
-                                                      robots_[a].truth.y - robots_[b].truth.y) < sc_.limits.deltaMin;
+                        const double dx = robots_[a].truth.x - robots_[b].truth.x;
+                        const double dy = robots_[a].truth.y - robots_[b].truth.y;
+                        // hypot(dx, dy) >= max(|dx|, |dy|) exactly, so the cheap test decides the far pairs alike.
+                        const bool close = std::abs(dx) < d && std::abs(dy) < d && std::hypot(dx, dy) < d;
                         const std::size_t key = a * n + b;
                         if (close)
                         {
