@@ -49,12 +49,21 @@ namespace fleet
                 d.reproducible = false;
                 return *this;
             }
+            /** Older logs name the metric \e key. */
+            Row &formerly(const char *key)
+            {
+                d.formerKey = key;
+                return *this;
+            }
             Row &outOfTaskCount()
             {
                 d.outOfTaskCount = true;
                 return *this;
             }
         };
+
+        /** Absent text of metrics that logs written before them lack (NULL there, not 0). */
+        constexpr const char *kNotInOlderLogs = "- (not recorded)";
 
         std::vector<MetricDefinition> build()
         {
@@ -80,7 +89,8 @@ namespace fleet
                 Row(&M::deadlineMisses, "deadline_misses", "tasks", "deadline misses").table("Deadline misses", 2),
                 Row(&M::tasksFailed, "tasks_failed", "tasks", "failed services (success draw)"),
                 Row(&M::obstacleHits, "obstacle_contacts", "steps", "obstacle contacts (steps)")
-                    .table("Obstacle contacts (reverted steps)", 2),
+                    .table("Obstacle contacts (reverted steps)", 2)
+                    .formerly("obstacle_hits"),
                 Row(&M::replans, "replans", "events", "replanning events"),
                 Row(&M::plannerFallbacks, "planner_fallbacks", "events", "planner fallbacks")
                     .table("Planner fallbacks (events)", 2),
@@ -88,25 +98,32 @@ namespace fleet
                 Row(&M::headingRmse, "heading_rmse", "rad", "heading RMSE (rad)", 4),
                 Row(&M::meanNees, "mean_nees", "", "mean NEES (3-D)", 3).absent("- (estimation off)"),
                 Row(&M::throughputPerMinute, "throughput_per_minute", "tasks per minute", "throughput (tasks / min)", 3)
-                    .table("Throughput (tasks/min)", 3),
+                    .table("Throughput (tasks/min)", 3)
+                    .absent(kNotInOlderLogs),
                 Row(&M::utilityPerMinute, "utility_per_minute", "utility per minute", "utility / min", 2)
-                    .table("Utility/min", 2),
+                    .table("Utility/min", 2)
+                    .absent(kNotInOlderLogs),
                 Row(&M::openTasksAtEnd, "open_tasks_at_end", "tasks", "tasks open at the end")
-                    .table("Open tasks at end", 2),
+                    .table("Open tasks at end", 2)
+                    .absent(kNotInOlderLogs),
                 Row(&M::planningTime, "planning_time", "s", "planning time (s)", 4)
                     .table("Planning time (s)", 4)
                     .wallClock(),
                 Row(&M::planningTimeMean, "planning_time_mean", "s", "planning / event, mean (s)", 5)
                     .table("Planning time/event, mean (s)", 5)
+                    .absent(kNotInOlderLogs)
                     .wallClock(),
                 Row(&M::planningTimeP95, "planning_time_p95", "s", "planning / event, p95 (s)", 5)
                     .table("Planning time/event, p95 (s)", 5)
+                    .absent(kNotInOlderLogs)
                     .wallClock(),
                 Row(&M::planningTimeMax, "planning_time_max", "s", "planning / event, max (s)", 5)
                     .table("Planning time/event, max (s)", 5)
+                    .absent(kNotInOlderLogs)
                     .wallClock(),
                 Row(&M::realtimeFactor, "realtime_factor", "simulated s per wall s", "real-time factor", 2)
                     .table("Real-time factor", 2)
+                    .absent(kNotInOlderLogs)
                     .wallClock(),
             };
             std::vector<MetricDefinition> table;
@@ -119,6 +136,11 @@ namespace fleet
     std::string MetricDefinition::logKey() const
     {
         return key + (type == MetricType::Integer ? " INTEGER" : " REAL");
+    }
+
+    std::string MetricDefinition::formerLogKey() const
+    {
+        return formerKey.empty() ? std::string() : formerKey + (type == MetricType::Integer ? " INTEGER" : " REAL");
     }
 
     double MetricDefinition::value(const EpisodeMetrics &m) const

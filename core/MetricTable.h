@@ -25,7 +25,8 @@ namespace fleet
         value is NULL in the log, left out of Table I, and printed as \e absentText in the text table. */
     struct MetricDefinition
     {
-        std::string key;  ///< JSON key and log property name: "total_utility"
+        std::string key;        ///< JSON key and log property name: "total_utility"
+        std::string formerKey;  ///< the name older logs use for the same metric (read back as this one); may be empty
         MetricType type{MetricType::Real};
         std::string unit;            ///< unit of the value (box-plot axis): "utility"
         std::string runLabel;        ///< row of `fleet run`'s text table: "total utility (U_tot)"
@@ -40,6 +41,8 @@ namespace fleet
 
         /** \brief "total_utility REAL": the property name and type of the benchmark log. */
         std::string logKey() const;
+        /** \brief The same for formerKey (empty when there is none). */
+        std::string formerLogKey() const;
         /** \brief Whether the metric can be absent (absentText is set). */
         bool optional() const
         {

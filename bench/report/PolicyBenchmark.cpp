@@ -157,7 +157,11 @@ namespace fleet
         {
             std::map<std::string, const MetricDefinition *> byKey;
             for (const MetricDefinition &d : metricTable())
+            {
                 byKey[d.logKey()] = &d;
+                if (!d.formerKey.empty())
+                    byKey[d.formerLogKey()] = &d;
+            }
             return byKey;
         }();
         BenchmarkRun r;
