@@ -113,6 +113,13 @@ namespace fleet
             (void)snapshot;
             return true;
         }
+        /** \brief Execution feedback: \e robot has reached waypoint \e index of its current plan (its belief came
+            within the waypoint tolerance of it). Called once per waypoint reached, the last one included. */
+        virtual void reached(int robot, std::size_t index)
+        {
+            (void)robot;
+            (void)index;
+        }
     };
 }  // namespace fleet
 

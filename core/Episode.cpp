@@ -73,6 +73,7 @@ namespace fleet
             double gateWait{0.0};
             bool gateReported{false};
             bool deviationReported{false};
+            long reported{-1};            // the last waypoint whose arrival was reported to the coordinator
             int blockedSteps{0};          // consecutive steps whose translation was reverted
             std::optional<Vec2> backOff;  // cell centre the robot retreats to after bumping into an obstacle
         };
@@ -253,6 +254,7 @@ namespace fleet
                     r.plan.waypoints.empty() && r.view.task < 0 ? RobotActivity::Idle : RobotActivity::Moving;
                 r.segmentStart = {r.view.belief.mean.x(), r.view.belief.mean.y()};
                 r.deviationReported = false;
+                r.reported = -1;
                 r.gateReported = false;
                 r.gateWait = 0.0;
                 if (options_.record)
@@ -277,10 +279,17 @@ namespace fleet
                     return {};
                 auto &wps = r.plan.waypoints;
                 // Skip waypoints already reached (all but the last), keeping the execution gates.
-                while (r.view.waypoint + 1 < wps.size() &&
+                while (r.view.waypoint < wps.size() &&
                        std::hypot(wps[r.view.waypoint].x - belief.x, wps[r.view.waypoint].y - belief.y) <
                            sc_.controller.waypointTolerance)
                 {
+                    if (r.reported != static_cast<long>(r.view.waypoint))
+                    {
+                        r.reported = static_cast<long>(r.view.waypoint);
+                        coordinator_.reached(i, r.view.waypoint);
+                    }
+                    if (r.view.waypoint + 1 >= wps.size())
+                        break;
                     if (!gateOpen(i, r.view.waypoint + 1, step, t))
                         return {};
                     r.segmentStart = wps[r.view.waypoint];

@@ -9,7 +9,6 @@
 #include "allocation/AllocationProblem.h"
 #include "allocation/AllocatorRegistry.h"
 #include "allocation/io/InstanceYaml.h"
-#include "allocation/policies/GreedyPolicy.h"
 #include "core/Error.h"
 #include "planners/mapf/MapfInstance.h"
 #include "planners/mapf/MapfSetup.h"
@@ -61,9 +60,6 @@ namespace fleet
             }
             return status.asString();
         }
-
-        /** Beyond delta_min, how far another robot must be from a cell's centre before a robot enters it. */
-        constexpr double kClearanceMargin = 0.05;
 
         /** True when the timed cell paths (one cell per step) put two robots in one cell at one step or swap two
             robots across an edge. A robot stays on its last cell for \e hold[i] steps after its path ends. */
@@ -131,6 +127,10 @@ namespace fleet
         source_ = PlanSource();
         fallbacks_ = 0;
         cellRepairs_ = 0;
+        offPlanStarts_ = 0;
+        cyclicPlans_ = 0;
+        graph_ = execution::ActionDependencyGraph();
+        offset_.clear();
         // The parameters must suit the planner: try them once on a one-robot problem of this world.
         if (!plannerParams_.empty() && world.planning.freeCount() > 0)
         {
@@ -151,7 +151,34 @@ namespace fleet
                                                        "policy.travel_uncertainty");
     }
 
-    std::vector<CoordinatedPolicy::Goal> CoordinatedPolicy::chooseGoals(const Snapshot &snap)
+    std::vector<Cell> CoordinatedPolicy::committedStarts(const Snapshot &snap,
+                                                         std::vector<std::optional<Cell>> &leaving)
+    {
+        std::vector<Cell> starts(snap.robots.size());
+        leaving.assign(snap.robots.size(), std::nullopt);
+        for (std::size_t i = 0; i < snap.robots.size(); ++i)
+        {
+            const Vec2 belief{snap.robots[i].belief.mean.x(), snap.robots[i].belief.mean.y()};
+            starts[i] = nearestFreeCell(world_->planning, belief);
+            if (i >= graph_.robotCount())
+                continue;  // the first plan: from the cells of the beliefs
+            const int r = static_cast<int>(i);
+            const Cell committed = graph_.committedCell(r);
+            const Vec2 c = cellCentre(committed);
+            if (std::hypot(belief.x - c.x, belief.y - c.y) > 1.0)
+            {
+                ++offPlanStarts_;
+                continue;
+            }
+            starts[i] = committed;
+            if (graph_.inFlight(r))
+                leaving[i] = graph_.route(r)[graph_.started(r) - 1];
+        }
+        return starts;
+    }
+
+    std::vector<CoordinatedPolicy::Goal> CoordinatedPolicy::chooseGoals(const Snapshot &snap,
+                                                                        const std::vector<Cell> &starts)
     {
         const double v = world_->scenario.limits.nominalSpeed;
         std::vector<Goal> goals(snap.robots.size());
@@ -159,7 +186,7 @@ namespace fleet
         {
             const RobotView &r = snap.robots[i];
             Goal &g = goals[i];
-            g.start = nearestFreeCell(world_->planning, {r.belief.mean.x(), r.belief.mean.y()});
+            g.start = starts[i];
             g.goal = g.start;
             if (r.task < 0)
                 continue;
@@ -348,7 +375,6 @@ namespace fleet
                     regionPaths_[i].push_back(std::move(regionPath));
             }
             plannedRegions_ = pmcbs->getRegionGraph();
-            useRegionGate_ = true;
         }
         else
         {
@@ -408,15 +434,18 @@ namespace fleet
 
     std::vector<std::optional<RobotPlan>> CoordinatedPolicy::plan(const Snapshot &snap)
     {
-        const std::vector<Goal> goals = chooseGoals(snap);
+        std::vector<std::optional<Cell>> leaving;
+        const std::vector<Cell> starts = committedStarts(snap, leaving);
+        const std::vector<Goal> goals = chooseGoals(snap, starts);
         const std::size_t n = goals.size();
         std::vector<std::vector<Cell>> routes(n);
         std::vector<std::vector<int>> steps(n);
-        useRegionGate_ = false;
         if (!planJointly(goals, routes, steps))
             planIndependently(goals, routes, steps);
 
         std::vector<std::optional<RobotPlan>> out(n);
+        std::vector<int> started(n, 0);
+        offset_.assign(n, 0);
         const double v = world_->scenario.limits.nominalSpeed;
         for (std::size_t i = 0; i < n; ++i)
         {
@@ -426,61 +455,45 @@ namespace fleet
                 steps[i].assign(1, 0);
                 continue;
             }
-            RobotPlan p = planAlongCells(routes[i], goals[i].park ? -1 : goals[i].task);
-            for (std::size_t k = routes[i].size() > 1 ? 1 : 0; k < routes[i].size(); ++k)
-                p.times.push_back(snap.time + steps[i][k] / v);
+            if (leaving[i])
+            {
+                // The move under way stays: the route starts with the cell being left, ordered before any visit.
+                routes[i].insert(routes[i].begin(), *leaving[i]);
+                steps[i].insert(steps[i].begin(), -1);
+                started[i] = 1;
+                offset_[i] = 1;
+            }
+            RobotPlan p;
+            p.task = goals[i].park ? -1 : goals[i].task;
+            p.cells = routes[i];
+            // Waypoint 0 is the centre of the cell the robot is committed to, then the route's cells.
+            for (std::size_t k = offset_[i]; k < routes[i].size(); ++k)
+            {
+                p.waypoints.push_back(cellCentre(routes[i][k]));
+                p.times.push_back(snap.time + std::max(0, steps[i][k]) / v);
+            }
             out[i] = std::move(p);
         }
-        routes_ = routes;
-        const OccupancyGrid *grid = &world_->planning;
-        cellGate_.setPlans(
-            routes, steps, [grid](const Cell &c) { return grid->index(c); },
-            std::vector<int>(static_cast<std::size_t>(grid->cellCount()), 1));
-        if (useRegionGate_)
-        {
-            std::vector<int> capacity;
-            for (const auto &r : plannedRegions_->regions())
-                capacity.push_back(r.capacity);
-            const planners::RegionGraph *graph = plannedRegions_.get();
-            regionGate_.setPlans(
-                routes, steps, [graph](const Cell &c) { return graph->regionOf(c); }, capacity);
-        }
+        graph_.build(std::move(routes), steps, started);
+        if (!graph_.acyclic())
+            ++cyclicPlans_;
         return out;
     }
 
-    bool CoordinatedPolicy::clearOfOthers(int robot, std::size_t index, const Snapshot &snap) const
+    bool CoordinatedPolicy::mayProceed(int robot, std::size_t index, const Snapshot &)
     {
-        // The plan's order assumes every robot sits in one cell; a robot caught between two cells by a new plan
-        // still covers the edge of the other one while it returns to its start cell's centre. Entering a cell is
-        // therefore also held while another robot's belief is within delta_min (plus a margin for the
-        // entering robot's tracking error) of the cell's centre.
-        if (static_cast<std::size_t>(robot) >= routes_.size())
+        if (static_cast<std::size_t>(robot) >= graph_.robotCount())
             return true;  // no plan of this policy yet
-        const auto &route = routes_[static_cast<std::size_t>(robot)];
-        const std::size_t k = index + (route.size() > 1 ? 1 : 0);
-        if (k >= route.size())
-            return true;
-        const Vec2 c = cellCentre(route[k]);
-        const double clearance = world_->scenario.limits.deltaMin + kClearanceMargin;
-        for (std::size_t j = 0; j < snap.robots.size(); ++j)
-            if (static_cast<int>(j) != robot &&
-                std::hypot(snap.robots[j].belief.mean.x() - c.x, snap.robots[j].belief.mean.y() - c.y) < clearance)
-                return false;
-        return true;
+        const std::size_t k = index + offset_[static_cast<std::size_t>(robot)];
+        return k == 0 || graph_.tryStart(robot, k - 1);  // k = 0: the centre of the cell it holds
     }
 
-    bool CoordinatedPolicy::mayProceed(int robot, std::size_t index, const Snapshot &snap)
+    void CoordinatedPolicy::reached(int robot, std::size_t index)
     {
-        std::vector<std::size_t> progress;
-        progress.reserve(snap.robots.size());
-        for (const RobotView &r : snap.robots)
-            progress.push_back(r.waypoint);
-        if (!clearOfOthers(robot, index, snap) || !cellGate_.admits(robot, index, progress) ||
-            (useRegionGate_ && !regionGate_.admits(robot, index, progress)))
-            return false;
-        cellGate_.grant(robot, index);
-        if (useRegionGate_)
-            regionGate_.grant(robot, index);
-        return true;
+        if (static_cast<std::size_t>(robot) >= graph_.robotCount())
+            return;
+        const std::size_t k = index + offset_[static_cast<std::size_t>(robot)];
+        if (k > 0 && k - 1 < graph_.started(robot))
+            graph_.complete(robot, k - 1);
     }
 }  // namespace fleet

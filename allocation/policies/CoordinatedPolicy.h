@@ -3,10 +3,11 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "allocation/Allocator.h"
-#include "allocation/policies/ExecutionGate.h"
+#include "allocation/execution/ActionDependencyGraph.h"
 #include "core/ComponentSpec.h"
 #include "core/Coordinator.h"
 #include "planners/regions/RegionGraph.h"
@@ -15,21 +16,27 @@ namespace fleet
 {
     /** \brief The paper's full stack (eq. 21): allocation (SCoBA, or the paper's ratio rule) -> conflict-free
         planning by a registered joint planner (PlannerRegistry; PM-CBS on the topometric region graph with its
-        grid refinement by default) -> execution that keeps the plan's order of entry into regions (or cells).
+        grid refinement by default) -> execution through the action dependency graph of the plan
+        (execution::ActionDependencyGraph, Hönig et al. RA-L 2019).
 
         At every replanning event: tasks held by robots stay theirs (committed when the robot departed); the open
         tasks are allocated among the robots from where and when each will be free; every free robot takes the
         first task of its allocated plan; robots without work park in the nearest free cell of an open region.
-        Then all robots are planned jointly from the cells of their beliefs by the OMPL planner named at
-        construction (with plannerParams()), and the execution gate is reset to the new plan. PMCBS gets each
-        robot's service, deadline and utility (robots leave their goals after the service); any other joint
-        planner plans the MAPF instance (goals held). The fallback rules (docs/run.md, "Which planner planned"):
-        an invalid instance (two beliefs in one cell, two robots sent to one cell), a planner timeout or failure,
-        or a plan that fails the policy's cell check make every robot follow an independent path of the OMPL
-        GridAStar planner, which the cell gate still keeps apart; lastPlanSource() names the planner that produced
-        the plan and the fallback. On top of the plan's order, a robot enters a cell only when no other robot's
-        belief is within delta_min of the cell's centre. The allocation plans with late-leg travel-time
-        uncertainty (executed legs include turns and gate waits), or the scenario's `policy.travel_uncertainty`. */
+        Then all robots are planned jointly by the OMPL planner named at construction (with plannerParams()) from
+        the cells they are committed to: what the previous plan's graph allowed stays (a robot between two cells
+        finishes its move and is planned from the cell it enters, still holding the cell it leaves until it is
+        there); a robot without a previous plan, or whose belief is more than a cell from its committed cell (a
+        counted event, offPlanStarts()), starts from the cell of its belief. PMCBS gets each robot's service,
+        deadline and utility (robots leave their goals after the service); any other joint planner plans the MAPF
+        instance (goals held). The fallback rules (docs/run.md, "Which planner planned"): an invalid instance (two
+        robots in one cell, two robots sent to one cell), a planner timeout or failure, or a plan that fails the
+        policy's cell check make every robot follow an independent path of the OMPL GridAStar planner;
+        lastPlanSource() names the planner that produced the plan and the fallback. Every plan, the fallback's
+        included, is executed through its action dependency graph: a robot starts a move into a cell only when
+        its own previous move and the move out of that cell of the robot planned there before it have completed
+        (mayProceed(), with completions from reached()), so no two robots are ever in one cell whatever the
+        timing. The allocation plans with late-leg travel-time uncertainty (executed legs include turns and waits
+        for other robots), or the scenario's `policy.travel_uncertainty`. */
     class CoordinatedPolicy : public Coordinator
     {
     public:
@@ -56,7 +63,30 @@ namespace fleet
         }
         void reset(const World &world) override;
         std::vector<std::optional<RobotPlan>> plan(const Snapshot &snapshot) override;
+        /** \brief Waypoint \e index of a plan is the centre of route cell index + offset (offset 1 for a robot
+            that was between two cells when planned, 0 otherwise): true when the move into it has started or the
+            action dependency graph lets it start now (it then starts). */
         bool mayProceed(int robot, std::size_t index, const Snapshot &snapshot) override;
+        /** \brief Completes the move into waypoint \e index in the action dependency graph. */
+        void reached(int robot, std::size_t index) override;
+
+        /** \brief The action dependency graph of the current plan (routes start with each robot's committed
+            cell, or the cell it is leaving). */
+        const execution::ActionDependencyGraph &dependencyGraph() const
+        {
+            return graph_;
+        }
+        /** \brief Robots planned from the cell of their belief because it was more than a cell from the cell the
+            previous plan committed them to. */
+        int offPlanStarts() const
+        {
+            return offPlanStarts_;
+        }
+        /** \brief Plans whose action dependency graph has a cycle (robots on it wait for the next plan). */
+        int cyclicPlans() const
+        {
+            return cyclicPlans_;
+        }
 
         /** \brief The allocator, created through the allocator registry with its parameters. */
         const allocation::Allocator &allocator() const
@@ -115,7 +145,9 @@ namespace fleet
             double utility{0.0};
         };
 
-        std::vector<Goal> chooseGoals(const Snapshot &snapshot);
+        std::vector<Goal> chooseGoals(const Snapshot &snapshot, const std::vector<Cell> &starts);
+        /** \brief Per robot, the cell it is planned from; \e leaving[r] is set for a robot between two cells. */
+        std::vector<Cell> committedStarts(const Snapshot &snapshot, std::vector<std::optional<Cell>> &leaving);
         void allocateOpenTasks(const Snapshot &snapshot, std::vector<Goal> &goals);
         Cell parkingCell(const Cell &from, const std::vector<Cell> &taken) const;
         /** \brief Plans all robots with the named joint planner; false (source_.fallback says why) when a fallback
@@ -133,12 +165,11 @@ namespace fleet
         PlanSource source_;
         std::unique_ptr<planners::RegionGraph> regions_;               ///< segmentation for the parking rule
         std::shared_ptr<const planners::RegionGraph> plannedRegions_;  ///< the last PM-CBS plan's graph
-        bool clearOfOthers(int robot, std::size_t index, const Snapshot &snapshot) const;
 
-        std::vector<std::vector<Cell>> routes_;  ///< the current plan's cells per robot (start cell first)
-        ExecutionGate cellGate_;                 ///< one robot per cell, in the plan's order
-        ExecutionGate regionGate_;  ///< region capacities, in the plan's order (when the region plan is executed)
-        bool useRegionGate_{false};
+        execution::ActionDependencyGraph graph_;  ///< the current plan's moves and their dependencies
+        std::vector<std::size_t> offset_;         ///< per robot: route index of waypoint 0
+        int offPlanStarts_{0};
+        int cyclicPlans_{0};
         int fallbacks_{0};
         int cellRepairs_{0};
         std::vector<std::vector<std::vector<int>>> regionPaths_;

@@ -1,5 +1,5 @@
-// The coordinated policy's execution gate holds a robot out of a cell while another robot's belief is still
-// within delta_min of the cell's centre, whatever the plan's order says.
+// The coordinated policy: its plans, fallbacks and travel-time model, and execution through the action
+// dependency graph (a robot between two cells at a replan is planned from the cell it enters).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -85,25 +85,6 @@ namespace
         return s;
     }
 }  // namespace
-
-TEST(CoordinatedPolicy, EntryWaitsUntilNoOtherRobotIsWithinDeltaMinOfTheCell)
-{
-    const fleet::World w = pocketWorld();
-    fleet::CoordinatedPolicy policy("scoba-cbs", {"scoba", {}}, {"PMCBS", {}});
-    policy.reset(w);
-    const auto plans = policy.plan(snapshotAt(w, {{1.5, 1.5}, {3.5, 2.5}}));
-    ASSERT_TRUE(plans[0].has_value());
-    ASSERT_GE(plans[0]->waypoints.size(), 4u);
-    EXPECT_DOUBLE_EQ(plans[0]->waypoints[1].x, 3.5);  // waypoint 1 is the corridor cell below the pocket
-    EXPECT_DOUBLE_EQ(plans[0]->waypoints[1].y, 1.5);
-    // Robot 0 is granted (2, 1). Robot 1, by the plan in its pocket, has slid to (3.5, 2.1): 0.6 from the centre
-    // of (3, 1), less than delta_min = 0.8 + 0.05, so robot 0 must not enter (3, 1) ...
-    EXPECT_TRUE(policy.mayProceed(0, 0, snapshotAt(w, {{1.5, 1.5}, {3.5, 2.5}})));
-    EXPECT_FALSE(policy.mayProceed(0, 1, snapshotAt(w, {{2.5, 1.5}, {3.5, 2.1}})));
-    EXPECT_FALSE(policy.mayProceed(0, 1, snapshotAt(w, {{2.5, 1.5}, {3.5, 2.3}})));  // 0.8 < 0.85
-    // ... until it is back near its cell's centre (1.0 away).
-    EXPECT_TRUE(policy.mayProceed(0, 1, snapshotAt(w, {{2.5, 1.5}, {3.5, 2.45}})));
-}
 
 TEST(CoordinatedPolicy, TravelUncertaintyComesFromThePolicySection)
 {
