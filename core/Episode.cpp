@@ -73,6 +73,7 @@ namespace fleet
             double gateWait{0.0};
             bool gateReported{false};
             bool deviationReported{false};
+            double settledAt{0.0};        // the belief is trusted for steering from this time on
             long reported{-1};            // the last waypoint whose arrival was reported to the coordinator
             int blockedSteps{0};          // consecutive steps whose translation was reverted
             std::optional<Vec2> backOff;  // cell centre the robot retreats to after bumping into an obstacle
@@ -276,6 +277,11 @@ namespace fleet
                     return {};
                 }
                 if (r.view.activity == RobotActivity::Idle)
+                    return {};
+                // An uncertain belief: keep still (waypoints count as reached only when it is trusted again).
+                if (positionStd(r.view.belief.covariance) > kMaxSteeringStd)
+                    r.settledAt = t + kSteeringSettleTime;
+                if (t < r.settledAt)
                     return {};
                 auto &wps = r.plan.waypoints;
                 // Skip waypoints already reached (all but the last), keeping the execution gates.

@@ -27,4 +27,11 @@ namespace fleet
             v = 0.0;
         return saturate({v, gains.kOmega * alpha}, limits);
     }
+
+    double positionStd(const Eigen::Matrix3d &covariance)
+    {
+        const double a = covariance(0, 0), b = covariance(0, 1), d = covariance(1, 1);
+        const double largest = 0.5 * (a + d) + std::sqrt(0.25 * (a - d) * (a - d) + b * b);
+        return std::sqrt(std::max(0.0, largest));
+    }
 }  // namespace fleet
