@@ -466,11 +466,13 @@ namespace fleet
             RobotPlan p;
             p.task = goals[i].park ? -1 : goals[i].task;
             p.cells = routes[i];
-            // Waypoint 0 is the centre of the cell the robot is committed to, then the route's cells.
-            for (std::size_t k = offset_[i]; k < routes[i].size(); ++k)
+            // Waypoint 0 is the centre of the cell the robot is committed to, then the route's cells; one planned
+            // time per cell (the cell being left: one step before the plan).
+            for (std::size_t k = 0; k < routes[i].size(); ++k)
             {
-                p.waypoints.push_back(cellCentre(routes[i][k]));
-                p.times.push_back(snap.time + std::max(0, steps[i][k]) / v);
+                if (k >= offset_[i])
+                    p.waypoints.push_back(cellCentre(routes[i][k]));
+                p.times.push_back(snap.time + steps[i][k] / v);
             }
             out[i] = std::move(p);
         }

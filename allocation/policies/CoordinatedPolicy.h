@@ -62,6 +62,8 @@ namespace fleet
             return name_;
         }
         void reset(const World &world) override;
+        /** \brief Plans every robot not in service: RobotPlan::cells is its route (the cell being left first for a
+            robot between two cells), RobotPlan::times the planned time of reaching each of those cells. */
         std::vector<std::optional<RobotPlan>> plan(const Snapshot &snapshot) override;
         /** \brief Waypoint \e index of a plan is the centre of route cell index + offset (offset 1 for a robot
             that was between two cells when planned, 0 otherwise): true when the move into it has started or the

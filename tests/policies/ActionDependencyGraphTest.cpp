@@ -63,15 +63,15 @@ namespace
     }
 
     /** Drops waits: the cells a robot visits and the step it reaches each. */
-    void compress(const std::vector<Cell> &timed, std::vector<Cell> &cells, std::vector<int> &steps)
+    void compress(const std::vector<Cell> &timed, std::vector<Cell> &cells, std::vector<double> &steps)
     {
         cells.assign(1, timed[0]);
-        steps.assign(1, 0);
+        steps.assign(1, 0.0);
         for (std::size_t t = 1; t < timed.size(); ++t)
             if (timed[t] != cells.back())
             {
                 cells.push_back(timed[t]);
-                steps.push_back(static_cast<int>(t));
+                steps.push_back(static_cast<double>(t));
             }
     }
 
@@ -171,7 +171,7 @@ namespace
             else
                 path = {in.starts[r]};
             std::vector<Cell> cells;
-            std::vector<int> steps;
+            std::vector<double> steps;
             compress(path, cells, steps);
             plan.cells.push_back(cells);
             plan.steps.push_back(steps);
@@ -179,12 +179,21 @@ namespace
         return plan;
     }
 
+    /** The plan's planned steps as the graph takes them (whole steps). */
+    std::vector<std::vector<int>> wholeSteps(const CellPlan &plan)
+    {
+        std::vector<std::vector<int>> out;
+        for (const auto &robot : plan.steps)
+            out.emplace_back(robot.begin(), robot.end());
+        return out;
+    }
+
     /** Discrete-event execution through the graph: a robot starts its next move as soon as the graph lets it;
         each move lasts 1 + U(0, 10) time units. Returns the log; \e finished: every move completed. */
     std::vector<MoveEvent> execute(const CellPlan &plan, std::mt19937_64 &rng, bool &finished)
     {
         ActionDependencyGraph graph;
-        graph.build(plan.cells, plan.steps);
+        graph.build(plan.cells, wholeSteps(plan));
         std::uniform_real_distribution<double> delay(0.0, 10.0);
         using Due = std::tuple<double, int, std::size_t>;  // end time, robot, log entry
         std::priority_queue<Due, std::vector<Due>, std::greater<Due>> due;
@@ -282,7 +291,7 @@ TEST(ActionDependencyGraph, RandomDelaysKeepValidPlansOrderedAndApart)
         if (!prioritizedPlan(in, plan))
             continue;
         ActionDependencyGraph g;
-        g.build(plan.cells, plan.steps);
+        g.build(plan.cells, wholeSteps(plan));
         ASSERT_TRUE(g.acyclic()) << "trial " << trial;
         for (int run = 0; run < 5; ++run)
         {

@@ -25,11 +25,11 @@ namespace fleet::testing
         Cell to;
     };
 
-    /** The plan: per robot, its cells (the first one where it starts) and the planned step of each. */
+    /** The plan: per robot, its cells (the first one where it starts) and the planned time of reaching each. */
     struct CellPlan
     {
         std::vector<std::vector<Cell>> cells;
-        std::vector<std::vector<int>> steps;
+        std::vector<std::vector<double>> steps;
     };
 
     inline std::string cellText(const Cell &c)
@@ -62,7 +62,7 @@ namespace fleet::testing
                     return "robot " + std::to_string(r) + " move " + std::to_string(k) + " is not its planned move";
         }
         // 2. Entry order per cell: planned by step (then robot), executed by the time the move into it began.
-        std::map<Cell, std::vector<std::tuple<int, int>>> planned;
+        std::map<Cell, std::vector<std::tuple<double, int>>> planned;
         std::map<Cell, std::vector<std::tuple<double, int>>> executed;
         for (std::size_t r = 0; r < n; ++r)
         {

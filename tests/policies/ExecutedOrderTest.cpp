@@ -1,0 +1,118 @@
+// Episodes of the coordinated policy, with actuation noise and the gated EKF: the executed order (the cell of
+// every robot's true position at every step, from the episode trace) is checked against the issued plans by
+// support/ExecutedOrderChecker.h, which shares no code with the executor. Between two replanning events, every
+// robot enters only its planned cells, in order, every cell's entries come in the plan's order, and no two robots
+// are ever in one cell or swap cells. The episodes also end without contacts of either kind.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "allocation/policies/CoordinatedPolicy.h"
+#include "core/Episode.h"
+#include "estimation/EkfLocalizer.h"
+#include "estimation/EstimationConfig.h"
+#include "tests/policies/support/ExecutedOrderChecker.h"
+#include "tests/support/TestData.h"
+
+namespace
+{
+    using fleet::Cell;
+    using fleet::testing::CellPlan;
+    using fleet::testing::MoveEvent;
+
+    Cell cellOf(const fleet::Pose &p)
+    {
+        return {static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y))};
+    }
+
+    /** Runs the episode and checks every stretch between two plan issues; returns the number of stretches. */
+    int checkEpisode(const fleet::World &world, fleet::EpisodeResult &result)
+    {
+        fleet::CoordinatedPolicy policy("scoba-cbs", {"scoba", {}}, {"PMCBS", {}});
+        const auto config = world.scenario.estimation
+                                ? fleet::estimation::fromYaml(world.scenario.estimation, world.scenario.source)
+                                : fleet::estimation::EstimationConfig{};
+        fleet::EpisodeOptions options;
+        options.localizer = fleet::estimation::makeLocalizerFactory(config, world.planning, world.scenario.noise);
+        const std::size_t n = static_cast<std::size_t>(world.robotCount());
+        std::vector<std::vector<Cell>> cells(n);  // true cell per robot per step (after the step)
+        options.trace = [&](const fleet::TraceRow &row)
+        { cells[static_cast<std::size_t>(row.robot)].push_back(cellOf(row.truth)); };
+        result = fleet::runEpisode(world, policy, options);
+        const int steps = result.metrics.steps;
+        // Where each robot is before step s: its start for s = 0, else its cell after step s - 1.
+        auto at = [&](std::size_t r, int s) { return s == 0 ? cellOf(world.starts[r]) : cells[r][s - 1]; };
+        std::map<int, std::vector<int>> issued;  // step -> robots given a plan
+        for (std::size_t r = 0; r < n; ++r)
+            for (std::size_t p = 0; p < result.planSteps[r].size(); ++p)
+                issued[result.planSteps[r][p]].push_back(static_cast<int>(r));
+        std::vector<int> current(n, -1);  // index of each robot's plan in force
+        int stretches = 0;
+        for (auto it = issued.begin(); it != issued.end(); ++it)
+        {
+            const int from = it->first;
+            const int to = std::next(it) == issued.end() ? steps : std::next(it)->first;
+            for (int r : it->second)
+                ++current[static_cast<std::size_t>(r)];
+            CellPlan plan;
+            for (std::size_t r = 0; r < n; ++r)
+            {
+                const Cell here = at(r, from);
+                const int p = current[r];
+                std::vector<Cell> route{here};
+                std::vector<double> times{0.0};
+                if (p >= 0 && std::find(it->second.begin(), it->second.end(), static_cast<int>(r)) != it->second.end())
+                {
+                    const fleet::RobotPlan &given = result.plans[r][static_cast<std::size_t>(p)];
+                    EXPECT_EQ(given.cells.size(), given.times.size());
+                    // The plan's first cell, or, for a robot that already crossed into its second, that one.
+                    std::size_t first = 0;
+                    if (given.cells.size() > 1 && given.cells[0] != here && given.cells[1] == here)
+                        first = 1;
+                    EXPECT_EQ(given.cells[first], here) << "robot " << r << " starts off its plan at step " << from;
+                    route.assign(given.cells.begin() + static_cast<long>(first), given.cells.end());
+                    times.assign(given.times.begin() + static_cast<long>(first), given.times.end());
+                }
+                plan.cells.push_back(route);
+                plan.steps.push_back(times);
+            }
+            std::vector<MoveEvent> log;
+            for (std::size_t r = 0; r < n; ++r)
+                for (int s = from; s < to; ++s)
+                    if (at(r, s + 1) != at(r, s))
+                        log.push_back({double(s), double(s), static_cast<int>(r), at(r, s), at(r, s + 1)});
+            EXPECT_EQ(fleet::testing::checkExecution(plan, log, false), "") << "plans of step " << from;
+            ++stretches;
+        }
+        return stretches;
+    }
+}  // namespace
+
+TEST(ExecutedOrder, DefaultScenarioEpisodesFollowThePlansOrder)
+{
+    for (std::uint64_t seed : {1u, 2u, 3u})
+    {
+        const fleet::World w = fleet::buildWorld(fleet::defaultScenario(), seed);
+        fleet::EpisodeResult result;
+        EXPECT_GE(checkEpisode(w, result), 2) << "seed " << seed;
+        EXPECT_EQ(result.metrics.collisionEvents, 0) << "seed " << seed;
+        EXPECT_EQ(result.metrics.obstacleHits, 0) << "seed " << seed;
+        EXPECT_GT(result.metrics.tasksCompleted, 0) << "seed " << seed;
+    }
+}
+
+TEST(ExecutedOrder, MovingAiWarehouseEpisodesFollowThePlansOrder)
+{
+    fleet::Scenario sc = fleet::loadScenario(fleet::test::sourcePath("data/scenarios/warehouse-20-40-10-2-2.yaml"));
+    sc.maxSteps = 600;
+    for (std::uint64_t seed : {1u, 2u})
+    {
+        const fleet::World w = fleet::buildWorld(sc, seed);
+        fleet::EpisodeResult result;
+        EXPECT_GE(checkEpisode(w, result), 2) << "seed " << seed;
+        EXPECT_EQ(result.metrics.collisionEvents, 0) << "seed " << seed;
+        EXPECT_EQ(result.metrics.obstacleHits, 0) << "seed " << seed;
+        EXPECT_GT(result.metrics.tasksCompleted, 0) << "seed " << seed;
+    }
+}
