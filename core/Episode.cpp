@@ -279,7 +279,7 @@ namespace fleet
                 if (r.view.activity == RobotActivity::Idle)
                     return {};
                 // An uncertain belief: keep still (waypoints count as reached only when it is trusted again).
-                if (lateralStd(r.view.belief.covariance, belief.theta) > kMaxLateralStd)
+                if (positionStd(r.view.belief.covariance) > kMaxSteeringStd)
                     r.settledAt = t + kSteeringSettleTime;
                 if (t < r.settledAt)
                     return {};

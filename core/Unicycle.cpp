@@ -28,11 +28,10 @@ namespace fleet
         return saturate({v, gains.kOmega * alpha}, limits);
     }
 
-    double lateralStd(const Eigen::Matrix3d &covariance, double theta)
+    double positionStd(const Eigen::Matrix3d &covariance)
     {
-        const double nx = -std::sin(theta), ny = std::cos(theta);
-        const double variance =
-            nx * nx * covariance(0, 0) + 2.0 * nx * ny * covariance(0, 1) + ny * ny * covariance(1, 1);
-        return std::sqrt(std::max(0.0, variance));
+        const double a = covariance(0, 0), b = covariance(0, 1), d = covariance(1, 1);
+        const double largest = 0.5 * (a + d) + std::sqrt(0.25 * (a - d) * (a - d) + b * b);
+        return std::sqrt(std::max(0.0, largest));
     }
 }  // namespace fleet

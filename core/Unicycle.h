@@ -27,18 +27,18 @@ namespace fleet
         return steerTowards(pose, waypoint, waypoint, gains, limits);
     }
 
-    /** \brief Above this standard deviation (cells) of its belief's position across its heading a robot does not
+    /** \brief Above this standard deviation (cells) of its belief's position, in any direction, a robot does not
         translate: in a one-cell aisle the disc of radius 0.4 clears the shelves by 0.1 on either side, and a robot
-        steering by a belief that uncertain (a GPS fix that widened the filter, a scan fused after a jump) steers
-        into them. */
-    constexpr double kMaxLateralStd = 0.15;
+        steering by a belief that uncertain (a GPS fix that widened the filter) drives into the shelves beside it or
+        past the corner ahead of it. */
+    constexpr double kMaxSteeringStd = 0.15;
     /** \brief Seconds a robot keeps still after its belief was last too uncertain to steer by (the filter settles
         over several GPS fixes and scans before the belief is trusted again). */
     constexpr double kSteeringSettleTime = 1.0;
 
-    /** \brief Standard deviation (cells) of the belief's position across the heading \e theta: sqrt(n^T P n) with
-        n = (-sin theta, cos theta) and P the covariance's position block. */
-    double lateralStd(const Eigen::Matrix3d &covariance, double theta);
+    /** \brief Standard deviation (cells) of the belief's position along its most uncertain direction: the square
+        root of the largest eigenvalue of the covariance's position block. */
+    double positionStd(const Eigen::Matrix3d &covariance);
 }  // namespace fleet
 
 #endif
