@@ -221,3 +221,40 @@ TEST(CoordinatedPolicy, PlannerTimeoutFailureAndInvalidPlansFallBackToGridAStarA
         EXPECT_EQ(plans[0]->cells.size(), 5u) << c.first;
     }
 }
+
+TEST(CoordinatedPolicy, RobotBetweenTwoCellsIsPlannedFromTheCellItEnters)
+{
+    const fleet::World w = pocketWorld();
+    fleet::CoordinatedPolicy policy("scoba-cbs", {"scoba", {}}, {"PMCBS", {}});
+    policy.reset(w);
+    const auto first = policy.plan(snapshotAt(w, {{1.5, 1.5}, {3.5, 2.5}}));
+    ASSERT_TRUE(first[0].has_value());
+    ASSERT_GE(first[0]->cells.size(), 3u);
+    EXPECT_EQ(first[0]->cells[0], (fleet::Cell{1, 1}));
+    EXPECT_EQ(first[0]->cells[1], (fleet::Cell{2, 1}));
+    EXPECT_EQ(first[0]->cells.size(), first[0]->times.size());
+    EXPECT_DOUBLE_EQ(first[0]->waypoints[0].x, 1.5);  // first the centre of the cell it is in
+    const auto snap = snapshotAt(w, {{1.5, 1.5}, {3.5, 2.5}});
+    EXPECT_TRUE(policy.mayProceed(0, 0, snap));
+    EXPECT_TRUE(policy.mayProceed(0, 1, snap));  // the move (1, 1) -> (2, 1) starts
+    EXPECT_TRUE(policy.dependencyGraph().inFlight(0));
+
+    // A replan while robot 0 is between (1, 1) and (2, 1): the move under way stays.
+    const auto again = policy.plan(snapshotAt(w, {{1.9, 1.5}, {3.5, 2.5}}));
+    ASSERT_TRUE(again[0].has_value());
+    ASSERT_GE(again[0]->cells.size(), 2u);
+    EXPECT_EQ(again[0]->cells[0], (fleet::Cell{1, 1}));  // the cell it leaves, held until it arrives
+    EXPECT_EQ(again[0]->cells[1], (fleet::Cell{2, 1}));
+    EXPECT_DOUBLE_EQ(again[0]->waypoints[0].x, 2.5);
+    EXPECT_TRUE(policy.dependencyGraph().inFlight(0));
+    EXPECT_TRUE(policy.mayProceed(0, 0, snap));
+    policy.reached(0, 0);
+    EXPECT_FALSE(policy.dependencyGraph().inFlight(0));
+    EXPECT_EQ(policy.offPlanStarts(), 0);
+
+    // A belief two cells away from the committed cell: planned from the belief's cell, and counted.
+    const auto off = policy.plan(snapshotAt(w, {{4.5, 1.5}, {3.5, 2.5}}));
+    ASSERT_TRUE(off[0].has_value());
+    EXPECT_EQ(off[0]->cells[0], (fleet::Cell{4, 1}));
+    EXPECT_EQ(policy.offPlanStarts(), 1);
+}
