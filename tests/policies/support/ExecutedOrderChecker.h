@@ -53,7 +53,8 @@ namespace fleet::testing
         for (std::size_t r = 0; r < n; ++r)
         {
             auto &moves = byRobot[r];
-            std::sort(moves.begin(), moves.end(), [](const MoveEvent &a, const MoveEvent &b) { return a.begin < b.begin; });
+            std::sort(moves.begin(), moves.end(),
+                      [](const MoveEvent &a, const MoveEvent &b) { return a.begin < b.begin; });
             if (moves.size() + 1 > plan.cells[r].size() || (complete && moves.size() + 1 != plan.cells[r].size()))
                 return "robot " + std::to_string(r) + " made " + std::to_string(moves.size()) + " moves";
             for (std::size_t k = 0; k < moves.size(); ++k)
@@ -112,8 +113,8 @@ namespace fleet::testing
             if (!to.empty() && !(to.size() == 1 && *to.begin() == m.robot))
             {
                 std::ostringstream text;
-                text << "at time " << time << " robot " << m.robot << " entered " << cellText(m.to)
-                     << " held by robot " << *to.begin();
+                text << "at time " << time << " robot " << m.robot << " entered " << cellText(m.to) << " held by robot "
+                     << *to.begin();
                 return text.str();
             }
             to.insert(m.robot);
