@@ -73,6 +73,8 @@ namespace fleet
             double gateWait{0.0};
             bool gateReported{false};
             bool deviationReported{false};
+            double settledAt{0.0};        // the belief is trusted for steering from this time on
+            long reported{-1};            // the last waypoint whose arrival was reported to the coordinator
             int blockedSteps{0};          // consecutive steps whose translation was reverted
             std::optional<Vec2> backOff;  // cell centre the robot retreats to after bumping into an obstacle
         };
@@ -283,6 +285,7 @@ namespace fleet
                     r.plan.waypoints.empty() && r.view.task < 0 ? RobotActivity::Idle : RobotActivity::Moving;
                 r.segmentStart = {r.view.belief.mean.x(), r.view.belief.mean.y()};
                 r.deviationReported = false;
+                r.reported = -1;
                 r.gateReported = false;
                 r.gateWait = 0.0;
                 if (options_.record)
@@ -305,12 +308,24 @@ namespace fleet
                 }
                 if (r.view.activity == RobotActivity::Idle)
                     return {};
+                // An uncertain belief: keep still (waypoints count as reached only when it is trusted again).
+                if (positionStd(r.view.belief.covariance) > kMaxSteeringStd)
+                    r.settledAt = t + kSteeringSettleTime;
+                if (t < r.settledAt)
+                    return {};
                 auto &wps = r.plan.waypoints;
                 // Skip waypoints already reached (all but the last), keeping the execution gates.
-                while (r.view.waypoint + 1 < wps.size() &&
+                while (r.view.waypoint < wps.size() &&
                        std::hypot(wps[r.view.waypoint].x - belief.x, wps[r.view.waypoint].y - belief.y) <
                            sc_.controller.waypointTolerance)
                 {
+                    if (r.reported != static_cast<long>(r.view.waypoint))
+                    {
+                        r.reported = static_cast<long>(r.view.waypoint);
+                        coordinator_.reached(i, r.view.waypoint);
+                    }
+                    if (r.view.waypoint + 1 >= wps.size())
+                        break;
                     if (!gateOpen(i, r.view.waypoint + 1, step, t))
                         return {};
                     r.segmentStart = wps[r.view.waypoint];
