@@ -248,6 +248,39 @@ namespace fleet
             return -1;
         }
 
+        std::string AllocationProblem::robotName(std::size_t i) const
+        {
+            return robotNamed(i) ? robotNames_[i] : std::to_string(robots_[i].id);
+        }
+
+        std::string AllocationProblem::taskName(std::size_t j) const
+        {
+            return taskNamed(j) ? taskNames_[j] : std::to_string(tasks_[j].id);
+        }
+
+        void AllocationProblem::setRobotName(std::size_t i, std::string name)
+        {
+            if (i >= robots_.size() || name.empty())
+                throw InputError("robots", "robot index out of range or empty name");
+            robotNames_.resize(robots_.size());
+            robotNames_[i] = std::move(name);
+        }
+
+        void AllocationProblem::setTaskName(std::size_t j, std::string name)
+        {
+            if (j >= tasks_.size() || name.empty())
+                throw InputError("tasks", "task index out of range or empty name");
+            taskNames_.resize(tasks_.size());
+            taskNames_[j] = std::move(name);
+        }
+
+        void AllocationProblem::setUtility(std::size_t j, double utility)
+        {
+            if (j >= tasks_.size() || !(utility >= 0.0) || std::isinf(utility))
+                throw InputError("tasks", "utility must be finite and >= 0");
+            tasks_[j].utility = utility;
+        }
+
         void AllocationProblem::setSuccess(std::size_t i, std::size_t j, double p)
         {
             if (i >= robots_.size() || j >= tasks_.size())

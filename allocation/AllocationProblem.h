@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "core/Grid.h"
@@ -161,6 +162,25 @@ namespace fleet
             int robotIndex(int id) const;
             int taskIndex(int id) const;
 
+            /** \brief The id as the instance gave it: a name set with setRobotName(), else the integer id. */
+            std::string robotName(std::size_t i) const;
+            std::string taskName(std::size_t j) const;
+            /** \brief True when robot \e i / task \e j has a textual name (its integer id is internal). */
+            bool robotNamed(std::size_t i) const
+            {
+                return i < robotNames_.size() && !robotNames_[i].empty();
+            }
+            bool taskNamed(std::size_t j) const
+            {
+                return j < taskNames_.size() && !taskNames_[j].empty();
+            }
+            /** \brief Gives robot index \e i / task index \e j a textual name (non-empty). */
+            void setRobotName(std::size_t i, std::string name);
+            void setTaskName(std::size_t j, std::string name);
+
+            /** \brief Sets u_j of task index \e j (>= 0), e.g. to price tasks (allocation/LagrangianBound.h). */
+            void setUtility(std::size_t j, double utility);
+
             /** \brief Sets p_ij for robot index \e i and task index \e j (others keep p_j). */
             void setSuccess(std::size_t i, std::size_t j, double p);
             /** \brief Sets Delta^f_j, 0 <= Delta^f_j <= Delta_j. */
@@ -176,6 +196,7 @@ namespace fleet
             std::vector<std::vector<double>> taskToTask_;
             std::vector<std::vector<double>> successOverride_;
             std::vector<double> failureDuration_;
+            std::vector<std::string> robotNames_, taskNames_;  ///< empty entry: the integer id is the name
             std::vector<double> fastestInto_;
             TravelModel model_;
             double now_{0.0};

@@ -2,6 +2,7 @@
 #define FLEET_ALLOCATION_ALLOCATOR_
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -77,7 +78,12 @@ namespace fleet
                 objective of docs/scoba.md §4 under the model; exact: the deterministic model). */
             bool certified{false};
             bool budgetExhausted{false};
-            double gapBound{0.0};  ///< upper bound on (optimum - expectedUtility) when not certified, if known
+            /** \brief Upper bound on (optimum - expectedUtility): 0 when certified; else the smaller of the solver's
+                own bound (SCoBA: best open node) and upperBound - expectedUtility (attachGapBound). */
+            double gapBound{0.0};
+            /** \brief Upper bound on the expected utility of every allocation (the Lagrangian bound of
+                allocation/LagrangianBound.h), infinity when not computed. */
+            double upperBound{std::numeric_limits<double>::infinity()};
             std::string note;
             std::vector<PolicyTree> policyTrees;  ///< SCoBA, when requested
         };

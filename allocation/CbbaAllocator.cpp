@@ -1,5 +1,6 @@
 #include "allocation/CbbaAllocator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -23,6 +24,12 @@ namespace fleet
                 std::vector<double> bids;
             };
 
+            /** Time-discounted path scores of one robot. score() walks a whole path; the insertion queries use
+                the tables of the current path (prepare()): inserting j before position q delays task k >= q by
+                max(0, delta - (waits of q..k)), with delta the delay at q, so its feasibility is one comparison
+                with a suffix minimum and its score change two prefix-sum differences (after a binary search for
+                the tasks still delayed), O(log L) per position instead of O(L). Without the triangle inequality an
+                insertion may advance later tasks; those positions are scored by the walk. */
             class Scorer
             {
             public:
@@ -44,36 +51,137 @@ namespace fleet
                         const double finish = std::max(task.release, t + tau) + task.duration;
                         if (!(finish <= task.deadline))
                             return kNoPath;
-                        s += p_.success(robot_, j) * task.utility * std::exp(-(finish - p_.now()) / discountTime_);
+                        s += reward(j, finish);
                         t = finish;
                     }
                     return s;
                 }
-                /** Best marginal gain of inserting j, and where. */
-                std::pair<double, std::size_t> bestInsertion(const std::vector<int> &path, double base, int j) const
+                /** Tabulates \e path (feasible) for the insertion queries. */
+                void prepare(const std::vector<int> &path)
                 {
+                    const std::size_t L = path.size();
+                    path_ = &path;
+                    arrival_.resize(L);
+                    finish_.resize(L);
+                    waits_.assign(L + 1, 0.0);  // waits_[k]: waits of tasks 0..k-1
+                    rewardSum_.assign(L + 1, 0.0);
+                    shiftedSum_.assign(L + 1, 0.0);
+                    suffixRoom_.assign(L + 1, std::numeric_limits<double>::infinity());
+                    double t = p_.robotStartTime(robot_);
+                    for (std::size_t k = 0; k < L; ++k)
+                    {
+                        const std::size_t j = static_cast<std::size_t>(path[k]);
+                        const Task &task = p_.task(j);
+                        arrival_[k] = t + leg(k == 0 ? -1 : path[k - 1], j);
+                        const double start = std::max(task.release, arrival_[k]);
+                        finish_[k] = start + task.duration;
+                        waits_[k + 1] = waits_[k] + (start - arrival_[k]);
+                        rewardSum_[k + 1] = rewardSum_[k] + reward(j, finish_[k]);
+                        // reward * exp(waits / D), written so that the exponent is never positive
+                        shiftedSum_[k + 1] = shiftedSum_[k] + reward(j, finish_[k] - waits_[k + 1]);
+                        t = finish_[k];
+                    }
+                    base_ = rewardSum_[L];
+                    for (std::size_t k = L; k-- > 0;)
+                        suffixRoom_[k] =
+                            std::min(suffixRoom_[k + 1],
+                                     p_.task(static_cast<std::size_t>(path[k])).deadline - finish_[k] + waits_[k + 1]);
+                }
+                /** Upper bound on the marginal gain of any insertion of j: its reward at the earliest finish (with
+                    the triangle inequality no path reaches j before the direct leg). */
+                double gainBound(int j) const
+                {
+                    const std::size_t jj = static_cast<std::size_t>(j);
+                    const Task &task = p_.task(jj);
+                    const double leg = p_.metric() ? p_.robotToTask(robot_, jj) : 0.0;
+                    return reward(jj, std::max(task.release, p_.robotStartTime(robot_) + leg) + task.duration);
+                }
+                /** Best marginal gain of inserting j into the prepared path, and where. */
+                std::pair<double, std::size_t> bestInsertion(int j) const
+                {
+                    const std::vector<int> &path = *path_;
+                    const std::size_t L = path.size();
+                    const std::size_t jj = static_cast<std::size_t>(j);
+                    const Task &task = p_.task(jj);
                     double bestGain = kNoPath;
                     std::size_t where = 0;
-                    std::vector<int> trial(path);
-                    trial.insert(trial.begin(), j);
-                    for (std::size_t pos = 0; pos <= path.size(); ++pos)
+                    double t = p_.robotStartTime(robot_);
+                    // Positions further on finish j no earlier than max(r_j, t) + Delta_j (t grows with q): once
+                    // that misses the deadline, or its reward cannot beat the best gain, no later one does.
+                    const double weight = p_.success(robot_, jj) * task.utility;
+                    double latestUseful = task.deadline - task.duration;
+                    for (std::size_t q = 0; q <= L; ++q)
                     {
-                        if (pos > 0)
-                            std::swap(trial[pos - 1], trial[pos]);
-                        const double s = score(trial);
-                        if (s != kNoPath && s - base > bestGain)
+                        if (q > 0)
+                            t = finish_[q - 1];
+                        if (std::max(task.release, t) > latestUseful)
+                            break;
+                        const double finish =
+                            std::max(task.release, t + leg(q == 0 ? -1 : path[q - 1], jj)) + task.duration;
+                        if (!(finish <= task.deadline) || finish - task.duration > latestUseful)
+                            continue;  // late, or its reward alone cannot beat the best gain
+                        double gain = reward(jj, finish);
+                        if (q < L)
                         {
-                            bestGain = s - base;
-                            where = pos;
+                            const double delta = finish + leg(j, static_cast<std::size_t>(path[q])) - arrival_[q];
+                            if (delta < 0.0)
+                                gain = walkGain(j, q);
+                            else
+                            {
+                                if (delta > suffixRoom_[q] - waits_[q] - kMargin * (1.0 + std::abs(finish)))
+                                    continue;  // a later task would miss its window (with a rounding margin)
+                                // tasks q..e-1 are delayed: waits_[k + 1] - waits_[q] < delta
+                                const auto end = std::lower_bound(waits_.begin() + static_cast<long>(q) + 1,
+                                                                  waits_.end(), waits_[q] + delta);
+                                const std::size_t e = static_cast<std::size_t>(end - waits_.begin()) - 1;
+                                if (e > q)
+                                    gain += std::exp(-(delta + waits_[q]) / discountTime_) *
+                                                (shiftedSum_[e] - shiftedSum_[q]) -
+                                            (rewardSum_[e] - rewardSum_[q]);
+                            }
+                            if (gain == kNoPath)
+                                continue;
+                        }
+                        if (gain > bestGain)
+                        {
+                            bestGain = gain;
+                            where = q;
+                            if (gain > 0.0)  // reward(finish) > gain needs finish < now - D ln(gain / (p u))
+                                latestUseful =
+                                    std::min(latestUseful, p_.now() - discountTime_ * std::log(gain / weight) +
+                                                               kMargin - task.duration);
                         }
                     }
                     return {bestGain, where};
                 }
 
             private:
+                static constexpr double kMargin = 1e-9;
+
+                double reward(std::size_t j, double finish) const
+                {
+                    return p_.success(robot_, j) * p_.task(j).utility * std::exp(-(finish - p_.now()) / discountTime_);
+                }
+                /** Nominal leg from task \e from (-1: the robot's start) to task \e j. */
+                double leg(int from, std::size_t j) const
+                {
+                    return from < 0 ? p_.robotToTask(robot_, j) : p_.taskToTask(static_cast<std::size_t>(from), j);
+                }
+                /** Gain of inserting j at q by scoring the whole new path (kNoPath if infeasible). */
+                double walkGain(int j, std::size_t q) const
+                {
+                    std::vector<int> trial(*path_);
+                    trial.insert(trial.begin() + static_cast<long>(q), j);
+                    const double s = score(trial);
+                    return s == kNoPath ? kNoPath : s - base_;
+                }
+
                 const AllocationProblem &p_;
                 std::size_t robot_;
                 double discountTime_;
+                const std::vector<int> *path_{nullptr};
+                double base_{0.0};
+                std::vector<double> arrival_, finish_, waits_, rewardSum_, shiftedSum_, suffixRoom_;
             };
         }  // namespace
 
@@ -103,14 +211,33 @@ namespace fleet
                 horizon = std::max(horizon, problem.task(j).deadline - problem.now());
             const double discount = discountTime_ > 0.0 ? discountTime_ : horizon;
             std::vector<Scorer> scorers;
+            // Per robot, the tasks by their gain bound, descending (ties: index): the bundle step stops scanning
+            // at the first bound that cannot beat the best bid found.
+            std::vector<std::vector<std::pair<double, std::size_t>>> byBound(n);
             for (std::size_t i = 0; i < n; ++i)
+            {
                 scorers.emplace_back(problem, i, discount);
+                for (std::size_t j = 0; j < m; ++j)
+                    byBound[i].emplace_back(scorers[i].gainBound(static_cast<int>(j)), j);
+                std::stable_sort(byBound[i].begin(), byBound[i].end(),
+                                 [](const auto &a, const auto &b) { return a.first > b.first; });
+            }
 
             std::vector<Agent> agents(n);
             std::vector<double> winningBid(m, 0.0);
             std::vector<int> winner(m, -1);
             std::size_t iterations = 0;
             bool converged = false;
+            // ceiling[i][j]: an upper bound on robot i's bid for j on its current path, from the last scan of its
+            // bundle phase (0: it cannot bid). A robot whose bundle the consensus left alone and whose ceilings
+            // outbid no winning bid would add nothing: its phase 1 is skipped.
+            std::vector<std::vector<double>> ceiling(n, std::vector<double>(m, 0.0));
+            std::vector<char> touched(n, 1);
+            auto outbids = [&](std::size_t i, std::size_t j, double bid, const std::vector<double> &seenBid,
+                               const std::vector<int> &seenWinner) {
+                return bid > seenBid[j] ||
+                       (bid == seenBid[j] && seenWinner[j] >= 0 && static_cast<int>(i) < seenWinner[j]);
+            };
             while (!converged && iterations < static_cast<std::size_t>(maxIterations_))
             {
                 ++iterations;
@@ -121,27 +248,45 @@ namespace fleet
                 for (std::size_t i = 0; i < n; ++i)
                 {
                     Agent &a = agents[i];
-                    double base = scorers[i].score(a.path);
+                    if (!touched[i])
+                    {
+                        bool mayAdd = false;
+                        for (std::size_t j = 0; j < m && !mayAdd; ++j)
+                            mayAdd = ceiling[i][j] > 0.0 && outbids(i, j, ceiling[i][j], seenBid, seenWinner);
+                        if (!mayAdd)
+                            continue;
+                    }
+                    touched[i] = 0;
+                    std::vector<double> &ceil = ceiling[i];
+                    std::vector<char> held(m, 0);
+                    for (int b : a.bundle)
+                        held[static_cast<std::size_t>(b)] = 1;
                     while (maxBundle_ <= 0.0 || a.bundle.size() < static_cast<std::size_t>(maxBundle_))
                     {
+                        std::fill(ceil.begin(), ceil.end(), 0.0);
+                        scorers[i].prepare(a.path);
                         int pick = -1;
                         double pickBid = 0.0;
                         std::size_t pickPos = 0;
                         const double cap = a.bids.empty() ? std::numeric_limits<double>::infinity() : a.bids.back();
-                        for (std::size_t j = 0; j < m; ++j)
+                        for (const auto &entry : byBound[i])
                         {
-                            bool held = false;
-                            for (int b : a.bundle)
-                                held = held || b == static_cast<int>(j);
-                            if (held)
+                            // no insertion gains more than j's reward at its earliest finish
+                            const double bidBound = std::min(entry.first, cap);
+                            if (!(bidBound > 0.0) || !(bidBound > pickBid))
+                                break;
+                            const std::size_t j = entry.second;
+                            if (held[j])
                                 continue;
-                            const auto ins = scorers[i].bestInsertion(a.path, base, static_cast<int>(j));
+                            ceil[j] = bidBound;
+                            if (bidBound < seenBid[j])
+                                continue;
+                            const auto ins = scorers[i].bestInsertion(static_cast<int>(j));
                             const double bid = std::min(ins.first, cap);
+                            ceil[j] = std::max(bid, 0.0);
                             if (!(bid > 0.0))
                                 continue;
-                            const bool outbids = bid > seenBid[j] || (bid == seenBid[j] && seenWinner[j] >= 0 &&
-                                                                      static_cast<int>(i) < seenWinner[j]);
-                            if (outbids && bid > pickBid)
+                            if (outbids(i, j, bid, seenBid, seenWinner) && bid > pickBid)
                             {
                                 pick = static_cast<int>(j);
                                 pickBid = bid;
@@ -153,9 +298,11 @@ namespace fleet
                         a.bundle.push_back(pick);
                         a.bids.push_back(pickBid);
                         a.path.insert(a.path.begin() + static_cast<long>(pickPos), pick);
-                        base = scorers[i].score(a.path);
+                        held[static_cast<std::size_t>(pick)] = 1;
                         changed = true;
                     }
+                    if (maxBundle_ > 0.0 && a.bundle.size() >= static_cast<std::size_t>(maxBundle_))
+                        std::fill(ceil.begin(), ceil.end(), 0.0);  // full: it bids on nothing more
                 }
                 // Phase 2: consensus over the fully connected network.
                 std::fill(winningBid.begin(), winningBid.end(), 0.0);
@@ -180,6 +327,7 @@ namespace fleet
                     if (keep == a.bundle.size())
                         continue;
                     changed = true;
+                    touched[i] = 1;
                     for (std::size_t k = keep; k < a.bundle.size(); ++k)
                     {
                         const std::size_t j = static_cast<std::size_t>(a.bundle[k]);

@@ -16,6 +16,8 @@ namespace fleet
             above); a set is servable if some E[S, j] is finite, and is worth sum of p_ij u_j. Robots are then
             combined over disjoint subsets, g_i(S) = max over T in S of g_{i-1}(S \ T) + best_i(T), in
             O(2^m m^2 n + 3^m n). Exact for the deterministic limit (certified), refused beyond max_tasks tasks.
+            The loops poll time_limit; when it runs out the result is the empty allocation, flagged (budget
+            exhausted, not certified).
             Under an uncertain model it optimises nominal times and reports the routes' expected utility under the
             model, uncertified. */
         class ExactAllocator : public Allocator
@@ -35,6 +37,7 @@ namespace fleet
 
         private:
             double maxTasks_{14};
+            double timeLimit_{60.0};  ///< seconds, polled in the subset loops
         };
     }  // namespace allocation
 }  // namespace fleet

@@ -35,6 +35,28 @@ namespace fleet
         AllocationProblem generateInstance(const OccupancyGrid &grid, const TravelTimes &travel,
                                            const GeneratorOptions &options,
                                            TravelModel model = TravelModel::deterministic());
+
+        /** \brief Parameters of the mixed-window family (docs/allocation.md "Benchmark"): an open side x side grid
+            with Manhattan travel at \e speed, and windows of every kind at once. */
+        struct MixedOptions
+        {
+            int robots{4};
+            int tasks{10};
+            std::uint64_t seed{1};
+            int side{20};
+            double speed{2.0};
+        };
+
+        /** \brief A random epoch of the mixed family, built to stress the allocators where the default family does
+            not: each task's window is loose (slack 2..10 times the longest leg), medium (0.5..2 times), tight (at
+            most a quarter of it), chained (released when the previous task can have been served and reached) or
+            nested (inside the previous task's window), one kind in five each; a fifth of the tasks take no time;
+            a quarter share the cell of an earlier task or robot; a quarter of the robots are ready only late in
+            the horizon; success is 0, 1 or uniform in [0.5, 1) (steps of 1/64) with probabilities 1/6, 1/6, 2/3.
+            Releases are uniform in [0, 60 tasks / robots] s. Travel is given as explicit matrices (metric). Every
+            draw comes from one std::mt19937_64 seeded with options.seed (portable integer reduction). */
+        AllocationProblem generateMixedInstance(const MixedOptions &options,
+                                                TravelModel model = TravelModel::deterministic());
     }  // namespace allocation
 }  // namespace fleet
 

@@ -270,7 +270,8 @@ namespace fleet
             /** Root allowed sets: every task robot i can be on time for. If their exact solves need more than
                 \e budget states, the candidate sets insertable() of \e routes instead: returns true (restricted). */
             bool solveRoot(SearchNode &root, const AllocationProblem &problem, scoba::PolicySearch &search,
-                           const std::vector<std::vector<int>> &routes, std::size_t budget, std::size_t cap)
+                           const std::vector<std::vector<int>> &routes, std::size_t budget,
+                           std::size_t restrictedBudget, std::size_t cap)
             {
                 bool restricted = false;
                 search.setStateCap(std::min(budget, cap));
@@ -290,6 +291,9 @@ namespace fleet
                 search.setStateCap(cap);
                 if (restricted)
                 {
+                    // The restricted root and its first incumbent get \e restrictedBudget states more; beyond them
+                    // the StateCapReached ends the search (the caller returns the CBBA warm start).
+                    search.setStateCap(std::min(search.statesSolved() + restrictedBudget, cap));
                     root = SearchNode();
                     for (std::size_t i = 0; i < problem.robotCount(); ++i)
                     {
@@ -309,7 +313,25 @@ namespace fleet
                 plan.certified = false;
                 plan.budgetExhausted = true;
                 plan.gapBound = 0.0;
+                plan.nodesExpanded = 0;
                 plan.note = note;
+                return plan;
+            }
+
+            /** The answer never worth less than the warm start: \e result, unless CBBA's plan (scored by the same
+                expected-utility evaluation) is worth more, then that plan, flagged. Structural: every answer of
+                ScobaAllocator::allocate() passes through here. */
+            AllocationResult atLeastWarmStart(AllocationResult result, const AllocationResult &cbba)
+            {
+                // (a certified result is the optimum: CBBA can only tie it, up to rounding)
+                if (result.certified || !(cbba.expectedUtility > result.expectedUtility))
+                    return result;
+                AllocationResult plan =
+                    fallback(cbba, result.note.empty() ? "CBBA warm-start plan, worth more than the SCoBA policies "
+                                                         "found within the budgets"
+                                                       : result.note + "; CBBA warm-start plan, worth more");
+                plan.nodesExpanded = result.nodesExpanded;
+                plan.gapBound = result.gapBound;
                 return plan;
             }
 
@@ -347,7 +369,12 @@ namespace fleet
             // from CBBA's routes (never certified)
             const auto root = count(rootStateBudget_);
             declareParam<int>("root_state_budget", root.first, root.second, "0:1000:1000000000");
-            // seconds before the repair (0 = none; not deterministic, use node_budget for reproducible runs)
+            // low-level states for the restricted root policies and their first incumbent; beyond it: CBBA's plan
+            const auto restrictedRoot = count(restrictedStateBudget_);
+            declareParam<int>("restricted_state_budget", restrictedRoot.first, restrictedRoot.second,
+                              "0:1000:1000000000");
+            // seconds for the whole call, polled inside the policy search too (0 = none; not deterministic, use the
+            // state and node budgets for reproducible runs)
             declareParam<double>(
                 "time_budget", [this](double v) { setTimeBudget(v); }, [this] { return timeBudget_; }, "0.:0.1:1e6");
             // 1 = branch on the conflict with the largest bound drop; 0 = on the smallest task id
@@ -365,43 +392,52 @@ namespace fleet
         AllocationResult ScobaAllocator::allocate(const AllocationProblem &problem)
         {
             const auto clockStart = std::chrono::steady_clock::now();
+            auto elapsed = [&]
+            { return std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count(); };
+            // CBBA's plan: the warm start (a conflict-free incumbent from the start, the candidate sets of the
+            // restricted search) and the floor of every answer.
+            CbbaAllocator cbbaAllocator;
+            const AllocationResult cbba = cbbaAllocator.allocate(problem);
+            scoba::PolicySearch search(problem);  // one memo per planning epoch, fresh every call (defect 10)
+            if (timeBudget_ > 0.0)
+                search.setDeadline(clockStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                    std::chrono::duration<double>(timeBudget_)));
+            AllocationResult result;
             try
             {
-                return solveEpoch(problem);
+                result = solveEpoch(problem, cbba, search);
             }
             catch (const scoba::StateCapReached &)
             {
-                // The exact per-robot policies are out of reach: fall back to CBBA's plan, said so.
-                CbbaAllocator cbba;
-                AllocationResult result =
-                    fallback(cbba.allocate(problem), "state_cap (" + std::to_string(stateCap_) +
-                                                         " low-level states) reached before a conflict-free "
-                                                         "allocation was known: CBBA fallback plan, gap unknown");
-                result.lowLevelStates = stateCap_;
-                result.runtimeSeconds =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
-                return result;
+                // The exact per-robot policies are out of reach: CBBA's plan, said so.
+                result = fallback(cbba, search.timedOut()
+                                            ? "time_budget (" + std::to_string(timeBudget_) +
+                                                  " s) ran out before a conflict-free SCoBA allocation was known: "
+                                                  "CBBA warm-start plan"
+                                            : "state_cap or root_state_budget reached before a conflict-free "
+                                              "SCoBA allocation was known: CBBA warm-start plan");
             }
+            result = atLeastWarmStart(std::move(result), cbba);
+            result.lowLevelStates = search.statesSolved();
+            result.runtimeSeconds = elapsed();
+            return result;
         }
 
-        AllocationResult ScobaAllocator::solveEpoch(const AllocationProblem &problem)
+        AllocationResult ScobaAllocator::solveEpoch(const AllocationProblem &problem, const AllocationResult &cbba,
+                                                    scoba::PolicySearch &search)
         {
             const auto clockStart = std::chrono::steady_clock::now();
             auto elapsed = [&]
             { return std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count(); };
             const std::size_t n = problem.robotCount();
             const std::size_t m = problem.taskCount();
-            scoba::PolicySearch search(problem);  // one memo per planning epoch, fresh every call (defect 10)
-            // CBBA's plan: a conflict-free incumbent from the start, the candidate sets of the restricted search,
-            // and the floor of an uncertified result.
-            CbbaAllocator cbbaAllocator;
-            const AllocationResult cbba = cbbaAllocator.allocate(problem);
             const std::vector<std::vector<int>> cbbaRoutes = routesOf(problem, cbba);
 
             std::vector<std::unique_ptr<SearchNode>> nodes;
             std::priority_queue<const SearchNode *, std::vector<const SearchNode *>, ByValue> open;
             auto root = std::make_unique<SearchNode>();
-            const bool restricted = solveRoot(*root, problem, search, cbbaRoutes, rootStateBudget_, stateCap_);
+            const bool restricted =
+                solveRoot(*root, problem, search, cbbaRoutes, rootStateBudget_, restrictedStateBudget_, stateCap_);
             root->conflicts = countConflicts(*root, m);
             std::unordered_set<std::vector<TaskSet>, AllowedHash> generated;
             generated.insert(root->allowed);
@@ -415,6 +451,7 @@ namespace fleet
             // (In the restricted search CBBA's node is the better start, and the greedy would only spend states.)
             SearchNode incumbent =
                 restricted ? routeNode(cbbaRoutes, m, search) : priorityGreedy(*nodes.front(), m, search);
+            search.setStateCap(stateCap_);  // the restricted search's own budget ends with its first incumbent
             auto offer = [&](const SearchNode &candidate)
             {
                 if (candidate.total > incumbent.total)
@@ -511,15 +548,6 @@ namespace fleet
                               ") states: search restricted to the tasks insertable into each robot's CBBA route, "
                               "not certified, gap unknown" +
                               (result.note.empty() ? "" : "; " + result.note);
-            }
-            if (!result.certified && cbba.expectedUtility > final.total)
-            {
-                AllocationResult plan = fallback(cbba,
-                                                 "CBBA plan, better than the best conflict-free SCoBA policies "
-                                                 "found within the budgets; gap unknown");
-                plan.lowLevelStates = search.statesSolved();
-                plan.runtimeSeconds = elapsed();
-                return plan;
             }
             for (std::size_t i = 0; i < n; ++i)
             {

@@ -9,6 +9,11 @@ namespace fleet
 {
     namespace allocation
     {
+        namespace scoba
+        {
+            class PolicySearch;
+        }
+
         /** \brief SCoBA (Choudhury et al., RSS 2020), as specified in docs/scoba.md §3-§4 for the warehouse
             model of paper §III-A: per robot an exact expectimax policy tree (scoba::PolicySearch), and across robots
             a best-first conflict-based search over tasks that lie on the reachable branches of more than one
@@ -71,12 +76,14 @@ namespace fleet
             }
 
         private:
-            AllocationResult solveEpoch(const AllocationProblem &problem);
+            AllocationResult solveEpoch(const AllocationProblem &problem, const AllocationResult &cbba,
+                                        scoba::PolicySearch &search);
 
-            std::size_t nodeBudget_{20000};
-            std::size_t stateCap_{400000};
+            std::size_t nodeBudget_{2000};
+            std::size_t stateCap_{60000};
             std::size_t stateBudget_{40000};
             std::size_t rootStateBudget_{20000};
+            std::size_t restrictedStateBudget_{20000};
             double timeBudget_{0.0};  ///< seconds, 0 = none
             bool policyTrees_{false};
             bool strongBranching_{true};

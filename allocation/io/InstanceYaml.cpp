@@ -2,7 +2,15 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <climits>
+#include <cstdlib>
 #include <fstream>
+#include <sys/stat.h>
+#include <map>
+#include <functional>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -28,20 +36,106 @@ namespace fleet
                 return {v[0], v[1]};
             }
 
-            std::vector<RobotStart> readRobots(const YamlFields &f, const YAML::Node &root)
+            /** The ids of one list (robots or tasks) as given: integers, kept, or names (any other scalar), which get
+                internal integer ids above every integer id, in the order given. Duplicates (by their text) are
+                errors. */
+            class IdTable
+            {
+            public:
+                explicit IdTable(std::string kind) : kind_(std::move(kind))
+                {
+                }
+                /** The id of \e node; for a name, 0 until finish() gives it its internal id. */
+                int read(const YamlFields &f, const YAML::Node &node, const std::string &path)
+                {
+                    if (!node.IsScalar())
+                        f.fail(node, path,
+                               std::string("expected an integer or a name, got ") + (node.IsSequence() ? "a list"
+                                                                                     : node.IsMap()    ? "a mapping"
+                                                                                                       : "nothing"));
+                    const std::string text = f.string(node, path);
+                    if (text.empty())
+                        f.fail(node, path, "an id must not be empty");
+                    if (!byText_.emplace(text, 0).second)
+                        f.fail(node, path, "duplicate " + kind_ + " id " + text);
+                    const std::size_t position = reads_++;
+                    int value = 0;
+                    if (node.Tag() != "!" && integerText(text, value))
+                    {
+                        byText_[text] = value;
+                        maxInteger_ = std::max(maxInteger_, value);
+                        return value;
+                    }
+                    names_.push_back(text);
+                    positions_.push_back(position);
+                    nodes_.push_back(node);
+                    paths_.push_back(path);
+                    return 0;
+                }
+                /** Internal ids for the names, written into \e items (in the order read). */
+                template <typename T>
+                void finish(const YamlFields &f, std::vector<T> &items)
+                {
+                    for (std::size_t k = 0; k < names_.size(); ++k)
+                    {
+                        if (maxInteger_ > INT_MAX - 1 - static_cast<int>(names_.size()))
+                            f.fail(nodes_[k], paths_[k], "integer ids leave no room for named ids");
+                        const int id = maxInteger_ + 1 + static_cast<int>(k);
+                        byText_[names_[k]] = id;
+                        items[positions_[k]].id = id;
+                    }
+                }
+                /** The internal id of a reference to an id given as \e node, or false. */
+                bool find(const YamlFields &f, const YAML::Node &node, const std::string &path, int &id) const
+                {
+                    const auto it = byText_.find(f.string(node, path));
+                    if (it == byText_.end())
+                        return false;
+                    id = it->second;
+                    return true;
+                }
+                /** The names, by internal id. */
+                std::vector<std::pair<int, std::string>> names() const
+                {
+                    std::vector<std::pair<int, std::string>> out;
+                    for (const std::string &n : names_)
+                        out.emplace_back(byText_.at(n), n);
+                    return out;
+                }
+
+            private:
+                static bool integerText(const std::string &text, int &value)
+                {
+                    char *end = nullptr;
+                    errno = 0;
+                    const long v = std::strtol(text.c_str(), &end, 10);
+                    if (end == text.c_str() || *end != '\0' || errno != 0 || v < INT_MIN || v > INT_MAX ||
+                        std::isspace(static_cast<unsigned char>(text[0])))
+                        return false;
+                    value = static_cast<int>(v);
+                    return true;
+                }
+                std::string kind_;
+                std::map<std::string, int> byText_;
+                std::vector<std::string> names_;
+                std::vector<std::size_t> positions_;
+                std::vector<YAML::Node> nodes_;
+                std::vector<std::string> paths_;
+                std::size_t reads_{0};
+                int maxInteger_{0};
+            };
+
+            std::vector<RobotStart> readRobots(const YamlFields &f, const YAML::Node &root, IdTable &ids)
             {
                 const YAML::Node list = f.list(f.child(root, "robots", "robots", true), "robots", true);
                 std::vector<RobotStart> robots;
-                std::set<int> ids;
                 for (std::size_t i = 0; i < list.size(); ++i)
                 {
                     const YAML::Node r = list[i];
                     const std::string p = YamlFields::index("robots", i);
                     f.onlyKeys(r, p, {"id", "start", "ready"});
                     RobotStart s;
-                    s.id = f.integer(f.child(r, "id", p + ".id", true), p + ".id");
-                    if (!ids.insert(s.id).second)
-                        f.fail(r["id"], p + ".id", "duplicate robot id " + std::to_string(s.id));
+                    s.id = ids.read(f, f.child(r, "id", p + ".id", true), p + ".id");
                     s.cell = readCell(f, r, "start", p + ".start");
                     s.ready = f.number(r, "ready", p + ".ready", 0.0, -kInf, kInf);
                     robots.push_back(s);
@@ -50,11 +144,10 @@ namespace fleet
             }
 
             std::vector<Task> readTasks(const YamlFields &f, const YAML::Node &root, bool needLocation,
-                                        std::vector<double> &failureDurations)
+                                        std::vector<double> &failureDurations, IdTable &ids)
             {
                 const YAML::Node list = f.list(f.child(root, "tasks", "tasks", true), "tasks");
                 std::vector<Task> tasks;
-                std::set<int> ids;
                 for (std::size_t j = 0; j < list.size(); ++j)
                 {
                     const YAML::Node n = list[j];
@@ -65,9 +158,7 @@ namespace fleet
                     auto required = [&](const char *key, double lo)
                     { return f.number(f.child(n, key, p + "." + key, true), p + "." + key, lo); };
                     Task t;
-                    t.id = f.integer(f.child(n, "id", p + ".id", true), p + ".id");
-                    if (!ids.insert(t.id).second)
-                        f.fail(n["id"], p + ".id", "duplicate task id " + std::to_string(t.id));
+                    t.id = ids.read(f, f.child(n, "id", p + ".id", true), p + ".id");
                     if (needLocation || n["location"].IsDefined())
                         t.cell = readCell(f, n, "location", p + ".location");
                     t.release = required("release", -kInf);
@@ -120,6 +211,56 @@ namespace fleet
                 }
             }
 
+            /** Largest instance file read (bytes): far above any real instance, small enough to refuse an endless
+                device at once. */
+            constexpr std::size_t kMaxInstanceBytes = std::size_t{256} << 20;
+
+            /** The text of a regular file of at most kMaxInstanceBytes; anything else (a folder, a device, a file
+                too large) is an InputError naming it. */
+            std::string readBoundedText(const std::string &path)
+            {
+                struct stat info
+                {
+                };
+                if (::stat(path.c_str(), &info) != 0)
+                    throw InputError(path, "cannot open the instance file");
+                if (!S_ISREG(info.st_mode))
+                    throw InputError(path, "not a regular file (a folder or a device cannot be an instance file)");
+                if (static_cast<std::size_t>(info.st_size) > kMaxInstanceBytes)
+                    throw InputError(
+                        path, "larger than " + std::to_string(kMaxInstanceBytes >> 20) + " MiB: not an instance file");
+                std::ifstream file(path, std::ios::binary);
+                if (!file)
+                    throw InputError(path, "cannot open the instance file");
+                std::string text(static_cast<std::size_t>(info.st_size) + 1, '\0');  // one more: a growing file
+                file.read(&text[0], static_cast<std::streamsize>(text.size()));
+                text.resize(static_cast<std::size_t>(file.gcount()));
+                if (text.size() > static_cast<std::size_t>(info.st_size))
+                    throw InputError(path, "changed while it was read");
+                return text;
+            }
+
+            /** An id for the YAML writer: the integer, or the name double-quoted. */
+            std::string idYaml(const std::string &name, bool named)
+            {
+                if (!named)
+                    return name;
+                YAML::Emitter e;
+                e << YAML::DoubleQuoted << name;
+                return e.c_str();
+            }
+
+            /** A number that reads back bit for bit; infinity as YAML's .inf. */
+            std::string numberYaml(double v)
+            {
+                if (std::isinf(v))
+                    return v > 0 ? ".inf" : "-.inf";
+                std::ostringstream out;
+                out.precision(17);
+                out << v;
+                return out.str();
+            }
+
             std::string resolve(const std::string &baseDir, const std::string &path)
             {
                 if (path.empty() || path[0] == '/' || baseDir.empty())
@@ -139,9 +280,12 @@ namespace fleet
                 f.fail(root, "travel", "missing (map + speed, or robot_to_task + task_to_task)");
             f.onlyKeys(travel, "travel", {"map", "speed", "robot_to_task", "task_to_task"});
             const bool fromMap = travel["map"].IsDefined();
-            const std::vector<RobotStart> robots = readRobots(f, root);
+            IdTable robotIds("robot"), taskIds("task");
+            std::vector<RobotStart> robots = readRobots(f, root, robotIds);
+            robotIds.finish(f, robots);
             std::vector<double> failureDurations;
-            const std::vector<Task> tasks = readTasks(f, root, fromMap, failureDurations);
+            std::vector<Task> tasks = readTasks(f, root, fromMap, failureDurations, taskIds);
+            taskIds.finish(f, tasks);
             const YAML::Node uncertainty = f.child(root, "uncertainty", "uncertainty", false);
             TravelModel model =
                 uncertainty.IsDefined() ? readModel(f, uncertainty, "uncertainty") : TravelModel::deterministic();
@@ -185,6 +329,10 @@ namespace fleet
                 return AllocationProblem(robots, tasks, std::move(rt), std::move(tt), model, now);
             };
             AllocationProblem problem = build();
+            for (const auto &name : robotIds.names())
+                problem.setRobotName(static_cast<std::size_t>(problem.robotIndex(name.first)), name.second);
+            for (const auto &name : taskIds.names())
+                problem.setTaskName(static_cast<std::size_t>(problem.taskIndex(name.first)), name.second);
             for (std::size_t j = 0; j < tasks.size(); ++j)
                 problem.setFailureDuration(static_cast<std::size_t>(problem.taskIndex(tasks[j].id)),
                                            failureDurations[j]);
@@ -197,12 +345,12 @@ namespace fleet
                     const YAML::Node o = overrides[k];
                     const std::string p = YamlFields::index("success_overrides", k);
                     f.onlyKeys(o, p, {"robot", "task", "success"});
-                    const int ri = problem.robotIndex(f.integer(f.child(o, "robot", p + ".robot", true), p + ".robot"));
-                    const int ti = problem.taskIndex(f.integer(f.child(o, "task", p + ".task", true), p + ".task"));
-                    if (ri < 0)
+                    int robotId = 0, taskId = 0;
+                    if (!robotIds.find(f, f.child(o, "robot", p + ".robot", true), p + ".robot", robotId))
                         f.fail(o["robot"], p + ".robot", "unknown robot id");
-                    if (ti < 0)
+                    if (!taskIds.find(f, f.child(o, "task", p + ".task", true), p + ".task", taskId))
                         f.fail(o["task"], p + ".task", "unknown task id");
+                    const int ri = problem.robotIndex(robotId), ti = problem.taskIndex(taskId);
                     const double success =
                         f.number(f.child(o, "success", p + ".success", true), p + ".success", 0.0, 1.0);
                     problem.setSuccess(static_cast<std::size_t>(ri), static_cast<std::size_t>(ti), success);
@@ -213,13 +361,78 @@ namespace fleet
 
         AllocationProblem readInstance(const std::string &path)
         {
-            std::ifstream file(path);
-            if (!file)
-                throw InputError(path, "cannot open the instance file");
-            std::stringstream text;
-            text << file.rdbuf();
             const auto slash = path.find_last_of('/');
-            return parseInstance(text.str(), path, slash == std::string::npos ? "." : path.substr(0, slash));
+            return parseInstance(readBoundedText(path), path, slash == std::string::npos ? "." : path.substr(0, slash));
+        }
+
+        std::string writeInstance(const AllocationProblem &problem, const std::string &map, double speed)
+        {
+            std::ostringstream out;
+            out.precision(17);
+            auto cell = [&](const Cell &c) { out << "[" << c.x << ", " << c.y << "]"; };
+            auto row = [&](std::size_t count, const std::function<double(std::size_t)> &entry)
+            {
+                out << "[";
+                for (std::size_t k = 0; k < count; ++k)
+                    out << (k ? ", " : "") << numberYaml(entry(k));
+                out << "]\n";
+            };
+            out << "now: " << problem.now() << "\nrobots:\n";
+            for (std::size_t i = 0; i < problem.robotCount(); ++i)
+            {
+                const RobotStart &r = problem.robot(i);
+                out << "  - {id: " << idYaml(problem.robotName(i), problem.robotNamed(i)) << ", start: ";
+                cell(r.cell);
+                out << ", ready: " << r.ready << "}\n";
+            }
+            out << "tasks:" << (problem.taskCount() == 0 ? " []" : "") << "\n";
+            for (std::size_t j = 0; j < problem.taskCount(); ++j)
+            {
+                const Task &t = problem.task(j);
+                out << "  - {id: " << idYaml(problem.taskName(j), problem.taskNamed(j)) << ", location: ";
+                cell(t.cell);
+                out << ", release: " << t.release << ", deadline: " << t.deadline << ", duration: " << t.duration
+                    << ", utility: " << t.utility << ", success: " << t.success
+                    << ", failure_duration: " << problem.failureDuration(j) << "}\n";
+            }
+            if (!map.empty())
+            {
+                YAML::Emitter e;
+                e << YAML::DoubleQuoted << map;
+                out << "travel: {map: " << e.c_str() << ", speed: " << speed << "}\n";
+            }
+            else
+            {
+                out << "travel:\n  robot_to_task:\n";
+                for (std::size_t i = 0; i < problem.robotCount(); ++i)
+                {
+                    out << "    - ";
+                    row(problem.taskCount(), [&](std::size_t j) { return problem.robotToTask(i, j); });
+                }
+                out << "  task_to_task:" << (problem.taskCount() == 0 ? " []" : "") << "\n";
+                for (std::size_t a = 0; a < problem.taskCount(); ++a)
+                {
+                    out << "    - ";
+                    row(problem.taskCount(), [&](std::size_t b) { return problem.taskToTask(a, b); });
+                }
+            }
+            if (!problem.model().isDeterministic())
+            {
+                out << "uncertainty:\n  model: discrete\n  outcomes:\n";
+                for (const TravelOutcome &o : problem.model().outcomes())
+                    out << "    - {probability: " << o.probability << ", scale: " << o.scale << "}\n";
+            }
+            if (problem.hasRobotSpecificSuccess())
+            {
+                out << "success_overrides:\n";
+                for (std::size_t i = 0; i < problem.robotCount(); ++i)
+                    for (std::size_t j = 0; j < problem.taskCount(); ++j)
+                        if (problem.success(i, j) != problem.task(j).success)
+                            out << "  - {robot: " << idYaml(problem.robotName(i), problem.robotNamed(i))
+                                << ", task: " << idYaml(problem.taskName(j), problem.taskNamed(j))
+                                << ", success: " << problem.success(i, j) << "}\n";
+            }
+            return out.str();
         }
 
         TravelModel readTravelModel(const YAML::Node &node, const std::string &file, const std::string &field)

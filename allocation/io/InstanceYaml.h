@@ -20,6 +20,11 @@ namespace fleet
         /** \brief The same from text; \e name is used in messages, \e baseDir resolves a relative map path. */
         AllocationProblem parseInstance(const std::string &text, const std::string &name, const std::string &baseDir);
 
+        /** \brief The instance as YAML in the format readInstance() reads (every number written so that it reads
+            back bit for bit). Travel: explicit matrices, or, when \e map is given, `map: MAP, speed: SPEED`: the
+            caller guarantees that the problem's travel times are that map's (AllocationProblem::fromTravelTimes). */
+        std::string writeInstance(const AllocationProblem &problem, const std::string &map = "", double speed = 0.0);
+
         /** \brief A travel-time model in the format of the instance's `uncertainty` section: `{model:
             deterministic}` or `{model: discrete, outcomes: [{probability, scale}, ...]}`. Errors are InputError
             naming \e file, the node's line and \e field. */

@@ -224,7 +224,13 @@ namespace fleet
                 }
             }
 
-            double PolicySearch::bound(const Key &k, std::size_t robot) const
+            double PolicySearch::rootBound(std::size_t robot, const TaskSet &allowed, std::vector<double> &fractions)
+            {
+                fractions.assign(problem_.taskCount(), 0.0);
+                return bound(rootKey(robot, allowed), robot, &fractions);
+            }
+
+            double PolicySearch::bound(const Key &k, std::size_t robot, std::vector<double> *fractions) const
             {
                 // Every on-time attempt of the tasks left uses, on each branch, a leg and a service inside
                 // [t, latest deadline], disjoint from the others. In expectation: sum_j x_j w_j <= capacity with
@@ -256,7 +262,13 @@ namespace fleet
                         const double gain = problem_.success(robot, j) * problem_.task(j).utility;
                         const double weight = weight_[profile][j];
                         if (weight > capacity)
+                        {
+                            if (fractions)
+                                (*fractions)[j] = capacity / weight;
                             return (ub + gain * capacity / weight) * (1.0 + 1e-12);
+                        }
+                        if (fractions)
+                            (*fractions)[j] = 1.0;
                         ub += gain;
                         capacity -= weight;
                     }
@@ -318,6 +330,11 @@ namespace fleet
                     return *stored;
                 if (!stored && memo_.size() >= stateCap_)
                     throw StateCapReached();
+                if (!stored && hasDeadline_ && (memo_.size() & 63) == 0 && std::chrono::steady_clock::now() > deadline_)
+                {
+                    timedOut_ = true;
+                    throw StateCapReached();
+                }
                 std::vector<Candidate> candidates;
                 k.remaining.forEach(
                     [&](std::size_t j)

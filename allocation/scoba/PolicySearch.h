@@ -1,6 +1,7 @@
 #ifndef FLEET_ALLOCATION_SCOBA_POLICYSEARCH_
 #define FLEET_ALLOCATION_SCOBA_POLICYSEARCH_
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -54,8 +55,23 @@ namespace fleet
                     stateCap_ = cap;
                 }
 
+                /** \brief Wall-clock limit: a query that would solve a new state after \e deadline throws
+                    StateCapReached (checked every 64 new states); timedOut() then says so. */
+                void setDeadline(std::chrono::steady_clock::time_point deadline)
+                {
+                    deadline_ = deadline;
+                    hasDeadline_ = true;
+                }
+                bool timedOut() const
+                {
+                    return timedOut_;
+                }
+
                 /** \brief V_i*(allowed): the optimal expected utility of robot \e robot limited to \e allowed. */
                 double value(std::size_t robot, const TaskSet &allowed);
+                /** \brief The admissible bound UB >= V_i*(allowed) at the robot's start (the fractional knapsack
+                    above), without search; \e fractions gets the knapsack's share x_j in [0, 1] of each task. */
+                double rootBound(std::size_t robot, const TaskSet &allowed, std::vector<double> &fractions);
                 /** \brief USED(pi): tasks attempted on the branches of positive probability of the optimal policy. */
                 TaskSet used(std::size_t robot, const TaskSet &allowed);
                 /** \brief The policy as a tree (shared sub-policies are written once), at most \e maxNodes nodes. */
@@ -117,7 +133,7 @@ namespace fleet
                 double earliestStart(int loc, std::size_t robot, double t, std::size_t j) const;
                 Key successor(const Key &k, std::size_t robot, std::size_t j, double t) const;
                 std::vector<Outcome> outcomes(const Key &k, std::size_t robot, std::size_t j) const;
-                double bound(const Key &k, std::size_t robot) const;
+                double bound(const Key &k, std::size_t robot, std::vector<double> *fractions = nullptr) const;
                 /** Outcomes of an attempt leading to one next state: probability, expected utility earned, UB(next). */
                 struct Branch
                 {
@@ -148,6 +164,9 @@ namespace fleet
                 std::unordered_map<Key, TaskSet, KeyHash> usedCache_;  ///< USED of the policies from root states
                 std::size_t boundViolations_{0};
                 std::size_t stateCap_{static_cast<std::size_t>(-1)};
+                std::chrono::steady_clock::time_point deadline_{};
+                bool hasDeadline_{false};
+                bool timedOut_{false};
                 std::vector<double> latestDeparture_;  ///< [(loc + robots) * tasks + j]
                 std::vector<std::vector<double>> sortedLatest_;
                 std::vector<std::vector<TaskSet>> prefixSets_;

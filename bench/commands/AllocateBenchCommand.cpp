@@ -1,6 +1,7 @@
 // `fleet allocate-bench`: runtime and expected utility of every allocator on generated warehouse epochs
 // (allocation/InstanceGenerator.h), from 4 robots x 10 tasks up; the table of docs/allocation.md.
 #include <algorithm>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <iomanip>
@@ -11,6 +12,8 @@
 
 #include "allocation/AllocatorRegistry.h"
 #include "allocation/InstanceGenerator.h"
+#include "allocation/LagrangianBound.h"
+#include "allocation/io/InstanceYaml.h"
 #include "bench/cli/Command.h"
 #include "bench/cli/Output.h"
 #include "bench/cli/Progress.h"
@@ -65,6 +68,35 @@ namespace
         throw fleet::InputError("--models", "expected deterministic or discrete, got '" + name + "'");
     }
 
+    /** One instance of \e family (allocation/InstanceGenerator.h). */
+    AllocationProblem generate(const std::string &family, const fleet::OccupancyGrid &grid,
+                               const fleet::TravelTimes &travel, const Size &size, std::uint64_t seed,
+                               const std::string &modelName)
+    {
+        if (family == "mixed")
+        {
+            MixedOptions o;
+            o.robots = size.robots;
+            o.tasks = size.tasks;
+            o.seed = seed;
+            return generateMixedInstance(o, modelNamed(modelName));
+        }
+        GeneratorOptions o;
+        o.robots = size.robots;
+        o.tasks = size.tasks;
+        o.seed = seed;
+        return generateInstance(grid, travel, o, modelNamed(modelName));
+    }
+
+    /** Writes \e problem as an instance file whose travel is \e map (a path relative to \e dir or absolute) at
+        \e speed. */
+    void saveInstance(const AllocationProblem &problem, const std::string &dir, const std::string &name,
+                      const std::string &map, double speed)
+    {
+        const fleet::cli::OutputFile file(dir + "/" + name, "--save-instances");
+        file.write(writeInstance(problem, map, speed));
+    }
+
     /** CPU time of this thread, seconds: robust to other processes sharing the machine. */
     double threadCpuSeconds()
     {
@@ -111,6 +143,7 @@ namespace
         Size size;
         int runs{0}, certified{0};
         double timeSum{0}, timeMax{0}, cpuSum{0}, cpuMax{0}, utilitySum{0}, ratioToReferenceSum{0}, gapSum{0};
+        double certifiedGapSum{0}, certifiedGapMax{0};  ///< gap_bound / upper_bound
         int ratioRuns{0}, gapRuns{0};
         int skipped{0};  ///< instances above the allocator's task limit
         std::size_t nodesMax{0};
@@ -124,10 +157,21 @@ namespace
         std::vector<std::string> solverItems;
         std::string models = "deterministic,discrete";
         std::string reference = "scoba";
+        std::string family = "warehouse";
+        std::string saveDir;
         std::string jsonPath;
         int seeds = 5;
         std::uint64_t firstSeed = 1;
-        app.add_option("--map", map, "map file (MovingAI, ROS YAML or ASCII)");
+        CLI::Option *mapOption =
+            app.add_option("--map", map, "map file (MovingAI, ROS YAML or ASCII; warehouse family)");
+        app.add_option("--family", family,
+                       "instance family: warehouse (on --map) or mixed (loose, medium, tight, chained and nested "
+                       "windows on a 20 x 20 grid, docs/allocation.md)")
+            ->check(CLI::IsMember({"warehouse", "mixed"}))
+            ->capture_default_str();
+        app.add_option("--save-instances", saveDir,
+                       "also write every generated instance as DIR/FAMILY-MODEL-RxT-SEED.yaml (explicit travel "
+                       "matrices, for fleet allocate)");
         app.add_option("--sizes", sizes, "comma-separated ROBOTSxTASKS");
         app.add_option("--solver", solverItems,
                        "allocator NAME or NAME:key=value,... (repeatable; default: every registered one: " +
@@ -151,6 +195,8 @@ namespace
         if (parsed >= 0)
             return parsed;
         const fleet::cli::OutputFile jsonFile(jsonPath, "--json");  // checked before any work
+        if (!saveDir.empty())
+            fleet::cli::prepareOutputDirectory(saveDir, "--save-instances");
 
         const std::vector<Solver> solvers = solversFrom(solverItems);
         bool referenceListed = false;
@@ -163,8 +209,26 @@ namespace
         }
         if (!referenceListed)
             throw fleet::InputError("--reference", "'" + reference + "' is not among the --solver configurations");
-        const fleet::OccupancyGrid grid = fleet::readMap(map);
+        if (family == "mixed" && mapOption->count() > 0)
+            throw fleet::InputError("--map", "the mixed family uses its own 20 x 20 grid, not a map");
+        const bool warehouse = family == "warehouse";
+        const fleet::OccupancyGrid grid = warehouse ? fleet::readMap(map) : fleet::OccupancyGrid(1, 1);
         const fleet::TravelTimes travel(grid, 1.0);
+        // The saved instances' travel: the warehouse map itself, or the mixed family's open grid written beside them.
+        std::string savedMap;
+        if (!saveDir.empty() && warehouse)
+        {
+            char *full = realpath(map.c_str(), nullptr);
+            savedMap = full ? full : map;
+            std::free(full);
+        }
+        else if (!saveDir.empty())
+        {
+            savedMap = "mixed-grid.grid";
+            std::ostringstream text;
+            fleet::writeAsciiMap(text, fleet::OccupancyGrid(MixedOptions().side, MixedOptions().side));
+            fleet::cli::OutputFile(saveDir + "/" + savedMap, "--save-instances").write(text.str());
+        }
         nlohmann::json runs = nlohmann::json::array();
         std::vector<Row> rows;
         const std::size_t instances = split(models).size() * parseSizes(sizes).size() * static_cast<std::size_t>(seeds);
@@ -178,11 +242,13 @@ namespace
                     block.push_back({modelName, s.label, size});
                 for (int k = 0; k < seeds; ++k)
                 {
-                    GeneratorOptions o;
-                    o.robots = size.robots;
-                    o.tasks = size.tasks;
-                    o.seed = firstSeed + static_cast<std::uint64_t>(k);
-                    const AllocationProblem problem = generateInstance(grid, travel, o, modelNamed(modelName));
+                    const std::uint64_t seed = firstSeed + static_cast<std::uint64_t>(k);
+                    const AllocationProblem problem = generate(family, grid, travel, size, seed, modelName);
+                    if (!saveDir.empty())
+                        saveInstance(problem, saveDir,
+                                     family + "-" + modelName + "-" + std::to_string(size.robots) + "x" +
+                                         std::to_string(size.tasks) + "-" + std::to_string(seed) + ".yaml",
+                                     savedMap, warehouse ? 1.0 : MixedOptions().speed);
                     double referenceValue = -1.0, exactValue = -1.0;
                     std::vector<AllocationResult> results(block.size());
                     std::vector<double> cpu(block.size(), 0.0);
@@ -205,6 +271,15 @@ namespace
                         if (solver.info.oracle && results[b].certified)
                             exactValue = results[b].expectedUtility;
                     }
+                    // One Lagrangian upper bound per instance, towards the best allocation found.
+                    double best = 0.0;
+                    for (std::size_t b = 0; b < block.size(); ++b)
+                        if (ran[b])
+                            best = std::max(best, results[b].expectedUtility);
+                    const double upper = lagrangianBound(problem, best).bound;
+                    for (std::size_t b = 0; b < block.size(); ++b)
+                        if (ran[b])
+                            attachGapBound(results[b], upper);
                     progress.update(++instancesDone);
                     for (std::size_t b = 0; b < block.size(); ++b)
                     {
@@ -214,6 +289,9 @@ namespace
                         Row &row = block[b];
                         ++row.runs;
                         row.certified += r.certified ? 1 : 0;
+                        const double certifiedGap = r.upperBound > 0.0 ? r.gapBound / r.upperBound : 0.0;
+                        row.certifiedGapSum += certifiedGap;
+                        row.certifiedGapMax = std::max(row.certifiedGapMax, certifiedGap);
                         row.timeSum += r.runtimeSeconds;
                         row.timeMax = std::max(row.timeMax, r.runtimeSeconds);
                         row.cpuSum += cpu[b];
@@ -233,13 +311,14 @@ namespace
                         runs.push_back({{"model", modelName},
                                         {"robots", size.robots},
                                         {"tasks", size.tasks},
-                                        {"seed", o.seed},
+                                        {"seed", seed},
                                         {"solver", block[b].solver},
                                         {"expected_utility", r.expectedUtility},
                                         {"runtime_s", r.runtimeSeconds},
                                         {"cpu_s", cpu[b]},
                                         {"low_level_states", r.lowLevelStates},
                                         {"gap_bound", r.gapBound},
+                                        {"upper_bound", r.upperBound},
                                         {"nodes_expanded", r.nodesExpanded},
                                         {"certified", r.certified},
                                         {"budget_exhausted", r.budgetExhausted}});
@@ -251,8 +330,8 @@ namespace
         std::cout
             << "| model | robots x tasks | solver | runs | mean CPU (ms) | max CPU (ms) | max wall (ms) | mean E[U] | "
                "E[U] / "
-            << reference << " | gap to exact | certified |\n"
-            << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+            << reference << " | gap to exact | certified gap (mean / max) | certified |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         progress.finish();
         std::cout << std::fixed;
         for (const Row &r : rows)
@@ -271,6 +350,8 @@ namespace
                 std::cout << std::setprecision(2) << 100.0 * r.gapSum / r.gapRuns << " %";
             else
                 std::cout << "-";
+            std::cout << " | " << std::setprecision(2) << 100.0 * r.certifiedGapSum / r.runs << " % / "
+                      << 100.0 * r.certifiedGapMax << " %";
             std::cout << " | " << r.certified << "/" << r.runs << " |\n";
         }
         for (const Row &r : rows)

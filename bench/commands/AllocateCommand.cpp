@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "allocation/AllocatorRegistry.h"
+#include "allocation/LagrangianBound.h"
 #include "allocation/io/InstanceYaml.h"
 #include "bench/cli/Command.h"
 #include "bench/cli/Output.h"
@@ -22,7 +23,31 @@ namespace
     using fleet::allocation::AllocationResult;
     using nlohmann::json;
 
-    json treeJson(const fleet::allocation::PolicyTree &tree)
+    using fleet::allocation::AllocationProblem;
+
+    /** A robot's / task's id as the instance gave it: a JSON number for an integer id, a string for a name. */
+    json robotId(const AllocationProblem &p, int id)
+    {
+        const std::size_t i = static_cast<std::size_t>(p.robotIndex(id));
+        return p.robotNamed(i) ? json(p.robotName(i)) : json(id);
+    }
+    json taskId(const AllocationProblem &p, int id)
+    {
+        if (id < 0)
+            return json(nullptr);
+        const std::size_t j = static_cast<std::size_t>(p.taskIndex(id));
+        return p.taskNamed(j) ? json(p.taskName(j)) : json(id);
+    }
+    std::string robotText(const AllocationProblem &p, int id)
+    {
+        return p.robotName(static_cast<std::size_t>(p.robotIndex(id)));
+    }
+    std::string taskText(const AllocationProblem &p, int id)
+    {
+        return p.taskName(static_cast<std::size_t>(p.taskIndex(id)));
+    }
+
+    json treeJson(const AllocationProblem &p, const fleet::allocation::PolicyTree &tree)
     {
         json nodes = json::array();
         for (const auto &n : tree.nodes)
@@ -37,10 +62,11 @@ namespace
                                     {"success", b.success},
                                     {"next", b.next}});
             json node = {{"time", n.time}, {"value", n.value}, {"branches", branches}};
-            node["task"] = n.task < 0 ? json(nullptr) : json(n.task);
+            node["task"] = taskId(p, n.task);
             nodes.push_back(node);
         }
-        return {{"robot", tree.robot}, {"value", tree.value}, {"truncated", tree.truncated}, {"nodes", nodes}};
+        return {
+            {"robot", robotId(p, tree.robot)}, {"value", tree.value}, {"truncated", tree.truncated}, {"nodes", nodes}};
     }
 
     /** The allocator's parameters with their current values, numbers as JSON numbers. */
@@ -61,15 +87,18 @@ namespace
         return out;
     }
 
-    json resultJson(const AllocationResult &r, const std::string &instance, const json &params)
+    json resultJson(const AllocationProblem &p, const AllocationResult &r, const std::string &instance,
+                    const json &params)
     {
         json assignments = json::array();
         for (const auto &a : r.assignments)
         {
             json plan = json::array();
             for (const auto &e : a.plan)
-                plan.push_back({{"task", e.task}, {"start", e.start}, {"finish", e.finish}, {"on_time", e.onTime}});
-            assignments.push_back({{"robot", a.robot}, {"expected_utility", a.expectedUtility}, {"tasks", plan}});
+                plan.push_back(
+                    {{"task", taskId(p, e.task)}, {"start", e.start}, {"finish", e.finish}, {"on_time", e.onTime}});
+            assignments.push_back(
+                {{"robot", robotId(p, a.robot)}, {"expected_utility", a.expectedUtility}, {"tasks", plan}});
         }
         json out = {{"instance", instance},
                     {"solver", r.solver},
@@ -80,6 +109,7 @@ namespace
                     {"certified", r.certified},
                     {"budget_exhausted", r.budgetExhausted},
                     {"gap_bound", r.gapBound},
+                    {"upper_bound", r.upperBound},
                     {"note", r.note},
                     {"params", params},
                     {"assignments", assignments}};
@@ -87,24 +117,25 @@ namespace
         {
             json trees = json::array();
             for (const auto &t : r.policyTrees)
-                trees.push_back(treeJson(t));
+                trees.push_back(treeJson(p, t));
             out["policy_trees"] = trees;
         }
         return out;
     }
 
-    void printText(std::ostream &out, const AllocationResult &r)
+    void printText(std::ostream &out, const AllocationProblem &p, const AllocationResult &r)
     {
         out << std::setprecision(10) << "solver " << r.solver << "  expected utility " << r.expectedUtility
-            << "  runtime " << r.runtimeSeconds << " s  nodes " << r.nodesExpanded
-            << (r.certified ? "  (certified optimal)" : "") << '\n';
+            << "  runtime " << r.runtimeSeconds << " s  nodes " << r.nodesExpanded << "  gap bound " << r.gapBound
+            << "  upper bound " << r.upperBound << (r.certified ? "  (certified optimal)" : "") << '\n';
         if (!r.note.empty())
             out << "note: " << r.note << '\n';
         for (const auto &a : r.assignments)
         {
-            out << "robot " << a.robot << " (E[U] " << a.expectedUtility << "):";
+            out << "robot " << robotText(p, a.robot) << " (E[U] " << a.expectedUtility << "):";
             for (const auto &e : a.plan)
-                out << "  task " << e.task << " [" << e.start << ", " << e.finish << "]" << (e.onTime ? "" : " late");
+                out << "  task " << taskText(p, e.task) << " [" << e.start << ", " << e.finish << "]"
+                    << (e.onTime ? "" : " late");
             out << '\n';
         }
     }
@@ -138,13 +169,14 @@ namespace
             fleet::applyParam(allocator->params(), "policy_tree", "1", "--policy-tree", spec.name);
         }
         const auto problem = fleet::allocation::readInstance(instance);
-        const AllocationResult result = allocator->allocate(problem);
+        AllocationResult result = allocator->allocate(problem);
+        fleet::allocation::attachGapBound(problem, result);
         if (jsonPath.empty())
         {
-            printText(std::cout, result);
+            printText(std::cout, problem, result);
             return 0;
         }
-        const std::string text = resultJson(result, instance, paramsJson(allocator->params())).dump(2) + "\n";
+        const std::string text = resultJson(problem, result, instance, paramsJson(allocator->params())).dump(2) + "\n";
         jsonFile.write(text);
         return 0;
     }

@@ -47,12 +47,14 @@ namespace
             {"cbba", "max_iterations", "int", {"1", "7", "1000000"}, {"0", "-3", "1.5", "x", "1000001"}},
             {"cbba", "max_bundle", "int", {"0", "3"}, {"-1", "2.0", "100001"}},
             {"exact", "max_tasks", "int", {"1", "16", "20"}, {"0", "21", "1.5", "many"}},
+            {"exact", "time_limit", "double", {"1e-06", "0.5", "3600"}, {"0", "-1", "nan", "inf", "1e7"}},
             {"ratio", "epsilon", "double", {"0.5", "10", "1e-9"}, {"0", "-1", "x", "1e7"}},
             {"ratio", "max_tasks_per_robot", "int", {"0", "1", "4"}, {"-1", "0.5"}},
             {"scoba", "node_budget", "int", {"0", "1", "20000"}, {"-1", "1.5", "1e3", "1000000001"}},
             {"scoba", "state_budget", "int", {"0", "40000"}, {"-1", "x"}},
             {"scoba", "state_cap", "int", {"0", "9", "400000"}, {"-5", "3.0"}},
             {"scoba", "root_state_budget", "int", {"0", "3", "20000"}, {"-1"}},
+            {"scoba", "restricted_state_budget", "int", {"0", "3", "20000"}, {"-1", "2.5"}},
             {"scoba", "time_budget", "double", {"0", "0.5", "3600"}, {"-0.1", "nan", "1e7", "0.5s"}},
             {"scoba", "strong_branching", "bool", {"0", "1", "true", "false"}, {"2", "yes", "-1", "on"}},
             {"scoba", "policy_tree", "bool", {"1", "0"}, {"maybe", "10"}},
@@ -183,7 +185,8 @@ TEST(AllocatorParams, UnknownParametersListTheKnownOnes)
                   [] {
                       AllocatorRegistry::instance().create({"exact", {{"max_task", "3"}}}, "--solver");
                   }),
-              "--solver: exact has no parameter 'max_task' (exact's parameters: max_tasks (int, 1:1:20))");
+              "--solver: exact has no parameter 'max_task' (exact's parameters: max_tasks (int, 1:1:20), time_limit "
+              "(double, 1e-6:1.:1e6))");
     EXPECT_EQ(inputError(
                   [] {
                       AllocatorRegistry::instance().create({"nearest", {{"k", "1"}}});

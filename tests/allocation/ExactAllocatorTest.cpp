@@ -6,6 +6,7 @@
 #include <random>
 
 #include "allocation/ExactAllocator.h"
+#include "planners/registry/ParamText.h"
 #include "core/Error.h"
 #include "tests/allocation/TestInstances.h"
 
@@ -150,4 +151,20 @@ TEST(ExactAllocator, UncertainModelIsNotCertified)
     const auto r = exact.allocate(problem);
     EXPECT_FALSE(r.certified);
     EXPECT_FALSE(r.note.empty());
+}
+
+TEST(ExactAllocator, ATinyTimeLimitIsReportedNotClaimedOptimal)
+{
+    std::mt19937_64 rng(1601);
+    const auto in = test::randomInstance(rng, 3, 12, test::Model::Deterministic);
+    const AllocationProblem problem = test::toProblem(in);
+    ExactAllocator exact;
+    fleet::applyParam(exact.params(), "time_limit", "1e-6", "test", "exact");
+    const AllocationResult r = exact.allocate(problem);
+    EXPECT_FALSE(r.certified);
+    EXPECT_TRUE(r.budgetExhausted);
+    EXPECT_NE(r.note.find("time_limit"), std::string::npos) << r.note;
+    EXPECT_EQ(r.expectedUtility, 0.0);
+    // with its default limit the same instance is solved and certified
+    EXPECT_TRUE(ExactAllocator().allocate(problem).certified);
 }

@@ -1,6 +1,9 @@
 // The instance YAML reader: the example file, and errors naming file, line and field.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "allocation/io/InstanceYaml.h"
 #include "core/Error.h"
 #include "tests/support/TestData.h"
@@ -97,7 +100,7 @@ TEST(InstanceYaml, WrongYamlTypesAreInputErrorsAtTheirField)
 {
     // A list, a mapping or a scalar where another is expected: located as file:line: field: problem.
     EXPECT_EQ(errorOf(replace(kGood, "{id: 1, start: [0, 0]}", "{id: [1], start: [0, 0]}")),
-              "x.yaml:2: robots[0].id: expected an integer, got a list");
+              "x.yaml:2: robots[0].id: expected an integer or a name, got a list");
     EXPECT_EQ(errorOf(replace(kGood, "{id: 1, start: [0, 0]}", "{id: 1, start: {x: 0, y: 0}}")),
               "x.yaml:2: robots[0].start: expected a list of 2 integers, got a mapping");
     EXPECT_EQ(errorOf(replace(kGood, "start: [1, 0]", "start: [1.5, 0]")),
@@ -125,4 +128,75 @@ TEST(InstanceYaml, WrongYamlTypesAreInputErrorsAtTheirField)
     EXPECT_EQ(errorOf(std::string(kGood) + "uncertainty:\n  model: discrete\n  outcomes:\n    - {probability: 0.5, "
                                            "scale: 1}\n"),
               "x.yaml:13: uncertainty.outcomes: probabilities sum to 0.500000, not 1");
+}
+
+TEST(InstanceYaml, NamedIdsKeepTheirTextAndRoundTrip)
+{
+    // Names and integers mixed; the names come back as given, through the parser and through writeInstance.
+    const std::string text = replace(replace(kGood, "{id: 1, start", "{id: r0, start"), "{id: 11,", "{id: \"t 3\",");
+    const AllocationProblem p = parseInstance(text, "x.yaml", ".");
+    ASSERT_EQ(p.robotCount(), 2u);
+    std::set<std::string> robots{p.robotName(0), p.robotName(1)}, tasks{p.taskName(0), p.taskName(1)};
+    EXPECT_EQ(robots, (std::set<std::string>{"r0", "2"}));
+    EXPECT_EQ(tasks, (std::set<std::string>{"t 3", "10"}));
+    for (std::size_t i = 0; i < 2; ++i)
+        EXPECT_EQ(p.robotNamed(i), p.robotName(i) == "r0");
+    const AllocationProblem back = parseInstance(writeInstance(p), "y.yaml", ".");
+    for (std::size_t i = 0; i < 2; ++i)
+    {
+        EXPECT_EQ(back.robotName(i), p.robotName(i));
+        EXPECT_EQ(back.robotNamed(i), p.robotNamed(i));
+        EXPECT_EQ(back.robot(i).ready, p.robot(i).ready);
+        for (std::size_t j = 0; j < 2; ++j)
+            EXPECT_EQ(back.robotToTask(i, j), p.robotToTask(i, j));
+    }
+    for (std::size_t j = 0; j < 2; ++j)
+    {
+        EXPECT_EQ(back.taskName(j), p.taskName(j));
+        EXPECT_EQ(back.task(j).deadline, p.task(j).deadline);
+        EXPECT_EQ(back.success(0, j), p.success(0, j));
+    }
+}
+
+TEST(InstanceYaml, DuplicateNamedIdsAreErrors)
+{
+    EXPECT_EQ(errorOf(replace(replace(kGood, "{id: 1, start", "{id: a, start"), "{id: 2, start", "{id: a, start")),
+              "x.yaml:3: robots[1].id: duplicate robot id a");
+    // a quoted "10" is the same id as the integer 10 (outputs could not tell them apart)
+    EXPECT_EQ(errorOf(replace(kGood, "{id: 11,", "{id: \"10\",")), "x.yaml:6: tasks[1].id: duplicate task id 10");
+    EXPECT_EQ(errorOf(replace(kGood, "{id: 11,", "{id: '',")), "x.yaml:6: tasks[1].id: an id must not be empty");
+}
+
+TEST(InstanceYaml, UnknownNamedIdInOverridesIsAnError)
+{
+    const std::string text = std::string(kGood) + "success_overrides:\n  - {robot: r9, task: 10, success: 0.5}\n";
+    EXPECT_EQ(errorOf(text), "x.yaml:11: success_overrides[0].robot: unknown robot id");
+}
+
+TEST(InstanceYaml, DevicesAndFoldersAreRefusedByName)
+{
+    for (const std::string path : {"/dev/zero", "/"})
+    {
+        std::string message;
+        try
+        {
+            readInstance(path);
+        }
+        catch (const InputError &e)
+        {
+            message = e.what();
+        }
+        EXPECT_EQ(message, path + ": not a regular file (a folder or a device cannot be an instance file)");
+    }
+}
+
+TEST(InstanceYaml, MapOfTheWrongTypeIsAnErrorAtItsField)
+{
+    const std::string text = R"(robots:
+  - {id: 1, start: [0, 0]}
+tasks:
+  - {id: 1, location: [0, 1], release: 0, deadline: 9, duration: 1, utility: 1}
+travel: {map: [1, 2], speed: 1}
+)";
+    EXPECT_EQ(errorOf(text), "x.yaml:5: travel.map: expected a string, got a list");
 }

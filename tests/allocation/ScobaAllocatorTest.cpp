@@ -7,6 +7,7 @@
 
 #include "allocation/CbbaAllocator.h"
 #include "allocation/ExactAllocator.h"
+#include "allocation/InstanceGenerator.h"
 #include "allocation/ScobaAllocator.h"
 #include "allocation/scoba/PolicySearch.h"
 #include "planners/registry/ParamText.h"
@@ -617,4 +618,58 @@ TEST(ScobaAllocator, RestrictedSearchIsFlaggedConflictFreeAndNotBelowCbba)
         }
     }
     EXPECT_GT(restricted, 30);
+}
+
+TEST(ScobaAllocator, EqualsTheExactOracleOnTheMixedFamily)
+{
+    // Loose, tight, chained and nested windows, zero durations, shared cells, late robots, p in {0, 1}: where the
+    // oracle runs (deterministic travel) SCoBA is certified and equal to it.
+    int compared = 0;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed)
+    {
+        MixedOptions o;
+        o.robots = 1 + static_cast<int>(seed % 3);
+        o.tasks = 5 + static_cast<int>(seed % 5);
+        o.seed = seed;
+        const AllocationProblem problem = generateMixedInstance(o);
+        const AllocationResult exact = ExactAllocator().allocate(problem);
+        ASSERT_TRUE(exact.certified);
+        const AllocationResult r = ScobaAllocator().allocate(problem);
+        expectConflictFree(problem, r);
+        if (!r.certified)
+            continue;  // a budget ran out: covered by the warm-start test below
+        EXPECT_NEAR(r.expectedUtility, exact.expectedUtility, 1e-9) << "seed " << seed;
+        ++compared;
+    }
+    EXPECT_GE(compared, 30);
+}
+
+TEST(ScobaAllocator, ACappedSearchIsWorthAtLeastItsCbbaWarmStart)
+{
+    // Budgets from none to small, both models, both instance families: the answer is never below CBBA's plan,
+    // conflict-free, and never claims optimality it did not prove.
+    for (std::uint64_t seed = 1; seed <= 24; ++seed)
+    {
+        MixedOptions o;
+        o.robots = 2 + static_cast<int>(seed % 4);
+        o.tasks = 8 + static_cast<int>(seed % 3) * 6;
+        o.seed = seed;
+        const TravelModel model =
+            seed % 2 ? TravelModel::discrete({{0.25, 0.75}, {0.5, 1.0}, {0.25, 1.5}}) : TravelModel::deterministic();
+        const AllocationProblem problem = generateMixedInstance(o, model);
+        const double cbba = CbbaAllocator().allocate(problem).expectedUtility;
+        for (const char *budget : {"state_cap", "root_state_budget", "restricted_state_budget", "node_budget"})
+            for (const char *value : {"0", "1", "7", "60"})
+            {
+                ScobaAllocator a;
+                fleet::applyParam(a.params(), budget, value, "test", "scoba");
+                if (std::string(budget) == "root_state_budget")
+                    fleet::applyParam(a.params(), "restricted_state_budget", value, "test", "scoba");
+                const AllocationResult r = a.allocate(problem);
+                EXPECT_GE(r.expectedUtility, cbba) << "seed " << seed << " " << budget << "=" << value;
+                expectConflictFree(problem, r);
+                if (r.certified)
+                    EXPECT_FALSE(r.budgetExhausted);
+            }
+    }
 }

@@ -66,3 +66,19 @@ fleet_cli_case(mapf_no_agents 2 "--agents (at least 1)"
     mapf --map data/movingai/maps/empty-8-8.map --scen data/movingai/scen/empty-8-8-even-10.scen --agents 0)
 fleet_cli_case(bench_table_in_missing_folder 2 "--table: the folder /nonexistent-fleet-folder does not exist"
     bench --episodes 1 --table /nonexistent-fleet-folder/t.md --quiet)
+fleet_cli_case(allocate_named_ids 0 "\"robot\": \"dock-B\""
+    allocate tests/allocation/data/named-ids.yaml --solver scoba --json -)
+fleet_cli_case(allocate_named_task_ids 0 "\"task\": \"pick up\""
+    allocate tests/allocation/data/named-ids.yaml --solver cbba --json -)
+fleet_cli_case(allocate_named_ids_text 0 "robot r0 (E[U]"
+    allocate tests/allocation/data/named-ids.yaml --solver cbba)
+fleet_cli_case(allocate_duplicate_named_id 2
+    "tests/allocation/data/duplicate-named-ids.yaml:5: robots[2].id: duplicate robot id r0"
+    allocate tests/allocation/data/duplicate-named-ids.yaml)
+fleet_cli_case(allocate_map_not_a_string 2
+    "tests/allocation/data/map-not-a-string.yaml:6: travel.map: expected a string, got a list"
+    allocate tests/allocation/data/map-not-a-string.yaml)
+fleet_cli_case(allocate_device 2 "/dev/zero: not a regular file" allocate /dev/zero)
+fleet_cli_case(allocate_folder 2 "tests/allocation: not a regular file" allocate tests/allocation)
+fleet_cli_case(allocate_exact_time_limit 0 "time_limit (0.000001 s) reached"
+    allocate data/allocation/example.yaml --solver exact:time_limit=1e-6)

@@ -1,0 +1,101 @@
+// The Lagrangian upper bound against independent optima: brute-force enumeration of the partition objective on
+// tiny instances (every model), the subset-DP oracle on the mixed family, and the analytic case of tasks that no
+// two robots can serve, where the relaxation is tight at zero prices.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "allocation/ExactAllocator.h"
+#include "allocation/InstanceGenerator.h"
+#include "allocation/LagrangianBound.h"
+#include "allocation/RouteEvaluation.h"
+#include "tests/allocation/TestInstances.h"
+
+using namespace fleet;
+using namespace fleet::allocation;
+using test::Model;
+
+TEST(LagrangianBound, IsAtLeastTheBruteForceOptimumInEveryModel)
+{
+    std::mt19937_64 rng(1501);
+    for (Model model : {Model::Deterministic, Model::FailureReveal, Model::DiscreteTravel, Model::RobotSpecific})
+        for (int k = 0; k < 60; ++k)
+        {
+            const int robots = std::uniform_int_distribution<int>(1, 3)(rng);
+            const auto in = test::randomInstance(rng, robots, std::uniform_int_distribution<int>(1, 6)(rng), model);
+            const AllocationProblem problem = test::toProblem(in);
+            const double optimum = test::brutePartitionValue(in);
+            // towards the optimum itself (the subgradient steps run) and towards 0 (large steps)
+            for (double lower : {optimum, 0.0})
+            {
+                const LagrangianResult r = lagrangianBound(problem, lower);
+                EXPECT_GE(r.bound, optimum - 1e-9) << "instance " << k << " model " << static_cast<int>(model);
+                EXPECT_GE(r.iterations, 1);
+                for (std::size_t j = 0; j < problem.taskCount(); ++j)
+                {
+                    EXPECT_GE(r.prices[j], 0.0);
+                    EXPECT_LE(r.prices[j], problem.task(j).utility);
+                }
+            }
+        }
+}
+
+TEST(LagrangianBound, IsAtLeastTheExactOptimumOnTheMixedFamily)
+{
+    for (std::uint64_t seed = 1; seed <= 20; ++seed)
+    {
+        MixedOptions o;
+        o.robots = 1 + static_cast<int>(seed % 3);
+        o.tasks = 6 + static_cast<int>(seed % 4);
+        o.seed = seed;
+        const AllocationProblem problem = generateMixedInstance(o);
+        ExactAllocator exact;
+        const AllocationResult best = exact.allocate(problem);
+        ASSERT_TRUE(best.certified);
+        EXPECT_GE(lagrangianBound(problem, best.expectedUtility).bound, best.expectedUtility - 1e-9) << seed;
+    }
+}
+
+TEST(LagrangianBound, IsTheOptimumWhenNoTwoRobotsCanServeATask)
+{
+    // Robots 100 cells apart; every task is 1-3 cells from one robot and due before any other robot arrives.
+    std::mt19937_64 rng(1502);
+    for (Model model : {Model::Deterministic, Model::DiscreteTravel})
+        for (int k = 0; k < 8; ++k)
+        {
+            test::TinyInstance in = test::randomInstance(rng, 3, 6, model);
+            for (std::size_t i = 0; i < in.robots.size(); ++i)
+                in.robots[i] = {100 * static_cast<int>(i), 0, 0.0};
+            for (std::size_t j = 0; j < in.tasks.size(); ++j)
+            {
+                test::TinyTask &t = in.tasks[j];
+                t.x = 100 * static_cast<int>(j % 3) + 1 + static_cast<int>(j / 3);
+                t.y = static_cast<int>(j % 2);
+                t.release = 0.0;
+                t.deadline = std::min(t.deadline, 40.0);
+                t.duration = std::min(t.duration, 3.0);
+                t.failDuration = std::min(t.failDuration, t.duration);
+                t.deadline = std::max(t.deadline, t.duration);
+            }
+            const AllocationProblem problem = test::toProblem(in);
+            const double optimum = test::brutePartitionValue(in);
+            const LagrangianResult r = lagrangianBound(problem, 0.0, LagrangianOptions{1});
+            EXPECT_EQ(r.exactRobots, problem.robotCount());
+            EXPECT_NEAR(r.bound, optimum, 1e-9) << "instance " << k;
+        }
+}
+
+TEST(LagrangianBound, GapBoundOfAResultCoversItsDistanceToTheOptimum)
+{
+    std::mt19937_64 rng(1503);
+    for (int k = 0; k < 40; ++k)
+    {
+        const auto in = test::randomInstance(rng, 2, 5, Model::Deterministic);
+        const AllocationProblem problem = test::toProblem(in);
+        const double optimum = test::brutePartitionValue(in);
+        AllocationResult nothing = routeResult("none", problem, std::vector<std::vector<int>>(problem.robotCount()));
+        attachGapBound(problem, nothing);
+        EXPECT_GE(nothing.gapBound, optimum - 1e-9);
+        EXPECT_GE(nothing.upperBound, optimum - 1e-9);
+    }
+}
