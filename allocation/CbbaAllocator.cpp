@@ -238,8 +238,14 @@ namespace fleet
                 return bid > seenBid[j] ||
                        (bid == seenBid[j] && seenWinner[j] >= 0 && static_cast<int>(i) < seenWinner[j]);
             };
+            bool outOfTime = false;
             while (!converged && iterations < static_cast<std::size_t>(maxIterations_))
             {
+                if (iterations > 0 && std::chrono::steady_clock::now() > deadline_)
+                {
+                    outOfTime = true;
+                    break;
+                }
                 ++iterations;
                 const std::vector<double> seenBid = winningBid;  // synchronous: all bid on the last consensus
                 const std::vector<int> seenWinner = winner;
@@ -360,7 +366,9 @@ namespace fleet
                 }
             AllocationResult result = routeResult(name(), problem, routes);
             result.nodesExpanded = iterations;
-            if (!converged)
+            if (outOfTime)
+                result.note = "stopped at the caller's deadline before convergence";
+            else if (!converged)
                 result.note = "stopped at max_iterations before convergence";
             result.runtimeSeconds =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();

@@ -1,6 +1,7 @@
 #ifndef FLEET_ALLOCATION_CBBAALLOCATOR_
 #define FLEET_ALLOCATION_CBBAALLOCATOR_
 
+#include <chrono>
 #include <cstddef>
 #include <vector>
 
@@ -30,11 +31,18 @@ namespace fleet
                 return "cbba";
             }
             AllocationResult allocate(const AllocationProblem &problem) override;
+            /** \brief No round starts after \e deadline (the bundles of the last consensus are returned, flagged):
+                the budget of a caller that uses CBBA as a warm start. */
+            void setDeadline(std::chrono::steady_clock::time_point deadline)
+            {
+                deadline_ = deadline;
+            }
 
         private:
             double discountTime_{0.0};  ///< 0: the horizon (latest deadline - now)
             double maxIterations_{1000};
             double maxBundle_{0.0};  ///< 0: no limit
+            std::chrono::steady_clock::time_point deadline_{std::chrono::steady_clock::time_point::max()};
         };
     }  // namespace allocation
 }  // namespace fleet

@@ -396,12 +396,15 @@ namespace fleet
             { return std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count(); };
             // CBBA's plan: the warm start (a conflict-free incumbent from the start, the candidate sets of the
             // restricted search) and the floor of every answer.
+            const auto deadline = clockStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                   std::chrono::duration<double>(timeBudget_));
             CbbaAllocator cbbaAllocator;
+            if (timeBudget_ > 0.0)  // CBBA's rounds get half of it at most
+                cbbaAllocator.setDeadline(clockStart + (deadline - clockStart) / 2);
             const AllocationResult cbba = cbbaAllocator.allocate(problem);
             scoba::PolicySearch search(problem);  // one memo per planning epoch, fresh every call (defect 10)
             if (timeBudget_ > 0.0)
-                search.setDeadline(clockStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                    std::chrono::duration<double>(timeBudget_)));
+                search.setDeadline(deadline);
             AllocationResult result;
             try
             {
@@ -571,4 +574,4 @@ namespace fleet
 FLEET_REGISTER_ALLOCATOR(scoba, (fleet::allocation::AllocatorInfo{
                                     "scoba",
                                     "SCoBA: per-robot policy trees, conflict-based search across robots (certifiable)",
-                                    100, false, [] { return std::make_unique<fleet::allocation::ScobaAllocator>(); }}));
+                                    0, false, [] { return std::make_unique<fleet::allocation::ScobaAllocator>(); }}));

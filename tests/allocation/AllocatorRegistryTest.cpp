@@ -200,5 +200,5 @@ TEST(AllocatorParams, TheExactOraclesTaskLimitIsItsParameter)
     EXPECT_EQ(fleet::allocation::intParam(*registry.create({"exact", {}}), "max_tasks", 0), 14);
     EXPECT_EQ(fleet::allocation::intParam(*registry.create({"exact", {{"max_tasks", "16"}}}), "max_tasks", 0), 16);
     EXPECT_EQ(fleet::allocation::intParam(*registry.create({"cbba", {}}), "max_tasks", -7), -7);
-    EXPECT_EQ(registry.info("scoba").benchTaskLimit, 100);
+    EXPECT_EQ(registry.info("scoba").benchTaskLimit, 0);  // budgeted: runs at every size
 }
