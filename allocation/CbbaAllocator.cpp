@@ -238,6 +238,62 @@ namespace fleet
                 return bid > seenBid[j] ||
                        (bid == seenBid[j] && seenWinner[j] >= 0 && static_cast<int>(i) < seenWinner[j]);
             };
+            // Phase 1 for robot i: grow its bundle greedily against the winning bids seen; true if it added a task.
+            auto buildBundle =
+                [&](std::size_t i, const std::vector<double> &seenBid, const std::vector<int> &seenWinner)
+            {
+                Agent &a = agents[i];
+                bool added = false;
+                touched[i] = 0;
+                std::vector<double> &ceil = ceiling[i];
+                std::vector<char> held(m, 0);
+                for (int b : a.bundle)
+                    held[static_cast<std::size_t>(b)] = 1;
+                while (maxBundle_ <= 0.0 || a.bundle.size() < static_cast<std::size_t>(maxBundle_))
+                {
+                    std::fill(ceil.begin(), ceil.end(), 0.0);
+                    scorers[i].prepare(a.path);
+                    int pick = -1;
+                    double pickBid = 0.0;
+                    std::size_t pickPos = 0;
+                    const double cap = a.bids.empty() ? std::numeric_limits<double>::infinity() : a.bids.back();
+                    for (const auto &entry : byBound[i])
+                    {
+                        // no insertion gains more than j's reward at its earliest finish
+                        const double bidBound = std::min(entry.first, cap);
+                        if (!(bidBound > 0.0) || !(bidBound > pickBid))
+                            break;
+                        const std::size_t j = entry.second;
+                        if (held[j])
+                            continue;
+                        ceil[j] = bidBound;
+                        if (bidBound < seenBid[j])
+                            continue;
+                        const auto ins = scorers[i].bestInsertion(static_cast<int>(j));
+                        const double bid = std::min(ins.first, cap);
+                        ceil[j] = std::max(bid, 0.0);
+                        if (!(bid > 0.0))
+                            continue;
+                        if (outbids(i, j, bid, seenBid, seenWinner) && bid > pickBid)
+                        {
+                            pick = static_cast<int>(j);
+                            pickBid = bid;
+                            pickPos = ins.second;
+                        }
+                    }
+                    if (pick < 0)
+                        break;
+                    a.bundle.push_back(pick);
+                    a.bids.push_back(pickBid);
+                    a.path.insert(a.path.begin() + static_cast<long>(pickPos), pick);
+                    held[static_cast<std::size_t>(pick)] = 1;
+                    added = true;
+                }
+                if (maxBundle_ > 0.0 && a.bundle.size() >= static_cast<std::size_t>(maxBundle_))
+                    std::fill(ceil.begin(), ceil.end(), 0.0);  // full: it bids on nothing more
+
+                return added;
+            };
             bool outOfTime = false;
             while (!converged && iterations < static_cast<std::size_t>(maxIterations_))
             {
@@ -253,7 +309,6 @@ namespace fleet
                 // Phase 1: bundle construction.
                 for (std::size_t i = 0; i < n; ++i)
                 {
-                    Agent &a = agents[i];
                     if (!touched[i])
                     {
                         bool mayAdd = false;
@@ -262,53 +317,7 @@ namespace fleet
                         if (!mayAdd)
                             continue;
                     }
-                    touched[i] = 0;
-                    std::vector<double> &ceil = ceiling[i];
-                    std::vector<char> held(m, 0);
-                    for (int b : a.bundle)
-                        held[static_cast<std::size_t>(b)] = 1;
-                    while (maxBundle_ <= 0.0 || a.bundle.size() < static_cast<std::size_t>(maxBundle_))
-                    {
-                        std::fill(ceil.begin(), ceil.end(), 0.0);
-                        scorers[i].prepare(a.path);
-                        int pick = -1;
-                        double pickBid = 0.0;
-                        std::size_t pickPos = 0;
-                        const double cap = a.bids.empty() ? std::numeric_limits<double>::infinity() : a.bids.back();
-                        for (const auto &entry : byBound[i])
-                        {
-                            // no insertion gains more than j's reward at its earliest finish
-                            const double bidBound = std::min(entry.first, cap);
-                            if (!(bidBound > 0.0) || !(bidBound > pickBid))
-                                break;
-                            const std::size_t j = entry.second;
-                            if (held[j])
-                                continue;
-                            ceil[j] = bidBound;
-                            if (bidBound < seenBid[j])
-                                continue;
-                            const auto ins = scorers[i].bestInsertion(static_cast<int>(j));
-                            const double bid = std::min(ins.first, cap);
-                            ceil[j] = std::max(bid, 0.0);
-                            if (!(bid > 0.0))
-                                continue;
-                            if (outbids(i, j, bid, seenBid, seenWinner) && bid > pickBid)
-                            {
-                                pick = static_cast<int>(j);
-                                pickBid = bid;
-                                pickPos = ins.second;
-                            }
-                        }
-                        if (pick < 0)
-                            break;
-                        a.bundle.push_back(pick);
-                        a.bids.push_back(pickBid);
-                        a.path.insert(a.path.begin() + static_cast<long>(pickPos), pick);
-                        held[static_cast<std::size_t>(pick)] = 1;
-                        changed = true;
-                    }
-                    if (maxBundle_ > 0.0 && a.bundle.size() >= static_cast<std::size_t>(maxBundle_))
-                        std::fill(ceil.begin(), ceil.end(), 0.0);  // full: it bids on nothing more
+                    changed = buildBundle(i, seenBid, seenWinner) || changed;
                 }
                 // Phase 2: consensus over the fully connected network.
                 std::fill(winningBid.begin(), winningBid.end(), 0.0);
@@ -353,6 +362,22 @@ namespace fleet
                     a.bids.resize(keep);
                 }
                 converged = !changed;
+            }
+            if (outOfTime)
+            {
+                // Cut short: one sequential greedy pass, each robot in id order adding only tasks nobody holds
+                // (bars at infinity for the held ones), so that the plan is not left with the released tasks.
+                std::vector<double> bar(m);
+                for (std::size_t j = 0; j < m; ++j)
+                    bar[j] = winner[j] >= 0 ? std::numeric_limits<double>::infinity() : 0.0;
+                const std::vector<int> nobody(m, -1);
+                for (std::size_t i = 0; i < n; ++i)
+                {
+                    touched[i] = 1;
+                    buildBundle(i, bar, nobody);
+                    for (int j : agents[i].bundle)
+                        bar[static_cast<std::size_t>(j)] = std::numeric_limits<double>::infinity();
+                }
             }
             // Bundles are disjoint after every consensus phase; drop any task a shortened path no longer reaches
             // in time (possible only without the triangle inequality).
