@@ -19,6 +19,21 @@ namespace fleet
             out.prices.assign(m, 0.0);
             std::vector<double> prices(m, 0.0), share(m), fractions;
             std::vector<char> exact(n, 1);
+            {
+                // Start at u_j (1 - 1/k_j) for a task k_j robots can reach: the price at which k_j robots that
+                // each serve it with certainty stop gaining from it together (0 for a task only one can reach).
+                scoba::PolicySearch reach(problem);
+                std::vector<int> reachers(m, 0);
+                for (std::size_t i = 0; i < n; ++i)
+                {
+                    const TaskSet feasible = reach.feasibleFromStart(i);
+                    exact[i] = feasible.count() <= options.exactTasks;
+                    feasible.forEach([&](std::size_t j) { ++reachers[j]; });
+                }
+                for (std::size_t j = 0; j < m; ++j)
+                    if (reachers[j] > 1)
+                        prices[j] = problem.task(j).utility * (1.0 - 1.0 / reachers[j]);
+            }
             TaskSet all(m);
             for (std::size_t j = 0; j < m; ++j)
                 all.set(j);

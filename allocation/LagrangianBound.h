@@ -15,10 +15,12 @@ namespace fleet
         /** \brief Settings of lagrangianBound(). */
         struct LagrangianOptions
         {
-            int iterations{20};  ///< subgradient steps at most
+            int iterations{8};  ///< L(lambda) evaluations at most
             /** Low-level states per robot and step for its exact priced policy; a robot whose exact solve needs
                 more uses the admissible capacity bound of scoba::PolicySearch from then on. */
             std::size_t exactStates{500};
+            /** Only robots that can be on time for at most this many tasks try the exact solve. */
+            std::size_t exactTasks{12};
             /** No step starts after it (the bound of the steps done is returned). */
             std::chrono::steady_clock::time_point deadline{std::chrono::steady_clock::time_point::max()};
         };
@@ -39,11 +41,12 @@ namespace fleet
 
             (min(1, a) <= theta + (1 - theta) a for theta in [0, 1]), so E[U] <= L(lambda) = sum_j lambda_j +
             sum_i max_pi_i E_pi_i[sum of (u_j - lambda_j) over the tasks robot i serves]: each robot's single-robot
-            policy problem with utilities u_j - lambda_j, solved exactly (scoba::PolicySearch, within
-            options.exactStates) or bounded from above by its admissible capacity bound. Every lambda gives a
-            bound; subgradient steps (Polyak step towards \e lowerBound, the value of a known allocation, halved
-            after three steps without progress) search for a small one and stop once it meets \e lowerBound. With
-            lambda = 0 and tasks that no two robots can serve it is the optimum itself. Deterministic. */
+            policy problem with utilities u_j - lambda_j, solved exactly (scoba::PolicySearch, for robots with at
+            most options.exactTasks reachable tasks, within options.exactStates) or bounded from above by its admissible
+           capacity bound. Every lambda gives a bound; subgradient steps (Polyak step towards \e lowerBound, the value
+           of a known allocation, halved after three steps without progress) search for a small one and stop once it
+           meets \e lowerBound. With lambda = 0 and tasks that no two robots can serve it is the optimum itself.
+           Deterministic. */
         LagrangianResult lagrangianBound(const AllocationProblem &problem, double lowerBound,
                                          const LagrangianOptions &options = LagrangianOptions());
 
