@@ -21,7 +21,12 @@ namespace fleet
             Path score: sum of p_ij u_j exp(-(f_j - now) / discount_time), the time-discounted reward of the CBBA
             paper, so that nearer robots outbid farther ones for the same task. Bids are capped by the previous bid
             of the bundle (non-increasing bids, which keeps the marginal gains diminishing and the iteration
-            convergent). The final allocation is scored by the common objective (expected utility). */
+            convergent). The final allocation is scored by the common objective (expected utility).
+
+            Cost: an insertion query is O(log L) per position (prefix sums of the path's rewards and waits); the
+            bundle step scans tasks by an upper bound on their bid and stops at the first that cannot win; a robot
+            whose bundle the consensus left alone and whose bid ceilings outbid nobody skips its bundle phase. None
+            of these changes the result. */
         class CbbaAllocator : public Allocator
         {
         public:

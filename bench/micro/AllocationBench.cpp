@@ -8,9 +8,6 @@
 #include <tuple>
 
 #include "allocation/AllocatorRegistry.h"
-#include "allocation/CbbaAllocator.h"
-#include "allocation/LagrangianBound.h"
-#include "allocation/ScobaAllocator.h"
 #include "allocation/InstanceGenerator.h"
 #include "core/TravelTimes.h"
 #include "core/io/MapIO.h"
@@ -83,42 +80,8 @@ namespace
     {
         runAllocator(state, "exact");
     }
-
-    /** A replanning event of lifelong operation: 200 robots, a quarter of them busy until late in the horizon
-        with their committed tasks (held fixed: they are not in the problem, only the robots' ready times and
-        cells say when and where they are free), and state.range(0) open tasks of the mixed-window family on a
-        40 x 40 grid. SCoBA runs with time_budget = state.range(1) ms; the counters give its expected utility
-        relative to CBBA's on the same snapshot and the certified gap (Lagrangian bound). */
-    void BM_Reallocation(benchmark::State &state)
-    {
-        fleet::allocation::MixedOptions o;
-        o.robots = 200;
-        o.tasks = static_cast<int>(state.range(0));
-        o.side = 40;
-        o.seed = 1001;
-        const auto problem = fleet::allocation::generateMixedInstance(o);
-        const double cbba = fleet::allocation::CbbaAllocator().allocate(problem).expectedUtility;
-        fleet::allocation::AllocationResult result;
-        for (auto _ : state)
-        {
-            fleet::allocation::ScobaAllocator scoba;
-            scoba.setTimeBudget(static_cast<double>(state.range(1)) / 1000.0);
-            result = scoba.allocate(problem);
-            benchmark::DoNotOptimize(result.expectedUtility);
-        }
-        fleet::allocation::attachGapBound(problem, result);
-        state.counters["expected_utility"] = result.expectedUtility;
-        state.counters["vs_cbba"] = cbba > 0.0 ? result.expectedUtility / cbba : 1.0;
-        state.counters["certified_gap"] = result.upperBound > 0.0 ? result.gapBound / result.upperBound : 0.0;
-    }
 }  // namespace
 
-BENCHMARK(BM_Reallocation)
-    ->Args({200, 500})
-    ->Args({300, 500})
-    ->Args({300, 2000})
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
 BENCHMARK(BM_Scoba)->Args({4, 10})->Args({8, 20})->Args({10, 40})->Args({20, 100})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScobaDiscrete)
     ->Args({4, 10})

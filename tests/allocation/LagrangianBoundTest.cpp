@@ -44,11 +44,7 @@ TEST(LagrangianBound, IsAtLeastTheExactOptimumOnTheMixedFamily)
 {
     for (std::uint64_t seed = 1; seed <= 20; ++seed)
     {
-        MixedOptions o;
-        o.robots = 1 + static_cast<int>(seed % 3);
-        o.tasks = 6 + static_cast<int>(seed % 4);
-        o.seed = seed;
-        const AllocationProblem problem = generateMixedInstance(o);
+        const AllocationProblem problem = test::smallMixedInstance(seed, 6, 4);
         ExactAllocator exact;
         const AllocationResult best = exact.allocate(problem);
         ASSERT_TRUE(best.certified);

@@ -627,11 +627,7 @@ TEST(ScobaAllocator, EqualsTheExactOracleOnTheMixedFamily)
     int compared = 0;
     for (std::uint64_t seed = 1; seed <= 40; ++seed)
     {
-        MixedOptions o;
-        o.robots = 1 + static_cast<int>(seed % 3);
-        o.tasks = 5 + static_cast<int>(seed % 5);
-        o.seed = seed;
-        const AllocationProblem problem = generateMixedInstance(o);
+        const AllocationProblem problem = test::smallMixedInstance(seed, 5, 5);
         const AllocationResult exact = ExactAllocator().allocate(problem);
         ASSERT_TRUE(exact.certified);
         const AllocationResult r = ScobaAllocator().allocate(problem);
@@ -669,7 +665,9 @@ TEST(ScobaAllocator, ACappedSearchIsWorthAtLeastItsCbbaWarmStart)
                 EXPECT_GE(r.expectedUtility, cbba) << "seed " << seed << " " << budget << "=" << value;
                 expectConflictFree(problem, r);
                 if (r.certified)
+                {
                     EXPECT_FALSE(r.budgetExhausted);
+                }
             }
     }
 }

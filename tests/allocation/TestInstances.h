@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "allocation/AllocationProblem.h"
+#include "allocation/InstanceGenerator.h"
 
 namespace fleet
 {
@@ -108,6 +109,17 @@ namespace fleet
             else
                 in.outcomes = {{1.0, 1.0}};
             return in;
+        }
+
+        /** A mixed-family epoch (allocation/InstanceGenerator.h) small enough for the oracles: 1-3 robots and
+            minTasks .. minTasks + spread - 1 tasks, both from the seed. */
+        inline allocation::AllocationProblem smallMixedInstance(std::uint64_t seed, int minTasks, int spread)
+        {
+            allocation::MixedOptions o;
+            o.robots = 1 + static_cast<int>(seed % 3);
+            o.tasks = minTasks + static_cast<int>(seed % static_cast<std::uint64_t>(spread));
+            o.seed = seed;
+            return allocation::generateMixedInstance(o);
         }
 
         inline allocation::AllocationProblem toProblem(const TinyInstance &in)
