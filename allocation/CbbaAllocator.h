@@ -1,6 +1,7 @@
 #ifndef FLEET_ALLOCATION_CBBAALLOCATOR_
 #define FLEET_ALLOCATION_CBBAALLOCATOR_
 
+#include <chrono>
 #include <cstddef>
 #include <vector>
 
@@ -20,7 +21,12 @@ namespace fleet
             Path score: sum of p_ij u_j exp(-(f_j - now) / discount_time), the time-discounted reward of the CBBA
             paper, so that nearer robots outbid farther ones for the same task. Bids are capped by the previous bid
             of the bundle (non-increasing bids, which keeps the marginal gains diminishing and the iteration
-            convergent). The final allocation is scored by the common objective (expected utility). */
+            convergent). The final allocation is scored by the common objective (expected utility).
+
+            Cost: an insertion query is O(log L) per position (prefix sums of the path's rewards and waits); the
+            bundle step scans tasks by an upper bound on their bid and stops at the first that cannot win; a robot
+            whose bundle the consensus left alone and whose bid ceilings outbid nobody skips its bundle phase. None
+            of these changes the result. */
         class CbbaAllocator : public Allocator
         {
         public:
@@ -30,11 +36,18 @@ namespace fleet
                 return "cbba";
             }
             AllocationResult allocate(const AllocationProblem &problem) override;
+            /** \brief No round starts after \e deadline (the bundles of the last consensus are returned, flagged):
+                the budget of a caller that uses CBBA as a warm start. */
+            void setDeadline(std::chrono::steady_clock::time_point deadline)
+            {
+                deadline_ = deadline;
+            }
 
         private:
             double discountTime_{0.0};  ///< 0: the horizon (latest deadline - now)
             double maxIterations_{1000};
             double maxBundle_{0.0};  ///< 0: no limit
+            std::chrono::steady_clock::time_point deadline_{std::chrono::steady_clock::time_point::max()};
         };
     }  // namespace allocation
 }  // namespace fleet
