@@ -13,26 +13,6 @@
 
 namespace
 {
-    /** The message on one line: control characters echoed from the input (newlines, NUL, ...) are escaped. */
-    std::string oneLine(const std::string &message)
-    {
-        static const char *hex = "0123456789abcdef";
-        std::string out;
-        for (const char c : message)
-        {
-            const auto u = static_cast<unsigned char>(c);
-            if (c == '\n')
-                out += "\\n";
-            else if (c == '\t')
-                out += "\\t";
-            else if (u < 0x20 || u == 0x7f)
-                out += std::string("\\x") + hex[u >> 4] + hex[u & 15];
-            else
-                out += c;
-        }
-        return out;
-    }
-
     void usage(std::ostream &out)
     {
         out << "fleet " << FLEET_VERSION << " - warehouse fleet allocation, planning and simulation\n\n"
@@ -71,7 +51,7 @@ int main(int argc, char **argv)
     const auto it = table.find(name);
     if (it == table.end())
     {
-        std::cerr << "fleet: unknown command '" << name << "' (fleet --help lists them)\n";
+        std::cerr << "fleet: unknown command '" << fleet::oneLine(name) << "' (fleet --help lists them)\n";
         return 2;
     }
     try
@@ -80,12 +60,12 @@ int main(int argc, char **argv)
     }
     catch (const fleet::InputError &e)
     {
-        std::cerr << "fleet " << name << ": " << oneLine(e.what()) << '\n';
+        std::cerr << "fleet " << name << ": " << fleet::oneLine(e.what()) << '\n';
         return 2;
     }
     catch (const std::exception &e)
     {
-        std::cerr << "fleet " << name << ": internal error: " << e.what() << '\n';
+        std::cerr << "fleet " << name << ": internal error: " << fleet::oneLine(e.what()) << '\n';
         return 1;
     }
 }

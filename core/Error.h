@@ -19,6 +19,27 @@ namespace fleet
         }
     };
 
+    /** \brief \e message on one line: the control characters it may echo from the input (newlines, tabs, NUL,
+        ...) escaped as \\n, \\t and \\xHH, every other byte kept. */
+    inline std::string oneLine(const std::string &message)
+    {
+        static const char *hex = "0123456789abcdef";
+        std::string out;
+        for (const char c : message)
+        {
+            const auto u = static_cast<unsigned char>(c);
+            if (c == '\n')
+                out += "\\n";
+            else if (c == '\t')
+                out += "\\t";
+            else if (u < 0x20 || u == 0x7f)
+                out += std::string("\\x") + hex[u >> 4] + hex[u & 15];
+            else
+                out += c;
+        }
+        return out;
+    }
+
     /** \brief A computation that could not produce a valid result (a filter that went non-finite, a planner
         invariant violated). Reported, never propagated into metrics. */
     class RuntimeFailure : public std::runtime_error

@@ -10,6 +10,12 @@ namespace fleet
     namespace
     {
         constexpr double kInf = std::numeric_limits<double>::infinity();
+        // Ranges of speeds (m/s, rad/s), times (s) and utilities: wide enough for any warehouse, narrow enough that
+        // travel times, deadlines and a million tasks' total utility stay finite (docs/scenario.md, "Ranges").
+        constexpr double kMinSpeed = 1e-3;
+        constexpr double kMaxSpeed = 1e3;
+        constexpr double kMaxTime = 1e9;
+        constexpr double kMaxUtility = 1e9;
 
         /** Reads an optional [min, max] range with lo <= min <= max <= hi. */
         void range(const YamlFields &f, const YAML::Node &parent, const std::string &key, const std::string &path,
@@ -100,17 +106,18 @@ namespace fleet
             if (!l)
                 return;
             f.onlyKeys(l, "limits", {"v_max", "omega_max", "radius", "footprint", "box", "delta_min", "nominal_speed"});
-            lim.vMax = f.number(l, "v_max", "limits.v_max", lim.vMax, 0.0, 1e3, true);
-            lim.omegaMax = f.number(l, "omega_max", "limits.omega_max", lim.omegaMax, 0.0, 1e3, true);
-            lim.radius = f.number(l, "radius", "limits.radius", lim.radius, 0.0, 100.0, true);
+            lim.vMax = f.number(l, "v_max", "limits.v_max", lim.vMax, kMinSpeed, kMaxSpeed);
+            lim.omegaMax = f.number(l, "omega_max", "limits.omega_max", lim.omegaMax, kMinSpeed, kMaxSpeed);
+            lim.radius = f.number(l, "radius", "limits.radius", lim.radius, 1e-3, 100.0);
             lim.deltaMin = f.number(l, "delta_min", "limits.delta_min", lim.deltaMin, 0.0, 100.0);
-            lim.nominalSpeed = f.number(l, "nominal_speed", "limits.nominal_speed", lim.nominalSpeed, 0.0, 1e3, true);
+            lim.nominalSpeed =
+                f.number(l, "nominal_speed", "limits.nominal_speed", lim.nominalSpeed, kMinSpeed, kMaxSpeed);
             if (const YAML::Node fp = f.child(l, "footprint", "limits.footprint", false); fp.IsDefined())
                 lim.footprint = f.choice<FootprintShape>(
                     fp, "limits.footprint", {{"disc", FootprintShape::Disc}, {"box", FootprintShape::Box}});
             if (const YAML::Node box = f.child(l, "box", "limits.box", false); box.IsDefined())
             {
-                const auto v = f.numbers(box, "limits.box", 2, 0.0, kInf, true);  // [length, width], both > 0
+                const auto v = f.numbers(box, "limits.box", 2, 1e-3, 100.0);  // [length, width], both > 0
                 lim.boxLength = v[0];
                 lim.boxWidth = v[1];
             }
@@ -154,11 +161,13 @@ namespace fleet
             task.id = f.integer(f.child(t, "id", path + ".id", true), path + ".id", 0, std::numeric_limits<int>::max());
             const auto loc = f.integers(f.child(t, "location", path + ".location", true), path + ".location", 2);
             task.cell = {loc[0], loc[1]};
-            task.release = f.number(f.child(t, "release", path + ".release", true), path + ".release", 0.0);
-            task.deadline = f.number(f.child(t, "deadline", path + ".deadline", true), path + ".deadline", 0.0);
+            task.release = f.number(f.child(t, "release", path + ".release", true), path + ".release", 0.0, kMaxTime);
+            task.deadline =
+                f.number(f.child(t, "deadline", path + ".deadline", true), path + ".deadline", 0.0, kMaxTime);
             task.duration =
-                f.number(f.child(t, "duration", path + ".duration", true), path + ".duration", 0.0, kInf, true);
-            task.utility = f.number(f.child(t, "utility", path + ".utility", true), path + ".utility", 0.0, kInf, true);
+                f.number(f.child(t, "duration", path + ".duration", true), path + ".duration", 0.0, kMaxTime, true);
+            task.utility =
+                f.number(f.child(t, "utility", path + ".utility", true), path + ".utility", 0.0, kMaxUtility, true);
             task.success = f.number(t, "success", path + ".success", 1.0, 0.0, 1.0);
             if (task.deadline < task.release)
                 f.fail(t["deadline"], path + ".deadline", "deadline is before the release time");
@@ -190,11 +199,11 @@ namespace fleet
             }
             else
                 g.count = f.integer(t, "count", "tasks.count", g.count, 0, 1000000);
-            range(f, t, "release", "tasks.release", g.releaseMin, g.releaseMax, 0.0, kInf);
-            range(f, t, "duration", "tasks.duration", g.durationMin, g.durationMax, 1e-9, kInf);
-            range(f, t, "utility", "tasks.utility", g.utilityMin, g.utilityMax, 1e-9, kInf);
+            range(f, t, "release", "tasks.release", g.releaseMin, g.releaseMax, 0.0, kMaxTime);
+            range(f, t, "duration", "tasks.duration", g.durationMin, g.durationMax, 1e-9, kMaxTime);
+            range(f, t, "utility", "tasks.utility", g.utilityMin, g.utilityMax, 1e-9, kMaxUtility);
             range(f, t, "success", "tasks.success", g.successMin, g.successMax, 0.0, 1.0);
-            range(f, t, "slack", "tasks.slack", g.slackMin, g.slackMax, 0.0, kInf);
+            range(f, t, "slack", "tasks.slack", g.slackMin, g.slackMax, 0.0, kMaxTime);
             g.avoidSpawnZone = f.boolean(t, "avoid_spawn_zone", "tasks.avoid_spawn_zone", g.avoidSpawnZone);
             if (const YAML::Node rv = f.child(t, "reveal", "tasks.reveal", false); rv.IsDefined())
                 sc.revealAtRelease = f.choice(rv, "tasks.reveal", {"at_start", "at_release"}) == 1;

@@ -70,20 +70,23 @@ namespace fleet
 
             void positiveInt(int value, const Locate &where, const std::string &name)
             {
-                if (value <= 0)
-                    throw InputError(where(name), "must be a positive integer, got " + std::to_string(value));
+                if (value <= 0 || value > kMaxCount)
+                    throw InputError(where(name), "must be an integer in [1, " + std::to_string(kMaxCount) + "], got " +
+                                                      std::to_string(value));
             }
 
             void positive(double value, const Locate &where, const std::string &name)
             {
-                if (!(value > 0.0) || !std::isfinite(value))
-                    throw InputError(where(name), "must be a finite number > 0, got " + number(value));
+                if (!(value > 0.0) || !(value <= kMaxMagnitude))
+                    throw InputError(where(name),
+                                     "must be a number in (0, " + number(kMaxMagnitude) + "], got " + number(value));
             }
 
             void nonNegative(double value, const Locate &where, const std::string &name)
             {
-                if (!(value >= 0.0) || !std::isfinite(value))
-                    throw InputError(where(name), "must be a finite number >= 0, got " + number(value));
+                if (!(value >= 0.0) || !(value <= kMaxMagnitude))
+                    throw InputError(where(name),
+                                     "must be a number in [0, " + number(kMaxMagnitude) + "], got " + number(value));
             }
         }  // namespace
 
@@ -125,8 +128,12 @@ namespace fleet
             positiveInt(c.recoveryScans, where, "recovery.lidar_scans");
             nonNegative(c.recoveryHeadingVariance, where, "recovery.heading_variance");
             const Eigen::Matrix3d &P = c.initialCovariance;
-            if (!P.allFinite() || (P - P.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + P.cwiseAbs().maxCoeff()))
-                throw InputError(where("initial_covariance"), "must be a finite symmetric matrix");
+            if (!P.allFinite() || !(P.cwiseAbs().maxCoeff() <= kMaxInitialVariance))
+                throw InputError(where("initial_covariance"), "entries must be finite numbers in [-" +
+                                                                  number(kMaxInitialVariance) + ", " +
+                                                                  number(kMaxInitialVariance) + "]");
+            if ((P - P.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + P.cwiseAbs().maxCoeff()))
+                throw InputError(where("initial_covariance"), "must be a symmetric matrix");
             const Eigen::LLT<Eigen::Matrix3d> llt(P);
             if (llt.info() != Eigen::Success)
                 throw InputError(where("initial_covariance"), "must be positive definite");
@@ -166,7 +173,7 @@ namespace fleet
                 cov.IsDefined())
             {
                 const std::string p = YamlFields::join(path, "initial_covariance");
-                const std::vector<double> v = f.numbers(cov, p, 0);
+                const std::vector<double> v = f.numbers(cov, p, 0, -kMaxInitialVariance, kMaxInitialVariance);
                 if (v.size() == 3)
                     c.initialCovariance = Eigen::Vector3d(v[0], v[1], v[2]).asDiagonal();
                 else if (v.size() == 9)

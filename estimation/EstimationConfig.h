@@ -83,9 +83,16 @@ namespace fleet
             }
         };
 
-        /** \brief Checks every field; InputError at \e where + "." + the field (non-positive beam counts,
-            ranges or intervals, negative variances, eta outside (0, 1], a P0 that is not symmetric positive
-            definite). */
+        /** \brief Accepted ranges: counts and intervals in [1, kMaxCount]; every other number (ranges, sigmas,
+            R values, gates, variances) in [0, kMaxMagnitude], or (0, kMaxMagnitude] where zero makes no sense; the
+            entries of the initial covariance within +-kMaxInitialVariance (cells^2, rad^2), so the filter's
+            arithmetic stays well inside double precision. */
+        constexpr int kMaxCount = 1000000;
+        constexpr double kMaxMagnitude = 1e6;
+        constexpr double kMaxInitialVariance = 1e4;
+
+        /** \brief Checks every field; InputError at \e where + "." + the field (values outside the ranges
+            above, eta outside (0, 1], a P0 that is not symmetric positive definite). */
         void validate(const EstimationConfig &config, const std::string &where);
         /** \brief The same checks, each error located by \e where("gps.sigma"). */
         void validate(const EstimationConfig &config, const std::function<std::string(const std::string &)> &where);

@@ -177,11 +177,12 @@ namespace fleet
                     throw InputError("--from-logs", "runs nothing, so --log and --resume cannot apply");
                 return tableFromLogs(fromLogs, tableFile, plots, timing);
             }
-            if (options.episodes < 1)
-                throw InputError("--episodes", "must be at least 1, got " + std::to_string(options.episodes));
+            if (options.episodes < 1 || options.episodes > cli::kMaxEpisodes)
+                throw InputError("--episodes", "must be in [1, " + std::to_string(cli::kMaxEpisodes) + "], got " +
+                                                   std::to_string(options.episodes));
             options.shard = parseShard(shard);
-            if (!(options.episodeTimeLimit > 0))
-                throw InputError("--episode-time-limit", "must be positive");
+            if (!(options.episodeTimeLimit >= 1e-6 && options.episodeTimeLimit <= 1e6))
+                throw InputError("--episode-time-limit", "must be a number of seconds in [1e-6, 1e6]");
 
             plugins.load();
             const PolicyOptions policyOptions = components.parse();

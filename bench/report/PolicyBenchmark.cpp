@@ -23,6 +23,7 @@
 #include "bench/report/OfflineOptimum.h"
 #include "core/Episode.h"
 #include "core/Error.h"
+#include "core/io/InputFile.h"
 #include "core/MetricTable.h"
 #include "fleet/Version.h"
 
@@ -74,6 +75,15 @@ namespace fleet
                     return s.str();
             }
             return "";
+        }
+
+        /** A logged REAL: the writer writes finite values only (NULL for the others), so nan or inf is refused. */
+        double finiteReal(const std::string &v)
+        {
+            const double x = std::stod(v);
+            if (!std::isfinite(x))
+                throw std::invalid_argument("a non-finite value");
+            return x;
         }
 
         int statusCode(RunStatus s)
@@ -180,13 +190,13 @@ namespace fleet
             else if (key == "episode INTEGER")
                 r.episode = std::stoi(v);
             else if (key == "time REAL")
-                r.wallTime = std::stod(v);
+                r.wallTime = finiteReal(v);
             else if (key == "memory REAL")
-                r.memory = std::stod(v);
+                r.memory = finiteReal(v);
             else if (key == "offline_optimum REAL")
-                r.offlineOptimum = std::stod(v);
+                r.offlineOptimum = finiteReal(v);
             else if (const auto d = metrics.find(key); d != metrics.end())
-                d->second->set(r.metrics, d->second->type == MetricType::Integer ? std::stoi(v) : std::stod(v));
+                d->second->set(r.metrics, d->second->type == MetricType::Integer ? std::stoi(v) : finiteReal(v));
         }
         return r;
     }
@@ -493,10 +503,8 @@ namespace fleet
         class LogReader
         {
         public:
-            explicit LogReader(const std::string &path) : path_(path), in_(path)
+            explicit LogReader(const std::string &path) : path_(path), in_(readInputFile(path, "benchmark log"))
             {
-                if (!in_)
-                    throw InputError(path, "cannot open the benchmark log");
             }
 
             std::string next()
@@ -513,7 +521,7 @@ namespace fleet
                 const std::string l = next();
                 const auto space = l.find(' ');
                 if (space == std::string::npos || l.substr(space) != suffix ||
-                    l.find_first_not_of("0123456789") != space)
+                    l.find_first_not_of("0123456789") != space || space > 9)
                     fail("expected '<n>" + suffix + "', got '" + l + "'");
                 return std::stoi(l.substr(0, space));
             }
@@ -525,7 +533,7 @@ namespace fleet
 
         private:
             std::string path_;
-            std::ifstream in_;
+            std::istringstream in_;
             std::string line_;
             int number_{0};
         };

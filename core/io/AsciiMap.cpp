@@ -1,7 +1,7 @@
-#include <fstream>
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/io/InputFile.h"
 #include "core/io/MapIO.h"
 
 namespace fleet
@@ -66,9 +66,7 @@ namespace fleet
 
     OccupancyGrid readAsciiMap(const std::string &path)
     {
-        std::ifstream in(path);
-        if (!in)
-            throw InputError(path, "cannot open map file");
+        std::istringstream in(readInputFile(path, "map file"));
         return parseAsciiMap(in, path);
     }
 

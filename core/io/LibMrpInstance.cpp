@@ -3,6 +3,7 @@
 #include <map>
 #include <set>
 
+#include "core/io/MapIO.h"
 #include "core/io/YamlFields.h"
 
 namespace fleet
@@ -29,8 +30,8 @@ namespace fleet
         f.onlyKeys(map, "map", {"dimensions", "obstacles"});
         const std::vector<int> dims =
             f.integers(f.child(map, "dimensions", "map.dimensions", true), "map.dimensions", 2, 1, 100000);
-        if (static_cast<long>(dims[0]) * dims[1] > 50000000L)
-            f.fail(map["dimensions"], "map.dimensions", "more than 50,000,000 cells");
+        if (static_cast<long long>(dims[0]) * dims[1] > kMaxMapCells)
+            f.fail(map["dimensions"], "map.dimensions", "more than " + std::to_string(kMaxMapCells) + " cells");
         LibMrpInstance instance;
         instance.grid = OccupancyGrid(dims[0], dims[1]);
         const YAML::Node obstacles = f.child(map, "obstacles", "map.obstacles", false);

@@ -17,9 +17,17 @@ namespace fleet
         double originYaw{0.0};
     };
 
-    /** \brief Largest accepted side and cell count: anything beyond is rejected as absurd. */
+    /** \brief Largest accepted side and cell count of any map (4,000,000 cells: 2000 x 2000, or a 20000 x 200
+        corridor). A map at the bound runs: `fleet run --map` on an empty 2000 x 2000 map takes about 7 s and
+        220 MB for 100 steps (docs/scenario.md, "Ranges"); beyond it the distance fields the episode computes
+        per task and robot make set-up take minutes. */
     constexpr int kMaxMapSide = 20000;
-    constexpr long long kMaxMapCells = 50'000'000LL;
+    constexpr long long kMaxMapCells = 4'000'000LL;
+    /** \brief Accepted ROS map resolution (metres per cell) and origin coordinates (metres; the yaw in radians
+        within the same bound). */
+    constexpr double kMinMapResolution = 1e-4;
+    constexpr double kMaxMapResolution = 100.0;
+    constexpr double kMaxMapOrigin = 1e6;
 
     /** \brief MovingAI `.map` (header `type octile`, `height H`, `width W`, `map`, then H rows of W chars).
         `.`, `G`, `S` are free; `@`, `O`, `T`, `W` blocked; anything else is an error naming line and column.
@@ -40,6 +48,9 @@ namespace fleet
     OccupancyGrid readRosMap(const std::string &yamlPath, MapInfo *info = nullptr);
     /** \brief A PGM alone, thresholded as above. */
     OccupancyGrid readPgm(const std::string &path, bool negate, double occupiedThresh, double freeThresh);
+    /** \brief The same for a PGM's \e bytes; \e name is used in messages. */
+    OccupancyGrid parsePgm(const std::string &bytes, const std::string &name, bool negate, double occupiedThresh,
+                           double freeThresh);
 
     /** \brief Any of the above by extension: `.map` MovingAI, `.yaml`/`.yml` ROS, `.grid`/`.txt` ASCII. */
     OccupancyGrid readMap(const std::string &path, MapInfo *info = nullptr);

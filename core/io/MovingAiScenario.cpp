@@ -1,10 +1,10 @@
 #include "core/io/MovingAiScenario.h"
 
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/io/InputFile.h"
 #include "core/TravelTimes.h"
 
 namespace fleet
@@ -102,9 +102,7 @@ namespace fleet
 
     std::vector<ScenarioAgent> readMovingAiScenario(const std::string &path)
     {
-        std::ifstream in(path);
-        if (!in)
-            throw InputError(path, "cannot open file");
+        std::istringstream in(readInputFile(path, "scenario file"));
         return parseMovingAiScenario(in, path);
     }
 

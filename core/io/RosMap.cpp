@@ -1,12 +1,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
-#include <fstream>
 #include <iterator>
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/io/InputFile.h"
 #include "core/io/MapIO.h"
+#include "core/io/YamlFields.h"
 
 namespace fleet
 {
@@ -40,35 +41,16 @@ namespace fleet
                 throw InputError(path, std::string("PGM header: bad ") + what + " '" + tok + "'");
             return std::stoll(tok);
         }
-
-        double field(const YAML::Node &root, const std::string &key, const std::string &path, bool required,
-                     double fallback)
-        {
-            const YAML::Node n = root[key];
-            if (!n)
-            {
-                if (required)
-                    throw InputError(path, "missing field '" + key + "'");
-                return fallback;
-            }
-            try
-            {
-                return n.as<double>();
-            }
-            catch (const YAML::Exception &)
-            {
-                throw InputError(path + ":" + std::to_string(n.Mark().line + 1),
-                                 "field '" + key + "' must be a number");
-            }
-        }
     }  // namespace
 
     OccupancyGrid readPgm(const std::string &path, bool negate, double occupiedThresh, double freeThresh)
     {
-        std::ifstream in(path, std::ios::binary);
-        if (!in)
-            throw InputError(path, "cannot open PGM image");
-        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        return parsePgm(readInputFile(path, "PGM image"), path, negate, occupiedThresh, freeThresh);
+    }
+
+    OccupancyGrid parsePgm(const std::string &bytes, const std::string &path, bool negate, double occupiedThresh,
+                           double freeThresh)
+    {
         std::size_t pos = 0;
         const std::string magic = pgmToken(bytes, pos);
         if (magic != "P5" && magic != "P2")
@@ -125,55 +107,29 @@ namespace fleet
 
     OccupancyGrid readRosMap(const std::string &yamlPath, MapInfo *info)
     {
-        YAML::Node root;
-        try
-        {
-            root = YAML::LoadFile(yamlPath);
-        }
-        catch (const YAML::BadFile &)
-        {
-            throw InputError(yamlPath, "cannot open map YAML");
-        }
-        catch (const YAML::Exception &e)
-        {
-            throw InputError(yamlPath + ":" + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
-        }
+        const YAML::Node root = loadYaml(yamlPath, yamlPath);
+        const YamlFields f(yamlPath);
         if (!root.IsMap())
-            throw InputError(yamlPath, "expected a YAML mapping with 'image', 'resolution', 'origin', ...");
-        if (!root["image"] || !root["image"].IsScalar())
-            throw InputError(yamlPath, "missing field 'image'");
+            f.fail(root, "", "expected a YAML mapping with 'image', 'resolution', 'origin', ...");
+        std::string image = f.string(f.child(root, "image", "image", true), "image");
+        if (image.empty())
+            f.fail(root["image"], "image", "expected the PGM file's name, got nothing");
         MapInfo meta;
-        meta.resolution = field(root, "resolution", yamlPath, true, 0.0);
-        if (!(meta.resolution > 0.0))
-            throw InputError(yamlPath, "field 'resolution' must be positive");
-        const YAML::Node origin = root["origin"];
-        if (!origin || !origin.IsSequence() || origin.size() != 3)
-            throw InputError(yamlPath, "field 'origin' must be a list [x, y, yaw]");
-        try
-        {
-            meta.originX = origin[0].as<double>();
-            meta.originY = origin[1].as<double>();
-            meta.originYaw = origin[2].as<double>();
-        }
-        catch (const YAML::Exception &)
-        {
-            throw InputError(yamlPath, "field 'origin' must hold three numbers");
-        }
-        const double negate = field(root, "negate", yamlPath, false, 0.0);
-        if (negate != 0.0 && negate != 1.0)
-            throw InputError(yamlPath, "field 'negate' must be 0 or 1");
-        const double occ = field(root, "occupied_thresh", yamlPath, false, 0.65);
-        const double fre = field(root, "free_thresh", yamlPath, false, 0.196);
-        if (!(occ >= 0.0 && occ <= 1.0) || !(fre >= 0.0 && fre <= 1.0) || fre > occ)
-            throw InputError(yamlPath, "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
-        if (root["mode"])
-        {
-            const std::string mode = root["mode"].as<std::string>();
-            if (mode != "trinary" && mode != "scale")
-                throw InputError(yamlPath, "field 'mode' must be 'trinary' or 'scale' (got '" + mode + "')");
-        }
-        std::string image = root["image"].as<std::string>();
-        if (image.empty() || image[0] != '/')
+        meta.resolution = f.number(f.child(root, "resolution", "resolution", true), "resolution", kMinMapResolution,
+                                   kMaxMapResolution);
+        const auto origin =
+            f.numbers(f.child(root, "origin", "origin", true), "origin", 3, -kMaxMapOrigin, kMaxMapOrigin);
+        meta.originX = origin[0];
+        meta.originY = origin[1];
+        meta.originYaw = origin[2];
+        const bool negate = f.integer(root, "negate", "negate", 0, 0, 1) == 1;
+        const double occ = f.number(root, "occupied_thresh", "occupied_thresh", 0.65, 0.0, 1.0);
+        const double fre = f.number(root, "free_thresh", "free_thresh", 0.196, 0.0, 1.0);
+        if (fre > occ)
+            f.fail(root, "free_thresh", "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
+        if (const YAML::Node mode = f.child(root, "mode", "mode", false); mode.IsDefined())
+            f.choice(mode, "mode", {"trinary", "scale"});
+        if (image[0] != '/')
         {
             const auto slash = yamlPath.find_last_of('/');
             if (slash != std::string::npos)
@@ -181,7 +137,7 @@ namespace fleet
         }
         if (info)
             *info = meta;
-        return readPgm(image, negate != 0.0, occ, fre);
+        return readPgm(image, negate, occ, fre);
     }
 
     OccupancyGrid readMap(const std::string &path, MapInfo *info)

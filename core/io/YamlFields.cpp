@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/io/InputFile.h"
+
 namespace fleet
 {
     namespace
@@ -256,11 +258,7 @@ namespace fleet
     {
         try
         {
-            return isText ? YAML::Load(pathOrText) : YAML::LoadFile(pathOrText);
-        }
-        catch (const YAML::BadFile &)
-        {
-            throw InputError(name, "cannot open file");
+            return YAML::Load(isText ? pathOrText : readInputFile(pathOrText, "file"));
         }
         catch (const YAML::Exception &e)
         {

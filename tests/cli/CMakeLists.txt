@@ -66,3 +66,85 @@ fleet_cli_case(mapf_no_agents 2 "--agents (at least 1)"
     mapf --map data/movingai/maps/empty-8-8.map --scen data/movingai/scen/empty-8-8-even-10.scen --agents 0)
 fleet_cli_case(bench_table_in_missing_folder 2 "--table: the folder /nonexistent-fleet-folder does not exist"
     bench --episodes 1 --table /nonexistent-fleet-folder/t.md --quiet)
+
+# Bad input files, written into the build tree at configure time: each is refused with exit 2 and one line
+# naming the file (and line and field) before any work.
+set(in ${CMAKE_CURRENT_BINARY_DIR}/inputs)
+file(MAKE_DIRECTORY ${in}/dir.yaml ${in}/dir.map ${in}/dir.scen ${in}/dir.pgm)
+set(map8 data/movingai/maps/empty-8-8.map)
+set(scen8 data/movingai/scen/empty-8-8-even-10.scen)
+file(WRITE ${in}/small.pgm "P2\n2 2\n255\n255 255 255 255\n")
+function(fleet_cli_input name text)
+    file(WRITE ${in}/${name} "${text}")
+endfunction()
+fleet_cli_input(estimation-mode-list.yaml "estimation:\n  mode: [gated]\n")
+fleet_cli_input(covariance-huge.yaml "estimation:\n  mode: gated\n  initial_covariance: [0.01, 0.01, 1e15]\n")
+fleet_cli_input(utility-huge.yaml "tasks:\n  count: 5\n  utility: [1e308, 1e308]\n")
+fleet_cli_input(utility-list-huge.yaml
+    "tasks:\n  list:\n    - {id: 1, location: [3, 3], release: 0, deadline: 100, duration: 1, utility: 1e308}\n")
+fleet_cli_input(speed-tiny.yaml "limits:\n  nominal_speed: 1e-320\n")
+fleet_cli_input(key-newline.yaml "\"na\\nme\": 1\n")
+set(ros "resolution: 0.05\norigin: [0, 0, 0]\n")
+fleet_cli_input(ros-mode-list.yaml "image: small.pgm\n${ros}mode: [trinary]\n")
+fleet_cli_input(ros-resolution-inf.yaml "image: small.pgm\nresolution: .inf\norigin: [0, 0, 0]\n")
+fleet_cli_input(ros-origin-nan.yaml "image: small.pgm\nresolution: 0.05\norigin: [.nan, 0, 0]\n")
+fleet_cli_input(ros-image-zero.yaml "image: /dev/zero\n${ros}")
+fleet_cli_input(ros-image-dir.yaml "image: dir.pgm\n${ros}")
+fleet_cli_input(ros-ok.yaml "image: small.pgm\n${ros}")
+fleet_cli_input(map-too-large.map "type octile\nheight 2001\nwidth 2000\nmap\n")
+
+fleet_cli_case(estimation_mode_list 2 "estimation-mode-list.yaml:2: estimation.mode: expected one of off" run
+    ${in}/estimation-mode-list.yaml)
+fleet_cli_case(covariance_huge 2 "covariance-huge.yaml:3: estimation.initial_covariance[2]: must be in [-10000, 10000]"
+    run ${in}/covariance-huge.yaml)
+fleet_cli_case(utility_range_huge 2 "utility-huge.yaml:3: tasks.utility: must be [min, max] with 1e-09 <= min <= max <= 1e+09"
+    run ${in}/utility-huge.yaml)
+fleet_cli_case(utility_huge 2 "tasks.list[0].utility: must be in (0, 1e+09]" run ${in}/utility-list-huge.yaml)
+fleet_cli_case(nominal_speed_tiny 2 "speed-tiny.yaml:2: limits.nominal_speed: must be in [0.001, 1000]"
+    run ${in}/speed-tiny.yaml)
+fleet_cli_case(message_newline_escaped 2 "unknown field" run ${in}/key-newline.yaml)
+fleet_cli_case(ros_mode_list 2 "ros-mode-list.yaml:4: mode: expected one of trinary, scale, got a list"
+    run --map ${in}/ros-mode-list.yaml)
+fleet_cli_case(ros_resolution_inf 2 "ros-resolution-inf.yaml:2: resolution: expected a finite number, got '.inf'"
+    run --map ${in}/ros-resolution-inf.yaml)
+fleet_cli_case(ros_origin_nan 2 "ros-origin-nan.yaml:3: origin[0]: expected a finite number, got '.nan'"
+    run --map ${in}/ros-origin-nan.yaml)
+fleet_cli_case(ros_image_dev_zero 2 "/dev/zero: cannot read PGM image: a character device, not a regular file"
+    run --map ${in}/ros-image-zero.yaml)
+fleet_cli_case(ros_image_directory 2 "dir.pgm: cannot read PGM image: a directory" run --map ${in}/ros-image-dir.yaml)
+fleet_cli_case(ros_map_runs 0 "map 2 x 2" run --map ${in}/ros-ok.yaml --robots 1 --tasks 0 --steps 1)
+fleet_cli_case(map_too_large 2 "map of 2000 x 2001 cells is larger than the limit of 4000000 cells"
+    run --map ${in}/map-too-large.map)
+
+# A directory or an unbounded special file given as any input file.
+set(dir "cannot read file: a directory, not a regular file")
+fleet_cli_case(run_directory 2 "data: ${dir}" run data)
+fleet_cli_case(bench_directory 2 "data: ${dir}" bench data --episodes 1 --quiet)
+fleet_cli_case(train_rl_directory 2 "data: ${dir}" train-rl data)
+fleet_cli_case(map_yaml_directory 2 "dir.yaml: ${dir}" run --map ${in}/dir.yaml)
+fleet_cli_case(movingai_map_directory 2 "dir.map: cannot read map file: a directory"
+    mapf --map ${in}/dir.map --scen ${scen8} --agents 2)
+fleet_cli_case(movingai_scen_directory 2 "dir.scen: cannot read scenario file: a directory"
+    mapf --map ${map8} --scen ${in}/dir.scen --agents 2)
+fleet_cli_case(run_dev_zero 2 "/dev/zero: cannot read file: a character device, not a regular file" run /dev/zero)
+fleet_cli_case(scen_dev_zero 2 "/dev/zero: cannot read scenario file: a character device"
+    mapf --map ${map8} --scen /dev/zero --agents 2)
+fleet_cli_case(bench_log_dev_zero 2 "/dev/zero: cannot read benchmark log: a character device"
+    bench --from-logs /dev/zero --table -)
+
+# Parameter and count ranges.
+fleet_cli_case(ecbs_huge_weight 2 "--planner: ECBS: parameter 'w' must be in [1., 5.], got '1e9'"
+    mapf --map ${map8} --scen ${scen8} --agents 4 --planner ECBS:w=1e9)
+fleet_cli_case(bench_huge_episodes 2 "--episodes: must be in [1, 1000000], got 2147483647"
+    bench --episodes 2147483647 --quiet)
+
+# Benchmark logs with a non-finite metric or an absurd count: a log fleet wrote, edited (LogCase.cmake).
+function(fleet_log_case name edit text)
+    add_test(NAME cli_${name}
+        COMMAND ${CMAKE_COMMAND} -DFLEET_EXE=$<TARGET_FILE:fleet> -DLOG=${CMAKE_CURRENT_BINARY_DIR}/${name}.log
+            -DEDIT=${edit} "-DEXPECT_TEXT=${text}" -P ${CMAKE_CURRENT_SOURCE_DIR}/LogCase.cmake
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(cli_${name} PROPERTIES TIMEOUT 300)
+endfunction()
+fleet_log_case(log_nan_metric nan "bad value in a run line")
+fleet_log_case(log_huge_count count "expected '<n> runs', got '99999999999999999999 runs'")

@@ -157,7 +157,17 @@ TEST(RosMap, RejectsTruncatedOrMismatchedImagesAndBadYaml)
     expectInputError([] { fleet::readRosMap(file("r1.yaml", "image: ok.pgm\norigin: [0, 0, 0]\n")); },
                      {"r1.yaml", "resolution"});
     expectInputError([] { fleet::readRosMap(file("r2.yaml", "image: ok.pgm\nresolution: -2\norigin: [0, 0, 0]\n")); },
-                     {"r2.yaml", "positive"});
+                     {"r2.yaml:2: resolution: must be in [0.0001, 100], got -2"});
+    expectInputError([] { fleet::readRosMap(file("r6.yaml", "image: ok.pgm\nresolution: .inf\norigin: [0, 0, 0]\n")); },
+                     {"r6.yaml:2: resolution: expected a finite number, got '.inf'"});
+    expectInputError([] { fleet::readRosMap(file("r7.yaml", "image: ok.pgm\nresolution: 1\norigin: [.nan, 0, 0]\n")); },
+                     {"r7.yaml:3: origin[0]: expected a finite number, got '.nan'"});
+    expectInputError(
+        [] { fleet::readRosMap(file("r8.yaml", "image: ok.pgm\nresolution: 1\norigin: [0, 0, 0]\nmode: [raw]\n")); },
+        {"r8.yaml:4: mode: expected one of trinary, scale, got a list"});
+    expectInputError(
+        [] { fleet::readRosMap(file("r9.yaml", "image: ok.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 2\n")); },
+        {"r9.yaml:4: negate"});
     expectInputError([] { fleet::readRosMap(file("r3.yaml", "image: ok.pgm\nresolution: 1\norigin: [0, 0]\n")); },
                      {"r3.yaml", "origin"});
     expectInputError([]

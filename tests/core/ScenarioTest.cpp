@@ -101,7 +101,7 @@ TEST(Scenario, ListedTasksAndStartsAreRead)
 
 TEST(Scenario, RejectsBadFieldsNamingFileLineAndField)
 {
-    expectInputError([] { parse("limits:\n  radius: -1\n"); }, {"s.yaml:2", "limits.radius", "(0, 100]", "got -1"});
+    expectInputError([] { parse("limits:\n  radius: -1\n"); }, {"s.yaml:2", "limits.radius", "[0.001, 100]", "got -1"});
     expectInputError([] { parse("limits:\n  v_max: fast\n"); }, {"s.yaml:2", "limits.v_max", "number"});
     expectInputError([] { parse("robots:\n  count: 0\n"); }, {"s.yaml:2", "robots.count"});
     expectInputError([] { parse("dt: 0\n"); }, {"s.yaml:1", "dt"});
@@ -178,7 +178,7 @@ namespace
 
 TEST(Scenario, ErrorsAreLocatedAsFileLineFieldProblem)
 {
-    EXPECT_EQ(errorOf("limits:\n  radius: -1\n"), "s.yaml:2: limits.radius: must be in (0, 100], got -1");
+    EXPECT_EQ(errorOf("limits:\n  radius: -1\n"), "s.yaml:2: limits.radius: must be in [0.001, 100], got -1");
     EXPECT_EQ(errorOf("robots:\n  starts:\n    - [1.5, 1.5, 0]\n    - [2.5, 1.5, 0]\n    - [3.5, fast, 0]\n"),
               "s.yaml:5: robots.starts[2][1]: expected a number, got 'fast'");
     EXPECT_EQ(errorOf("tasks:\n  reveal: later\n"),
@@ -188,7 +188,7 @@ TEST(Scenario, ErrorsAreLocatedAsFileLineFieldProblem)
     EXPECT_EQ(errorOf("tasks:\n  list:\n    - {id: 1, location: [1.5, 1], release: 0, deadline: 9, duration: 1, "
                       "utility: 1}\n"),
               "s.yaml:3: tasks.list[0].location[0]: expected an integer, got '1.5'");
-    EXPECT_EQ(errorOf("limits: {box: [0.8, 0]}\n"), "s.yaml:1: limits.box[1]: must be > 0, got 0");
+    EXPECT_EQ(errorOf("limits: {box: [0.8, 0]}\n"), "s.yaml:1: limits.box[1]: must be in [0.001, 100], got 0");
     EXPECT_EQ(errorOf("limits: {v_max: 0.5}\n"), "s.yaml:1: limits.nominal_speed: must not exceed limits.v_max");
     EXPECT_EQ(errorOf("tasks:\n  success: [0.5, 1.5]\n"),
               "s.yaml:2: tasks.success: must be [min, max] with 0 <= min <= max <= 1");

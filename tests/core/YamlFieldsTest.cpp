@@ -108,5 +108,5 @@ TEST(YamlFields, MissingEmptyAndUnknownFields)
     EXPECT_EQ(YamlFields::index("a", 3), "a[3]");
     EXPECT_EQ(errorOf([] { fleet::loadYaml("a: [1", "t.yaml", true); }).rfind("t.yaml:", 0), 0u);
     EXPECT_EQ(errorOf([] { fleet::loadYaml("/nonexistent/x.yaml", "/nonexistent/x.yaml"); }),
-              "/nonexistent/x.yaml: cannot open file");
+              "/nonexistent/x.yaml: cannot open file: No such file or directory");
 }

@@ -143,7 +143,7 @@ TEST(EstimationConfig, ModeNamesRoundTrip)
 TEST(EstimationConfig, ErrorsAreLocatedAsFileLineField)
 {
     EXPECT_EQ(errorOf("gps:\n  interval: 2\n  sigma: -1\n"),
-              "test.yaml:3: estimation.gps.sigma: must be a finite number > 0, got -1");
+              "test.yaml:3: estimation.gps.sigma: must be a number in (0, 1e+06], got -1");
     EXPECT_EQ(errorOf("mode: kalman"),
               "test.yaml:1: estimation.mode: expected one of off, dead-reckoning, gps, paper, gated, got 'kalman'");
     EXPECT_EQ(errorOf("lidar:\n  beams: 2.5\n"), "test.yaml:2: estimation.lidar.beams: expected an integer, got '2.5'");
