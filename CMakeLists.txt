@@ -12,6 +12,7 @@ endif()
 option(FLEET_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FLEET_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(FLEET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FLEET_FUZZ "Build the fuzz targets (fuzz/), one per input format" OFF)
 
 if(FLEET_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -32,6 +33,10 @@ add_subdirectory(bench)
 if(FLEET_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+endif()
+
+if(FLEET_FUZZ)
+    add_subdirectory(fuzz)
 endif()
 
 include(cmake/FleetInstall.cmake)
