@@ -26,9 +26,8 @@ for target in Scenario MovingAiMap MovingAiScen RosMap Pgm QTable AllocationInst
     mkdir -p "$work/$target"
     # shellcheck disable=SC2086
     cp -r ${seeds[$target]} "$work/$target/"
-    t0=$SECONDS
-    TMPDIR=$work "$build/fuzz/fuzz_$target" -runs="$runs" -seed=1 "$work/$target" > "$work/$target.out" 2>&1 ||
-        { cat "$work/$target.out"; echo "fuzz_$target failed"; exit 1; }
-    echo "fuzz_$target: $runs runs in $((SECONDS - t0)) s"
+    TIMEFORMAT="fuzz_$target: $runs runs in %R s (CPU %U s user, %S s system)"
+    time { TMPDIR=$work "$build/fuzz/fuzz_$target" -runs="$runs" -seed=1 "$work/$target" > "$work/$target.out" 2>&1 ||
+        { cat "$work/$target.out"; echo "fuzz_$target failed"; exit 1; }; }
 done
 echo "fuzz run: 8 targets x $runs runs in $((SECONDS - start)) s"
