@@ -18,7 +18,7 @@ namespace fleet
     };
 
     /** \brief Largest accepted side and cell count of any map (4,000,000 cells: 2000 x 2000, or a 20000 x 200
-        corridor). A map at the bound runs: `fleet run --map` on an empty 2000 x 2000 map takes about 7 s and
+        corridor). A map at the bound runs: `fleet run --map` on an empty 2000 x 2000 map takes about 3 s and
         220 MB for 100 steps (docs/scenario.md, "Ranges"); beyond it the distance fields the episode computes
         per task and robot make set-up take minutes. */
     constexpr int kMaxMapSide = 20000;
