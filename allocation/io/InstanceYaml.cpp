@@ -7,8 +7,6 @@
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
-#include <fstream>
-#include <sys/stat.h>
 #include <map>
 #include <functional>
 #include <limits>
@@ -17,6 +15,7 @@
 
 #include "core/Error.h"
 #include "core/TravelTimes.h"
+#include "core/io/InputFile.h"
 #include "core/io/MapIO.h"
 #include "core/io/YamlFields.h"
 
@@ -213,33 +212,6 @@ namespace fleet
 
             /** Largest instance file read (bytes): far above any real instance, small enough to refuse an endless
                 device at once. */
-            constexpr std::size_t kMaxInstanceBytes = std::size_t{256} << 20;
-
-            /** The text of a regular file of at most kMaxInstanceBytes; anything else (a folder, a device, a file
-                too large) is an InputError naming it. */
-            std::string readBoundedText(const std::string &path)
-            {
-                struct stat info
-                {
-                };
-                if (::stat(path.c_str(), &info) != 0)
-                    throw InputError(path, "cannot open the instance file");
-                if (!S_ISREG(info.st_mode))
-                    throw InputError(path, "not a regular file (a folder or a device cannot be an instance file)");
-                if (static_cast<std::size_t>(info.st_size) > kMaxInstanceBytes)
-                    throw InputError(
-                        path, "larger than " + std::to_string(kMaxInstanceBytes >> 20) + " MiB: not an instance file");
-                std::ifstream file(path, std::ios::binary);
-                if (!file)
-                    throw InputError(path, "cannot open the instance file");
-                std::string text(static_cast<std::size_t>(info.st_size) + 1, '\0');  // one more: a growing file
-                file.read(&text[0], static_cast<std::streamsize>(text.size()));
-                text.resize(static_cast<std::size_t>(file.gcount()));
-                if (text.size() > static_cast<std::size_t>(info.st_size))
-                    throw InputError(path, "changed while it was read");
-                return text;
-            }
-
             /** An id for the YAML writer: the integer, or the name double-quoted. */
             std::string idYaml(const std::string &name, bool named)
             {
@@ -362,7 +334,8 @@ namespace fleet
         AllocationProblem readInstance(const std::string &path)
         {
             const auto slash = path.find_last_of('/');
-            return parseInstance(readBoundedText(path), path, slash == std::string::npos ? "." : path.substr(0, slash));
+            return parseInstance(readInputFile(path, "instance file"), path,
+                                 slash == std::string::npos ? "." : path.substr(0, slash));
         }
 
         std::string writeInstance(const AllocationProblem &problem, const std::string &map, double speed)

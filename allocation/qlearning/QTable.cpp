@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/io/InputFile.h"
 
 namespace fleet
 {
@@ -38,10 +39,8 @@ namespace fleet
             class LineReader
             {
             public:
-                explicit LineReader(const std::string &path) : path_(path), in_(path)
+                explicit LineReader(const std::string &path) : path_(path), in_(readInputFile(path, "Q-table file"))
                 {
-                    if (!in_)
-                        throw InputError(path, "cannot open the Q-table file");
                 }
 
                 /** The next record split into words; false at the end of the file. */
@@ -100,7 +99,7 @@ namespace fleet
 
             private:
                 std::string path_;
-                std::ifstream in_;
+                std::istringstream in_;
                 int line_{0};
             };
 

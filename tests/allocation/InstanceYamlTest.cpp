@@ -3,6 +3,8 @@
 
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "allocation/io/InstanceYaml.h"
 #include "core/Error.h"
@@ -175,7 +177,8 @@ TEST(InstanceYaml, UnknownNamedIdInOverridesIsAnError)
 
 TEST(InstanceYaml, DevicesAndFoldersAreRefusedByName)
 {
-    for (const std::string path : {"/dev/zero", "/"})
+    for (const auto &[path, kind] :
+         std::vector<std::pair<std::string, std::string>>{{"/dev/zero", "a character device"}, {"/", "a directory"}})
     {
         std::string message;
         try
@@ -186,7 +189,7 @@ TEST(InstanceYaml, DevicesAndFoldersAreRefusedByName)
         {
             message = e.what();
         }
-        EXPECT_EQ(message, path + ": not a regular file (a folder or a device cannot be an instance file)");
+        EXPECT_EQ(message, path + ": cannot read instance file: " + kind + ", not a regular file");
     }
 }
 

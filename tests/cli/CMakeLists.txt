@@ -78,8 +78,8 @@ fleet_cli_case(allocate_duplicate_named_id 2
 fleet_cli_case(allocate_map_not_a_string 2
     "tests/allocation/data/map-not-a-string.yaml:6: travel.map: expected a string, got a list"
     allocate tests/allocation/data/map-not-a-string.yaml)
-fleet_cli_case(allocate_device 2 "/dev/zero: not a regular file" allocate /dev/zero)
-fleet_cli_case(allocate_folder 2 "tests/allocation: not a regular file" allocate tests/allocation)
+fleet_cli_case(allocate_device 2 "/dev/zero: cannot read instance file: a character device, not a regular file" allocate /dev/zero)
+fleet_cli_case(allocate_folder 2 "tests/allocation: cannot read instance file: a directory, not a regular file" allocate tests/allocation)
 fleet_cli_case(allocate_exact_time_limit 0 "time_limit (0.000001 s) reached"
     allocate data/allocation/example.yaml --solver exact:time_limit=1e-6)
 
