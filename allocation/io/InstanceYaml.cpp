@@ -25,7 +25,13 @@ namespace fleet
     {
         namespace
         {
-            constexpr double kInf = std::numeric_limits<double>::infinity();
+            /** Ranges of an instance's numbers (docs/allocation.md, "Ranges"): wide enough for any warehouse, narrow
+                enough that no sum of utilities or times overflows. */
+            constexpr double kMaxTime = 1e9;     // s: now, ready, release, deadline, duration
+            constexpr double kMaxUtility = 1e9;  // per task
+            constexpr double kMinSpeed = 1e-3;   // cells per second
+            constexpr double kMaxSpeed = 1e3;
+            constexpr double kMaxScale = 1e3;  // a travel model's time multiplier
 
             /** "[x, y]": integer cell coordinates. */
             Cell readCell(const YamlFields &f, const YAML::Node &parent, const std::string &key,
@@ -136,7 +142,7 @@ namespace fleet
                     RobotStart s;
                     s.id = ids.read(f, f.child(r, "id", p + ".id", true), p + ".id");
                     s.cell = readCell(f, r, "start", p + ".start");
-                    s.ready = f.number(r, "ready", p + ".ready", 0.0, -kInf, kInf);
+                    s.ready = f.number(r, "ready", p + ".ready", 0.0, -kMaxTime, kMaxTime);
                     robots.push_back(s);
                 }
                 return robots;
@@ -154,16 +160,16 @@ namespace fleet
                     f.onlyKeys(n, p,
                                {"id", "location", "release", "deadline", "duration", "utility", "success",
                                 "failure_duration"});
-                    auto required = [&](const char *key, double lo)
-                    { return f.number(f.child(n, key, p + "." + key, true), p + "." + key, lo); };
+                    auto required = [&](const char *key, double lo, double hi)
+                    { return f.number(f.child(n, key, p + "." + key, true), p + "." + key, lo, hi); };
                     Task t;
                     t.id = ids.read(f, f.child(n, "id", p + ".id", true), p + ".id");
                     if (needLocation || n["location"].IsDefined())
                         t.cell = readCell(f, n, "location", p + ".location");
-                    t.release = required("release", -kInf);
-                    t.deadline = required("deadline", -kInf);
-                    t.duration = required("duration", 0.0);
-                    t.utility = required("utility", 0.0);
+                    t.release = required("release", -kMaxTime, kMaxTime);
+                    t.deadline = required("deadline", -kMaxTime, kMaxTime);
+                    t.duration = required("duration", 0.0, kMaxTime);
+                    t.utility = required("utility", 0.0, kMaxUtility);
                     t.success = f.number(n, "success", p + ".success", 1.0, 0.0, 1.0);
                     if (t.deadline < t.release)
                         f.fail(n["deadline"], p + ".deadline", "deadline before release");
@@ -195,7 +201,7 @@ namespace fleet
                     parsed.push_back(
                         {f.number(f.child(list[k], "probability", p + ".probability", true), p + ".probability", 0.0,
                                   1.0, true),
-                         f.number(f.child(list[k], "scale", p + ".scale", true), p + ".scale", 0.0, kInf, true)});
+                         f.number(f.child(list[k], "scale", p + ".scale", true), p + ".scale", 0.0, kMaxScale, true)});
                 }
                 try
                 {
@@ -246,7 +252,7 @@ namespace fleet
             const YamlFields f(name);
             const YAML::Node root = loadYaml(text, name, true);
             f.onlyKeys(root, "", {"now", "robots", "tasks", "travel", "uncertainty", "success_overrides"});
-            const double now = f.number(root, "now", "now", 0.0, -kInf, kInf);
+            const double now = f.number(root, "now", "now", 0.0, -kMaxTime, kMaxTime);
             const YAML::Node travel = f.child(root, "travel", "travel", false);
             if (!travel.IsDefined() || travel.IsNull())
                 f.fail(root, "travel", "missing (map + speed, or robot_to_task + task_to_task)");
@@ -269,7 +275,7 @@ namespace fleet
                     if (travel["robot_to_task"].IsDefined() || travel["task_to_task"].IsDefined())
                         f.fail(travel, "travel", "give either map + speed or the two matrices, not both");
                     const double speed =
-                        f.number(f.child(travel, "speed", "travel.speed", true), "travel.speed", 0.0, kInf, true);
+                        f.number(f.child(travel, "speed", "travel.speed", true), "travel.speed", kMinSpeed, kMaxSpeed);
                     const OccupancyGrid grid = readMap(resolve(baseDir, f.string(travel["map"], "travel.map")));
                     for (std::size_t i = 0; i < robots.size(); ++i)
                         if (grid.blocked(robots[i].cell))
@@ -293,7 +299,7 @@ namespace fleet
                         f.fail(n, p, "expected " + std::to_string(rows) + " rows, got " + std::to_string(n.size()));
                     std::vector<std::vector<double>> out;
                     for (std::size_t r = 0; r < rows; ++r)
-                        out.push_back(f.numbers(n[r], YamlFields::index(p, r), cols, 0.0));
+                        out.push_back(f.numbers(n[r], YamlFields::index(p, r), cols, 0.0, kMaxTime));
                     return out;
                 };
                 auto rt = matrix("robot_to_task", robots.size(), tasks.size());

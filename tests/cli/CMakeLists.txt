@@ -78,6 +78,9 @@ fleet_cli_case(allocate_duplicate_named_id 2
 fleet_cli_case(allocate_map_not_a_string 2
     "tests/allocation/data/map-not-a-string.yaml:6: travel.map: expected a string, got a list"
     allocate tests/allocation/data/map-not-a-string.yaml)
+fleet_cli_case(allocate_utility_huge 2
+    "tests/allocation/data/utility-huge.yaml:9: tasks[0].utility: must be in [0, 1e+09]"
+    allocate tests/allocation/data/utility-huge.yaml)
 fleet_cli_case(allocate_device 2 "/dev/zero: cannot read instance file: a character device, not a regular file" allocate /dev/zero)
 fleet_cli_case(allocate_folder 2 "tests/allocation: cannot read instance file: a directory, not a regular file" allocate tests/allocation)
 fleet_cli_case(allocate_exact_time_limit 0 "time_limit (0.000001 s) reached"
