@@ -82,8 +82,16 @@ namespace fleet
                 readGenerator(f, gen, out.generator);
             else if (lorr)
             {
-                out.lorr = std::make_shared<const LorrProblem>(
-                    readLorrProblem(relativeTo(baseDir, f.string(lorr, "map.lorr"))));
+                // A problem (or a file it names) that cannot be read is reported at the scenario's field too.
+                try
+                {
+                    out.lorr = std::make_shared<const LorrProblem>(
+                        readLorrProblem(relativeTo(baseDir, f.string(lorr, "map.lorr"))));
+                }
+                catch (const InputError &e)
+                {
+                    f.fail(lorr, "map.lorr", e.what());
+                }
                 out.file = out.lorr->mapFile;
                 sc.robotCount = out.lorr->teamSize;
             }

@@ -71,7 +71,7 @@ TEST(InstanceYaml, ReadsTheExampleFile)
 TEST(InstanceYaml, ErrorsNameFileLineAndField)
 {
     EXPECT_EQ(errorOf(replace(kGood, "duration: 2, utility: 1", "duration: -2, utility: 1")),
-              "x.yaml:5: tasks[0].duration: must be >= 0, got -2");
+              "x.yaml:5: tasks[0].duration: must be in [0, 1e+09], got -2");
     EXPECT_EQ(errorOf(replace(kGood, "release: 1, deadline: 9", "release: 10, deadline: 9")),
               "x.yaml:6: tasks[1].deadline: deadline before release");
     EXPECT_EQ(errorOf(replace(kGood, "{id: 11,", "{id: 10,")), "x.yaml:6: tasks[1].id: duplicate task id 10");
@@ -112,7 +112,7 @@ TEST(InstanceYaml, WrongYamlTypesAreInputErrorsAtTheirField)
     EXPECT_EQ(errorOf(replace(kGood, "robot_to_task: [[1, 2], [2, 1]]", "robot_to_task: 5")),
               "x.yaml:8: travel.robot_to_task: expected a list, got '5'");
     EXPECT_EQ(errorOf(replace(kGood, "[[0, 1], [1, 0]]", "[[0, 1], [1, -1]]")),
-              "x.yaml:9: travel.task_to_task[1][1]: must be >= 0, got -1");
+              "x.yaml:9: travel.task_to_task[1][1]: must be in [0, 1e+09], got -1");
     EXPECT_EQ(errorOf(std::string("now: [1]\n") + kGood), "x.yaml:1: now: expected a number, got a list");
     EXPECT_EQ(errorOf(std::string(kGood) + "uncertainty: {model: [discrete]}\n"),
               "x.yaml:10: uncertainty.model: expected one of deterministic, discrete, got a list");

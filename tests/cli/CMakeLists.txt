@@ -112,6 +112,8 @@ fleet_cli_input(ros-image-dir.yaml "image: dir.pgm\n${ros}")
 fleet_cli_input(ros-ok.yaml "image: small.pgm\n${ros}")
 fleet_cli_input(map-too-large.map "type octile\nheight 2001\nwidth 2000\nmap\n")
 
+fleet_cli_input(lorr-missing.yaml "map:\n  lorr: missing-problem.json\ntasks:\n  stream: {horizon: 10}\n")
+fleet_cli_case(lorr_missing_problem 2 "lorr-missing.yaml:2: map.lorr:" run ${in}/lorr-missing.yaml)
 fleet_cli_case(estimation_mode_list 2 "estimation-mode-list.yaml:2: estimation.mode: expected one of off" run
     ${in}/estimation-mode-list.yaml)
 fleet_cli_case(covariance_huge 2 "covariance-huge.yaml:3: estimation.initial_covariance[2]: must be in [-10000, 10000]"
