@@ -40,11 +40,11 @@ namespace fleet
             out.bound = std::numeric_limits<double>::infinity();
             double alpha = 1.0;
             int stale = 0;
+            AllocationProblem priced = problem;  // every utility is reset from the prices at each step
             for (int step = 0; step < options.iterations; ++step)
             {
                 if (step > 0 && std::chrono::steady_clock::now() > options.deadline)
                     break;
-                AllocationProblem priced = problem;
                 double value = 0.0;
                 for (std::size_t j = 0; j < m; ++j)
                 {

@@ -2,8 +2,11 @@
 #define FLEET_CORE_RANDOM_
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <random>
+#include <utility>
+#include <vector>
 
 namespace fleet
 {
@@ -53,6 +56,14 @@ namespace fleet
             r = rng();
         while (r >= limit);
         return lo + static_cast<int>(r % span);
+    }
+
+    /** \brief Fisher-Yates shuffle of \e v by uniformInt() draws (library-independent, unlike std::shuffle). */
+    template <typename T>
+    void shuffle(std::vector<T> &v, std::mt19937_64 &rng)
+    {
+        for (std::size_t i = v.size(); i > 1; --i)
+            std::swap(v[i - 1], v[static_cast<std::size_t>(uniformInt(rng, 0, static_cast<int>(i) - 1))]);
     }
 
     /** \brief Standard normal by Box-Muller from uniform() draws (library-independent, two draws per call). */

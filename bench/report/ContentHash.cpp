@@ -1,10 +1,9 @@
 #include "bench/report/ContentHash.h"
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "core/Error.h"
+#include "core/io/InputFile.h"
 
 namespace fleet
 {
@@ -28,12 +27,13 @@ namespace fleet
 
     std::string fileContentHash(const std::string &path, const std::string &where)
     {
-        std::ifstream in(path, std::ios::binary);
-        std::ostringstream bytes;
-        if (in)
-            bytes << in.rdbuf();  // an empty file leaves \e bytes empty (and its failbit set), which is fine
-        if (!in.is_open() || in.bad())
-            throw InputError(where, "cannot read '" + path + "' to record its content hash");
-        return contentHash(bytes.str());
+        try
+        {
+            return contentHash(readInputFile(path, "file"));
+        }
+        catch (const InputError &e)
+        {
+            throw InputError(where, std::string("cannot record the content hash: ") + e.what());
+        }
     }
 }  // namespace fleet

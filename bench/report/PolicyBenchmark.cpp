@@ -458,7 +458,9 @@ namespace fleet
         exp.host = ompl::machine::getHostname();
         exp.cpuInfo = ompl::machine::getCPUInfo();
         std::ostringstream setup;
-        const auto files = scenarioProperties(scenario_);
+        if (scenarioFiles_.empty())
+            scenarioFiles_ = scenarioProperties(scenario_);
+        const auto &files = scenarioFiles_;
         setup << "fleet " << FLEET_VERSION_FULL << " policy benchmark"
               << (FLEET_COMMIT_KNOWN ? "" : " (built outside a git checkout: commit unknown)") << "\n"
               << "scenario " << scenario_.name << " (" << scenario_.source << ", " << files[1].second << ")\n"

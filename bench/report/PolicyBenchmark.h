@@ -186,6 +186,9 @@ namespace fleet
         std::vector<BenchmarkRun> runs_;
         double startTime_{0.0};      ///< seconds since the epoch when run() began
         double totalDuration_{0.0};  ///< seconds run() has taken so far
+        /** scenarioProperties() of scenario_, read and hashed once, at the first log write (so every checkpoint
+            records the files as the campaign first saw them). */
+        mutable std::vector<std::pair<std::string, std::string>> scenarioFiles_;
     };
 }  // namespace fleet
 

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/io/InputFile.h"
 #include "core/io/YamlFields.h"
 
 namespace fleet
@@ -86,12 +86,17 @@ namespace fleet
             return all;
         }
 
-        std::ifstream open(const std::string &path, const std::string &field)
+        /** The file \e path through the checked opener, a problem reported at the problem's \e field too. */
+        std::istringstream open(const std::string &path, const std::string &field, const std::string &what)
         {
-            std::ifstream in(path);
-            if (!in)
-                throw InputError(field, "cannot read " + path);
-            return in;
+            try
+            {
+                return std::istringstream(readInputFile(path, what));
+            }
+            catch (const InputError &e)
+            {
+                throw InputError(field, e.what());
+            }
         }
     }  // namespace
 
@@ -138,14 +143,14 @@ namespace fleet
         p.teamSize = f.integer(f.child(j, "teamSize", "teamSize", true), "teamSize", 1, 1000000);
         p.numTasksReveal = f.number(j, "numTasksReveal", "numTasksReveal", 1.0, 0.0, 1e6, true);
         {
-            std::ifstream a = open(agentFile, f.where(j["agentFile"], "agentFile"));
+            std::istringstream a = open(agentFile, f.where(j["agentFile"], "agentFile"), "agent file");
             p.agents = parseLorrAgents(a, agentFile);
         }
         if (static_cast<int>(p.agents.size()) < p.teamSize)
             f.fail(j["teamSize"], "teamSize",
                    std::to_string(p.teamSize) + " robots, but " + agentFile + " lists " +
                        std::to_string(p.agents.size()) + " agents");
-        std::ifstream t = open(taskFile, f.where(j["taskFile"], "taskFile"));
+        std::istringstream t = open(taskFile, f.where(j["taskFile"], "taskFile"), "task file");
         p.tasks = parseLorrTasks(t, taskFile);
         return p;
     }

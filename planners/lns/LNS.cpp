@@ -211,8 +211,7 @@ namespace fleet
                         std::vector<int> v = occ_.visitors(c);
                         std::sort(v.begin(), v.end());
                         v.erase(std::unique(v.begin(), v.end()), v.end());
-                        for (std::size_t i = v.size(); i > 1; --i)
-                            std::swap(v[i - 1], v[draw(i)]);
+                        shuffle(v, rng_);
                         for (int a : v)
                         {
                             if (out.size() >= size_)
@@ -392,9 +391,7 @@ namespace fleet
                     table.release(paths[ua]);
                 }
                 std::vector<int> order = group;
-                for (std::size_t i = order.size(); i > 1; --i)
-                    std::swap(order[i - 1],
-                              order[static_cast<std::size_t>(uniformInt(rng, 0, static_cast<int>(i) - 1))]);
+                shuffle(order, rng);
                 std::vector<CellPath> fresh;
                 long newCost = 0;
                 long lowerRest = 0;  // BFS distances of the agents not replanned yet

@@ -316,15 +316,19 @@ namespace fleet
                 const auto none = std::make_shared<const std::vector<RegionConstraint>>();
                 root->constraints.assign(robots_.size(), none);
                 root->plans.assign(robots_.size(), nullptr);
+                auto rootOutOfTime = [&]
+                {
+                    if (!outOfTime())
+                        return false;
+                    result.status = PmcbsStatus::Timeout;
+                    result.message = "time limit reached while building the root";
+                    return true;
+                };
                 std::vector<int> planned;
                 for (int robot : order_)
                 {
-                    if (outOfTime())
-                    {
-                        result.status = PmcbsStatus::Timeout;
-                        result.message = "time limit reached while building the root";
+                    if (rootOutOfTime())
                         return nullptr;
-                    }
                     std::vector<RegionVisit> plan;
                     if (!(options_.avoidOthers && planRobot(robot, *root, planned, plan, true)) &&
                         !(options_.avoidOthers && planRobot(robot, *root, planned, plan)) &&
@@ -338,12 +342,8 @@ namespace fleet
                         std::make_shared<const std::vector<RegionVisit>>(plan);
                     planned.push_back(robot);
                 }
-                if (outOfTime())
-                {
-                    result.status = PmcbsStatus::Timeout;
-                    result.message = "time limit reached while building the root";
+                if (rootOutOfTime())
                     return nullptr;
-                }
                 evaluate(*root);
                 return root;
             }

@@ -169,9 +169,7 @@ namespace fleet
                 }
                 // The agent that failed goes first; the others in a random order (Fisher-Yates, seeded).
                 order.erase(order.begin() + static_cast<std::ptrdiff_t>(position));
-                for (std::size_t i = order.size(); i > 1; --i)
-                    std::swap(order[i - 1],
-                              order[static_cast<std::size_t>(uniformInt(rng, 0, static_cast<int>(i) - 1))]);
+                shuffle(order, rng);
                 order.insert(order.begin(), failed);
             }
         }

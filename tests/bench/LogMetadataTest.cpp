@@ -60,7 +60,6 @@ TEST(ContentHash, MatchesTheFnv1a64TestVectors)
     EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cull);
     EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ull);
     EXPECT_EQ(contentHash("a"), "fnv1a64:af63dc4c8601ec8c");
-    EXPECT_EQ(fnv1a64(std::string("a\0b", 3)), fnv1a64(std::string("a\0b", 3)));
     EXPECT_NE(fnv1a64(std::string("a\0b", 3)), fnv1a64("a"));  // bytes after a NUL count
     const std::string dir = test::tempDir("content-hash");
     EXPECT_EQ(fileContentHash(test::writeFile(dir + "/f", "foobar"), "--x"), "fnv1a64:85944171f73967e8");
