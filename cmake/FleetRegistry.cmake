@@ -6,7 +6,16 @@
 function(fleet_registry_anchors target macro kind function)
     set(anchors "")
     foreach(source ${ARGN})
+        # Every use of MACRO must name its identifier on the same line; a use the scan cannot read would drop
+        # the component from the link without a word, so it stops the configure instead.
+        file(STRINGS ${source} uses REGEX "^[ \t]*${macro}[ \t]*\\(")
         file(STRINGS ${source} lines REGEX "^[ \t]*${macro}\\([A-Za-z0-9_]+,")
+        list(LENGTH uses use_count)
+        list(LENGTH lines line_count)
+        if(NOT use_count EQUAL line_count)
+            message(FATAL_ERROR "${source}: write ${macro}(Identifier, ... with the identifier on the macro's line, "
+                                "so the registry scan can keep it in the link")
+        endif()
         foreach(line ${lines})
             string(REGEX REPLACE "^[ \t]*${macro}\\(([A-Za-z0-9_]+),.*$" "\\1" ident "${line}")
             list(APPEND anchors ${ident})
