@@ -10,6 +10,7 @@
 
 #include "core/Random.h"
 #include "planners/lacam/LacamSearch.h"
+#include "planners/lns/CollisionRepair.h"
 #include "planners/prioritized/PrioritizedPlanning.h"
 #include "planners/registry/PlannerRegistry.h"
 #include "planners/search/SafeIntervalTable.h"
@@ -252,7 +253,9 @@ namespace fleet
         LNS::LNS(const ob::SpaceInformationPtr &si) : JointPlanner(si, "LNS")
         {
             specs_.optimizingPaths = true;
-            declareParam<int>("init", this, &LNS::setInit, &LNS::getInit, "0:1:1");
+            declareParam<int>("init", this, &LNS::setInit, &LNS::getInit, "0:1:2");
+            declareParam<double>("initw", this, &LNS::setInitW, &LNS::getInitW, "1.:0.1:10.");
+            declareParam<int>("repairs", this, &LNS::setRepairs, &LNS::getRepairs, "0:1:100000000");
             declareParam<int>("neighbourhood", this, &LNS::setNeighbourhood, &LNS::getNeighbourhood, "2:1:128");
             declareParam<double>("reaction", this, &LNS::setReaction, &LNS::getReaction, "0.:0.01:1.");
             declareParam<int>("walks", this, &LNS::setWalks, &LNS::getWalks, "1:1:1000");
@@ -261,13 +264,32 @@ namespace fleet
             declareParam<unsigned int>("seed", this, &LNS::setSeed, &LNS::getSeed, "0:1:4294967295");
             addAnytimeProgressProperties(bestSumOfCosts_, firstSolutionSeconds_, bestSolutionSeconds_);
             addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterationsDone_.load()); });
+            addPlannerProgressProperty("initial collisions INTEGER",
+                                       [this] { return std::to_string(initialCollisions_.load()); });
+            addPlannerProgressProperty("collision repairs INTEGER",
+                                       [this] { return std::to_string(collisionRepairs_.load()); });
         }
 
         void LNS::setInit(int v)
         {
-            if (v != 0 && v != 1)
-                throw ompl::Exception(getName(), "init must be 0 (LaCAM) or 1 (PrioritizedPlanning)");
+            if (v < 0 || v > 2)
+                throw ompl::Exception(getName(),
+                                      "init must be 0 (LaCAM), 1 (PrioritizedPlanning) or 2 (collision repair)");
             init_ = v;
+        }
+
+        void LNS::setInitW(double w)
+        {
+            if (!(w >= 1.0 && w <= 10.0))
+                throw ompl::Exception(getName(), "initw must be in [1, 10]");
+            initW_ = w;
+        }
+
+        void LNS::setRepairs(int n)
+        {
+            if (n < 0)
+                throw ompl::Exception(getName(), "repairs must be >= 0 (0: until the termination condition)");
+            repairs_ = n;
         }
 
         void LNS::setNeighbourhood(int n)
@@ -304,6 +326,8 @@ namespace fleet
             firstSolutionSeconds_ = -1.0;
             bestSolutionSeconds_ = -1.0;
             iterationsDone_ = 0;
+            initialCollisions_ = 0;
+            collisionRepairs_ = 0;
         }
 
         void LNS::clear()
@@ -336,6 +360,19 @@ namespace fleet
                 std::atomic<double> first{-1.0}, best{-1.0};
                 LacamSearch search(instance, options, LacamCounters{nodes, calls, soc, first, best});
                 result = search.run(stop);
+            }
+            else if (init_ == 2)
+            {
+                CollisionRepairOptions options;
+                options.neighbourhood = static_cast<std::size_t>(neighbourhood_);
+                options.w = initW_;
+                options.maxRepairs = repairs_;
+                std::mt19937_64 initRng(mix64(seed_ ^ 0x4c4e5332ULL));
+                CollisionRepairStats stats;
+                result = collisionRepair(instance, options, initRng, stop, stats);
+                lowLevelExpanded_ += stats.expanded;
+                initialCollisions_ = stats.initialCollisions;
+                collisionRepairs_ = stats.repairs;
             }
             else
             {
@@ -453,9 +490,9 @@ namespace fleet
 
 FLEET_REGISTER_PLANNER(LNS, (fleet::planners::PlannerInfo{
                                 "LNS",
-                                "anytime: improves an initial plan (LaCAM or prioritized planning) by large "
-                                "neighbourhood search until the termination condition; suboptimal, complete with "
-                                "init=0 (LaCAM)",
+                                "anytime: improves an initial plan (LaCAM, prioritized planning or collision "
+                                "repair) by large neighbourhood search until the termination condition; "
+                                "suboptimal, complete with init=0 (LaCAM)",
                                 fleet::planners::PlannerSpace::Joint, true,
                                 [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
                                 { return std::make_shared<fleet::planners::LNS>(si); }}));

@@ -19,10 +19,13 @@ namespace fleet
            @anchor LNS
            @par Short description
            MAPF-LNS (Li, Chen, Harabor, Stuckey, Koenig, IJCAI 2021): anytime improvement of a plan by large
-           neighbourhood search. The initial plan comes from LaCAM (`init=0`, complete, anytime off) or from
-           prioritized planning by SIPP (`init=1`). Each iteration picks a neighbourhood of `neighbourhood` agents by
-           one of three heuristics, chosen by roulette over adaptive weights (ALNS: a heuristic's weight moves toward
-           the cost it saved, with reaction factor `reaction`):
+           neighbourhood search. The initial plan comes from LaCAM (`init=0`, complete, anytime off), from
+           prioritized planning by SIPP (`init=1`), or from the collision repair of MAPF-LNS2 (`init=2`, Li et al.,
+           AAAI 2022; see collisionRepair(): prioritized planning that never fails, its collisions then repaired by
+           LNS; `initw` is the cost limit of its first SIPP attempt per agent, as a multiple of the shortest path). Each
+           iteration picks a neighbourhood of `neighbourhood` agents by one of three heuristics, chosen by roulette over
+           adaptive weights (ALNS: a heuristic's weight moves toward the cost it saved, with reaction factor
+           `reaction`):
            - random walk (agent-based): the agent with the largest delay (cost minus BFS distance) not picked
              lately, plus the agents met by up to `walks` random space-time walks from its path that could shorten
              it;
@@ -34,10 +37,13 @@ namespace fleet
            are restored. With `anytime` on (the default) it iterates until the termination condition fires and
            returns the best plan; with it off it runs exactly `iterations` iterations (so the result does not depend
            on the machine's speed). Progress properties: "best sum of costs INTEGER", "first solution time REAL",
-           "best solution time REAL" (seconds since solve() began; -1 before), "iterations INTEGER".
+           "best solution time REAL" (seconds since solve() began; -1 before), "iterations INTEGER", and with
+           `init=2` "initial collisions INTEGER" and "collision repairs INTEGER".
            "high level expanded" counts iterations, "low level expanded" SIPP expansions.
            @par Parameters
-           `init` (0 LaCAM, 1 PrioritizedPlanning), `neighbourhood` (2 .. 128, 8), `reaction` (0 .. 1, 0.01),
+           `init` (0 LaCAM, 1 PrioritizedPlanning, 2 collision repair; 0), `initw` (1 .. 10, 2), `repairs` (collision
+           repairs before init=2 gives up, 0 = until the termination condition; 0), `neighbourhood`
+           (2 .. 128, 8; also the collision-repair neighbourhood), `reaction` (0 .. 1, 0.01),
            `walks` (1 .. 1000, 10),
            `anytime` (0/1, 1), `iterations` (used with anytime off, 100), `seed`.
            @par External documentation
@@ -56,6 +62,19 @@ namespace fleet
             int getInit() const
             {
                 return init_;
+            }
+            /** \brief Cost limit of the first SIPP attempt per agent in the collision-repair initial plan (init=2), as
+               a multiple of the agent's shortest path. */
+            void setInitW(double w);
+            double getInitW() const
+            {
+                return initW_;
+            }
+            /** \brief Collision repairs of init=2 before it gives up (0: until the termination condition). */
+            void setRepairs(int n);
+            int getRepairs() const
+            {
+                return repairs_;
             }
             void setNeighbourhood(int n);
             int getNeighbourhood() const
@@ -101,6 +120,8 @@ namespace fleet
         private:
             void resetRecords();
             int init_{0};
+            double initW_{2.0};
+            int repairs_{0};
             int neighbourhood_{8};
             double reaction_{0.01};
             int walks_{10};
@@ -112,6 +133,8 @@ namespace fleet
             std::atomic<double> firstSolutionSeconds_{-1.0};
             std::atomic<double> bestSolutionSeconds_{-1.0};
             std::atomic<long> iterationsDone_{0};
+            std::atomic<long> initialCollisions_{0};
+            std::atomic<long> collisionRepairs_{0};
         };
     }  // namespace planners
 }  // namespace fleet

@@ -21,7 +21,7 @@ namespace fleet
                 bool closed;
             };
 
-            /** Largest dense table of visited states (two 4-byte arrays per state). */
+            /** Largest dense table of visited states (one 8-byte slot per state, in layers of cells per step). */
             constexpr std::size_t kMaxDenseStates = std::size_t(1) << 25;
 
             /** The parts the A* and the focal search share: node pool, merged states, successors. */
@@ -43,17 +43,13 @@ namespace fleet
                     if (q.workspace != nullptr && dense <= kMaxDenseStates)
                     {
                         ws_ = q.workspace;
-                        if (ws_->stamp.size() < dense)
-                        {
-                            // Grow geometrically: the horizon creeps up over a CBS run.
-                            const std::size_t size = std::min(std::max(dense, 2 * ws_->stamp.size()), kMaxDenseStates);
-                            ws_->stamp.assign(size, 0);
-                            ws_->node.assign(size, 0);
-                            ws_->generation = 0;
-                        }
+                        if (ws_->layers.size() < static_cast<std::size_t>(cap_) + 1)
+                            ws_->layers.resize(static_cast<std::size_t>(cap_) + 1);
                         if (++ws_->generation == 0)
                         {
-                            std::fill(ws_->stamp.begin(), ws_->stamp.end(), 0);
+                            for (auto &layer : ws_->layers)
+                                for (auto &slot : layer)
+                                    slot.stamp = 0;
                             ws_->generation = 1;
                         }
                     }
@@ -126,11 +122,13 @@ namespace fleet
                 {
                     if (ws_ != nullptr)
                     {
-                        const std::size_t i = denseIndex(cell, t);
-                        if (ws_->stamp[i] != ws_->generation)
+                        const auto &layer = ws_->layers[static_cast<std::size_t>(std::min(t, cap_))];
+                        if (layer.empty())
                             return nullptr;
-                        const int v = ws_->node[i];
-                        scratch_ = {v >= 0 ? v : -v - 2, v < 0};
+                        const auto &slot = layer[static_cast<std::size_t>(cell)];
+                        if (slot.stamp != ws_->generation)
+                            return nullptr;
+                        scratch_ = {slot.node >= 0 ? slot.node : -slot.node - 2, slot.node < 0};
                         return &scratch_;
                     }
                     auto it = states_.find(key(cell, t));
@@ -141,18 +139,20 @@ namespace fleet
                 {
                     if (ws_ != nullptr)
                     {
-                        const std::size_t i = denseIndex(cell, t);
-                        ws_->stamp[i] = ws_->generation;
-                        ws_->node[i] = info.closed ? -info.node - 2 : info.node;
+                        auto &layer = ws_->layers[static_cast<std::size_t>(std::min(t, cap_))];
+                        if (layer.empty())
+                        {
+                            // First use of this time step: one layer of cells, all unvisited (stamp 0 is never
+                            // a current generation).
+                            layer.assign(static_cast<std::size_t>(graph_.cellCount()),
+                                         SpaceTimeWorkspace::StateSlot{0, 0});
+                        }
+                        auto &slot = layer[static_cast<std::size_t>(cell)];
+                        slot.stamp = ws_->generation;
+                        slot.node = info.closed ? -info.node - 2 : info.node;
                         return;
                     }
                     states_[key(cell, t)] = info;
-                }
-
-                std::size_t denseIndex(int cell, int t) const
-                {
-                    return static_cast<std::size_t>(std::min(t, cap_)) * static_cast<std::size_t>(graph_.cellCount()) +
-                           static_cast<std::size_t>(cell);
                 }
 
                 /** Marks the node's state closed; false when the node is stale. */

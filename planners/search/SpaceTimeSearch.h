@@ -16,7 +16,9 @@ namespace fleet
     namespace planners
     {
         /** \brief Scratch memory a caller can keep between many low-level searches on one graph (a dense table of
-            visited space-time states, reset in O(1) by a generation stamp). */
+            visited space-time states, reset in O(1) by a generation stamp). The table is one layer of cells per time
+            step, allocated when a search first reaches that step, so a search never stops for a set-up longer
+            than one layer and memory follows the depth the searches reach. */
         struct SpaceTimeWorkspace
         {
             struct NodeRecord
@@ -30,9 +32,13 @@ namespace fleet
                 bool terminal;  // "finish here": the goal reached for good
                 bool dead;      // expanded or superseded by a better node of the same state
             };
+            struct StateSlot
+            {
+                std::uint32_t stamp;  // generation that last wrote it
+                int node;             // node index, or -(index + 2) once closed
+            };
             std::vector<NodeRecord> nodes;
-            std::vector<std::uint32_t> stamp;
-            std::vector<int> node;  // node index, or -(index + 2) once closed
+            std::vector<std::vector<StateSlot>> layers;  // [t][cell]; a layer is empty until first used
             std::uint32_t generation{0};
         };
 

@@ -113,3 +113,66 @@ TEST(LNS, BestSumOfCostsNeverRisesWhileItRuns)
     planner->getPlannerData(data);
     EXPECT_EQ(data.properties["reported sum of costs INTEGER"], property());
 }
+
+// init=2 (collision repair) on random tiny instances with a repair budget (so the outcome does not depend on the
+// machine's speed): every plan passes the independent validator (solveChecked) and costs at least the brute-force
+// optimum; it never claims a plan where the oracle finds none, and it solves most solvable instances (prioritized
+// low levels cannot solve some: those give up after the budget).
+TEST(LNS, CollisionRepairInitialPlanAgreesWithBruteForce)
+{
+    std::mt19937_64 rng(93);
+    int solved = 0, solvable = 0;
+    for (int trial = 0; trial < 60; ++trial)
+    {
+        const int agents = 2 + trial % 3;
+        const MapfProblem p = agents == 2   ? test::randomTiny(rng, 4, 3, 2, 2 + trial % 3)
+                              : agents == 3 ? test::randomTiny(rng, 3, 3, 3, trial % 2)
+                                            : test::randomTiny(rng, 3, 3, 4, 1 + trial % 2);
+        const auto oracle = test::bruteForceSoc(p.grid, p.starts, p.goals, agents == 2 ? 8 : 4);
+        const MapfResult r = test::solveChecked(
+            "LNS", p,
+            {{"init", "2"}, {"repairs", "200"}, {"anytime", "0"}, {"iterations", "0"}, {"seed", std::to_string(trial)}},
+            30.0);
+        if (!oracle)
+        {
+            EXPECT_FALSE(r.solved()) << "trial " << trial << ": a plan for an unsolvable instance";
+            continue;
+        }
+        ++solvable;
+        if (!r.solved())
+        {
+            EXPECT_EQ(r.status, MapfStatus::Infeasible) << "trial " << trial << ": " << r.message;
+            continue;
+        }
+        EXPECT_GE(r.sumOfCosts, *oracle) << "trial " << trial;
+        ++solved;
+    }
+    EXPECT_GT(solvable, 30);
+    EXPECT_GE(solved * 10, solvable * 7) << solved << " of " << solvable << " solvable instances solved";
+}
+
+// init=2 on a warehouse instance dense enough that soft prioritized planning leaves collisions to repair: the
+// repaired plan passes the validator, the progress properties count the collisions and repairs, and LNS iterations
+// on top of it never make it worse.
+TEST(LNS, CollisionRepairOnAWarehouse)
+{
+    const MapfProblem p = test::movingAiProblem("warehouse-10-20-10-2-1", "warehouse-10-20-10-2-1-random-1", 300);
+    const MapfOmplProblem problem = makeOmplProblem(p, PlannerSpace::Joint);
+    ob::PlannerPtr planner = PlannerRegistry::instance().create("LNS", problem.si);
+    planner->params().setParam("init", "2");
+    planner->params().setParam("anytime", "0");
+    planner->params().setParam("iterations", "0");
+    planner->setProblemDefinition(problem.pdef);
+    planner->setup();
+    ASSERT_EQ(ob::PlannerStatus::StatusType(planner->solve(ob::timedPlannerTerminationCondition(60.0))),
+              ob::PlannerStatus::EXACT_SOLUTION);
+    const auto props = planner->getPlannerProgressProperties();
+    EXPECT_GT(std::stol(props.at("initial collisions INTEGER")()), 0) << "nothing to repair: a weaker test";
+    EXPECT_GT(std::stol(props.at("collision repairs INTEGER")()), 0);
+    const MapfResult init = test::solveChecked("LNS", p, {{"init", "2"}, {"anytime", "0"}, {"iterations", "0"}}, 60.0);
+    ASSERT_TRUE(init.solved()) << init.message;
+    const MapfResult improved =
+        test::solveChecked("LNS", p, {{"init", "2"}, {"anytime", "0"}, {"iterations", "200"}}, 60.0);
+    ASSERT_TRUE(improved.solved()) << improved.message;
+    EXPECT_LE(improved.sumOfCosts, init.sumOfCosts);
+}
