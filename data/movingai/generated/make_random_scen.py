@@ -3,7 +3,8 @@
 goal cells, all in the map's largest 4-connected component of free cells ('.' and 'G'), drawn by a seeded
 splitmix64 generator (so the file depends only on the map, N and the seed, not on the Python version). Each line is
 bucket, map name, width, height, start x, start y, goal x, goal y, and the 4-connected BFS distance from start to
-goal (bucket = distance // 4, as in the MovingAI benchmark).
+goal (bucket = distance // 4). Unlike the MovingAI files, whose ninth field is the 8-connected octile distance, the
+ninth field here is the 4-connected distance MAPF uses.
 
 Usage: make_random_scen.py MAP N SEED OUT
 """
