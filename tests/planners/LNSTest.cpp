@@ -20,17 +20,32 @@ using namespace fleet;
 using namespace fleet::planners;
 namespace ob = ompl::base;
 
+namespace
+{
+    /** Trial \e trial's random tiny instance: 2, 3 or 4 agents on a 4x3 or 3x3 grid with a few obstacles. */
+    MapfProblem tinyInstance(std::mt19937_64 &rng, int trial)
+    {
+        const int agents = 2 + trial % 3;
+        return agents == 2   ? test::randomTiny(rng, 4, 3, 2, 2 + trial % 3)
+               : agents == 3 ? test::randomTiny(rng, 3, 3, 3, trial % 2)
+                             : test::randomTiny(rng, 3, 3, 4, 1 + trial % 2);
+    }
+
+    /** The brute-force optimal sum of costs of a tinyInstance(), or none when it is unsolvable. */
+    auto tinyOracle(const MapfProblem &p)
+    {
+        return test::bruteForceSoc(p.grid, p.starts, p.goals, p.starts.size() == 2 ? 8 : 4);
+    }
+}  // namespace
+
 TEST(LNS, AgreesWithBruteForceOnRandomTinyInstances)
 {
     std::mt19937_64 rng(91);
     int solved = 0, unsolvable = 0;
     for (int trial = 0; trial < 60; ++trial)
     {
-        const int agents = 2 + trial % 3;
-        const MapfProblem p = agents == 2   ? test::randomTiny(rng, 4, 3, 2, 2 + trial % 3)
-                              : agents == 3 ? test::randomTiny(rng, 3, 3, 3, trial % 2)
-                                            : test::randomTiny(rng, 3, 3, 4, 1 + trial % 2);
-        const auto oracle = test::bruteForceSoc(p.grid, p.starts, p.goals, agents == 2 ? 8 : 4);
+        const MapfProblem p = tinyInstance(rng, trial);
+        const auto oracle = tinyOracle(p);
         const MapfResult r = test::solveChecked(
             "LNS", p, {{"anytime", "0"}, {"iterations", "50"}, {"seed", std::to_string(trial)}}, 30.0);
         if (!oracle)
@@ -124,11 +139,8 @@ TEST(LNS, CollisionRepairInitialPlanAgreesWithBruteForce)
     int solved = 0, solvable = 0;
     for (int trial = 0; trial < 60; ++trial)
     {
-        const int agents = 2 + trial % 3;
-        const MapfProblem p = agents == 2   ? test::randomTiny(rng, 4, 3, 2, 2 + trial % 3)
-                              : agents == 3 ? test::randomTiny(rng, 3, 3, 3, trial % 2)
-                                            : test::randomTiny(rng, 3, 3, 4, 1 + trial % 2);
-        const auto oracle = test::bruteForceSoc(p.grid, p.starts, p.goals, agents == 2 ? 8 : 4);
+        const MapfProblem p = tinyInstance(rng, trial);
+        const auto oracle = tinyOracle(p);
         const MapfResult r = test::solveChecked(
             "LNS", p,
             {{"init", "2"}, {"repairs", "200"}, {"anytime", "0"}, {"iterations", "0"}, {"seed", std::to_string(trial)}},
