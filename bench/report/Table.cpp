@@ -272,7 +272,8 @@ namespace fleet
         out << "\nCells: mean ± sample standard deviation [95% confidence interval of the mean: Student t with "
                "n-1 degrees of freedom; for counts (integer rows) the percentile bootstrap of 10,000 resamples, "
                "which never leaves the observed range]; Finish step over the episodes that resolved every task.\n";
-        out << pairedUtilityDifferences(policies, runs, "greedy");
+        for (const char *baseline : {"greedy", "greedy-feasible"})
+            out << pairedUtilityDifferences(policies, runs, baseline);
         for (std::size_t p = 0; p < policies.size(); ++p)
             if (crashed[p] + timedOut[p] > 0)
                 out << "\n"

@@ -38,7 +38,8 @@ namespace
 TEST(PolicyRegistry, TheNamedPoliciesAreRegisteredWithTheirComponents)
 {
     const auto &registry = fleet::PolicyRegistry::instance();
-    EXPECT_EQ(registry.names(), (std::vector<std::string>{"greedy", "rl", "scoba-cbs", "scoba-ratio-cbs"}));
+    EXPECT_EQ(registry.names(),
+              (std::vector<std::string>{"greedy", "greedy-feasible", "rl", "scoba-cbs", "scoba-ratio-cbs"}));
     EXPECT_EQ(fleet::toString(registry.info("scoba-cbs").allocator), "scoba");
     EXPECT_EQ(fleet::toString(registry.info("scoba-cbs").planner), "PMCBS");
     EXPECT_EQ(fleet::toString(registry.info("scoba-ratio-cbs").allocator), "ratio");
@@ -64,7 +65,7 @@ TEST(PolicyRegistry, UnknownNamesAndDuplicatesAreRefused)
 {
     const fleet::World w = fleet::buildWorld(fleet::defaultScenario(), 1);
     EXPECT_EQ(inputError([&] { fleet::makePolicy("nope", w); }),
-              "--policy: unknown policy 'nope' (known: greedy, rl, scoba-cbs, scoba-ratio-cbs)");
+              "--policy: unknown policy 'nope' (known: greedy, greedy-feasible, rl, scoba-cbs, scoba-ratio-cbs)");
     auto &registry = fleet::PolicyRegistry::instance();
     EXPECT_FALSE(registry.add({"greedy", "an impostor", {}, {}, [](const fleet::World &, const fleet::PolicyOptions &) {
                                    return fleet::makeCoordinatedPolicy({});
