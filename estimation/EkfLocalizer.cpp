@@ -77,8 +77,14 @@ namespace fleet
             const double zx = truePose.x + gaussian(rng, config_.gpsSigma);
             const double zy = truePose.y + gaussian(rng, config_.gpsSigma);
             const Eigen::Vector2d z(zx, zy);
-            if (recovers() && ekf_.positionNis(z, config_.gpsSigma) > config_.recoveryGpsNis)
+            // A fix far outside the belief, fix after fix: the belief has left the truth behind. A single one is
+            // the chi^2 tail; widening on it would fuse that outlier with a wide covariance and move the mean.
+            suspectFixes_ = ekf_.positionNis(z, config_.gpsSigma) > config_.recoveryGpsNis ? suspectFixes_ + 1 : 0;
+            if (recovers() && suspectFixes_ >= config_.recoveryGpsFixes)
+            {
                 widen();
+                suspectFixes_ = 0;
+            }
             stats_.gpsNisSum += ekf_.updatePosition(z, config_.gpsSigma);
             ++stats_.gpsUpdates;
         }

@@ -97,6 +97,7 @@ namespace fleet
             std::vector<Vec2> endpoints_;
             LocalizerStats stats_;
             int suspectScans_{0};
+            int suspectFixes_{0};
         };
 
         /** \brief The factory the episode loop calls per robot: TruthLocalizer for mode off, else an

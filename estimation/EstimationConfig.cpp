@@ -125,6 +125,7 @@ namespace fleet
             if (!(c.minIncidence >= 0.0 && c.minIncidence < 1.0))
                 throw InputError(where("gated.min_incidence"), "must lie in [0, 1)");
             positive(c.recoveryGpsNis, where, "recovery.gps_nis");
+            positiveInt(c.recoveryGpsFixes, where, "recovery.gps_fixes");
             positiveInt(c.recoveryScans, where, "recovery.lidar_scans");
             nonNegative(c.recoveryHeadingVariance, where, "recovery.heading_variance");
             const Eigen::Matrix3d &P = c.initialCovariance;
@@ -221,9 +222,10 @@ namespace fleet
             number(gated, gatedPath, "min_incidence", c.minIncidence);
             const std::string recoveryPath = YamlFields::join(path, "recovery");
             const YAML::Node recovery =
-                section(node, path, "recovery", {"enabled", "gps_nis", "lidar_scans", "heading_variance"});
+                section(node, path, "recovery", {"enabled", "gps_nis", "gps_fixes", "lidar_scans", "heading_variance"});
             c.recovery = f.boolean(recovery, "enabled", YamlFields::join(recoveryPath, "enabled"), c.recovery);
             number(recovery, recoveryPath, "gps_nis", c.recoveryGpsNis);
+            integer(recovery, recoveryPath, "gps_fixes", c.recoveryGpsFixes);
             integer(recovery, recoveryPath, "lidar_scans", c.recoveryScans);
             number(recovery, recoveryPath, "heading_variance", c.recoveryHeadingVariance);
             // A value out of range is reported at the deepest node of its field's path that the section has (the

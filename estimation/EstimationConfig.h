@@ -56,13 +56,15 @@ namespace fleet
             double minIncidence{0.2};   ///< smallest |cos| between beam and face normal
 
             /** \brief Divergence recovery (gps and gated modes; never in paper mode, which stays as written).
-                A pose revert after a collision is invisible to the motion model, so the belief can run ahead
-                of a robot stuck at a wall while its covariance stays small, and the chi^2 gate then rejects the
+                When the belief has left the truth behind with a small covariance, the chi^2 gate rejects the
                 very readings that would correct it. The filter widens P by (sigma_gps^2, sigma_gps^2,
-                recoveryHeadingVariance) when a GPS fix's NIS exceeds recoveryGpsNis (chi^2(2) 99.9 %) or when
-                at least half of the usable beams are gated out in recoveryScans consecutive scans. */
+                recoveryHeadingVariance) when recoveryGpsFixes consecutive GPS fixes have an NIS above
+                recoveryGpsNis (chi^2(2) 99.9 %; a single such fix is the tail of a consistent filter's NIS, one
+                in a thousand), or when at least half of the usable beams are gated out in recoveryScans
+                consecutive scans. */
             bool recovery{true};
             double recoveryGpsNis{13.816};
+            int recoveryGpsFixes{2};
             int recoveryScans{3};
             double recoveryHeadingVariance{0.01};
 

@@ -37,18 +37,29 @@ namespace fleet
 
         GateMoments gatedInnovationMoments(const BeamModel &model, double h, double S, double gate)
         {
-            // True returns: N(0, S) truncated to |nu| <= g sqrt(S).
+            // True returns: N(0, S) cut to [-h, z_max - h] and renormalised there, as the sensor draws them
+            // (a true return near z_max reads short on average), then restricted to the gate |nu| <= g sqrt(S).
             const double g = std::sqrt(gate);
-            const double inside = std::erf(g / std::sqrt(2.0));
-            const double phi = std::exp(-0.5 * gate) / std::sqrt(2.0 * M_PI);
-            const double hitMass = model.weightHit() * inside;
-            const double hitVariance = S * (1.0 - 2.0 * g * phi / inside);
+            const double sq = std::sqrt(S);
+            const double zMax = model.params().maxRange;
+            const auto cdf = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };
+            const auto pdf = [](double x) { return std::exp(-0.5 * x * x) / std::sqrt(2.0 * M_PI); };
+            const double lo = std::max(-g, -h / sq), hi = std::min(g, (zMax - h) / sq);
+            const double norm = cdf((zMax - h) / sq) - cdf(-h / sq);
+            double hitMass = 0.0, hitFirst = 0.0, hitSecond = 0.0;
+            if (hi > lo && norm > 0.0)
+            {
+                // Mass, mean and second moment of the standard normal on [lo, hi], scaled to N(0, S).
+                const double z = cdf(hi) - cdf(lo);
+                hitMass = model.weightHit() * z / norm;
+                hitFirst = hitMass * sq * (pdf(lo) - pdf(hi)) / z;
+                hitSecond = hitMass * S * (1.0 + (lo * pdf(lo) - hi * pdf(hi)) / z);
+            }
             // Short and random returns inside the window, integrated in closed form (the expected range h
             // stands in for the unknown true range). In the innovation nu = z - h the short density is
             // w_s l exp(-l h) exp(-l nu) / (1 - exp(-l h)) on [-h, 0]; the random one w_r / z_max on [-h, z_max - h).
-            const double half = g * std::sqrt(S);
-            const double zMax = model.params().maxRange;
-            double mass = 0.0, first = 0.0, second = 0.0;
+            const double half = g * sq;
+            double mass = 0.0, first = hitFirst, second = hitSecond;
             if (h > 0.0)
             {
                 const double l = model.params().lambdaShort;
@@ -70,7 +81,7 @@ namespace fleet
             const double total = hitMass + mass;
             GateMoments out;
             out.bias = first / total;
-            out.variance = (hitMass * hitVariance + second) / total - out.bias * out.bias;
+            out.variance = second / total - out.bias * out.bias;
             return out;
         }
 
@@ -142,6 +153,11 @@ namespace fleet
                 cand.beam = k;
                 cand.innovation = z - hit.range;
                 cand.H = analyticRangeJacobian(hit, dx, dy);
+                // Near the end of the range the true return may lie beyond z_max, where the sensor reads the
+                // clamped range instead of a return: no range model holds there, so such beams are not fused.
+                if (params_.mode == LidarFusionMode::Gated &&
+                    hit.range + 3.0 * std::sqrt((cand.H * P).dot(cand.H)) >= caster_->maxRange())
+                    continue;
                 cand.r = params_.rLidar;
                 candidates_.push_back(cand);
             }

@@ -22,8 +22,9 @@ namespace fleet
             /** \brief Per-beam chi^2(1) gate on the normalised innovation, then the most informative
                 surviving beams (greedy on the covariance reduction), R_lidar = sigma_hit^2, no damping. Beams
                 at grazing incidence or near a corner where the hit face can change are dropped first; with the
-                beam model given, the short and random returns that still fall inside the gate are accounted for
-                by matching the mean and variance of what the gate lets through (gatedInnovationMoments). */
+                beam model given, the short and random returns that still fall inside the gate, and the true
+                returns cut off at z_max (which read short near the end of the range), are accounted for by
+                matching the mean and variance of what the gate lets through (gatedInnovationMoments). */
             Gated
         };
 
@@ -40,7 +41,8 @@ namespace fleet
         };
 
         /** \brief Mean and variance of the innovation z - h of the readings a chi^2 gate lets through, under
-            the beam model: the true returns (N(0, S) truncated to the gate) plus the short and random returns
+            the beam model: the true returns (N(0, S) cut to the readings' range [0, z_max] and renormalised, as
+            the sensor draws them, then truncated to the gate) plus the short and random returns
             that happen to fall inside the gate window |z - h| <= sqrt(gate S) (the short ones only below h, so
             they bias the innovation). */
         struct GateMoments

@@ -22,3 +22,18 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/CMakeLists.txt)
     add_subdirectory(plugin)
 endif()
+
+# Filter consistency from `fleet run --trace` files, checked by scripts/trace_nees.py (shares no code with the
+# filter): the checker on traces of known NEES, then 20 default-scenario episodes on development seeds.
+find_package(Python3 COMPONENTS Interpreter)
+if(TARGET fleet AND Python3_Interpreter_FOUND)
+    set(trace_nees_args -DPYTHON=${Python3_EXECUTABLE} -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/trace_nees.py)
+    add_test(NAME estimation_trace_nees_checker
+        COMMAND ${CMAKE_COMMAND} ${trace_nees_args} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/trace_nees_checker
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/estimation/TraceNeesScript.cmake)
+    add_test(NAME estimation_trace_nees_episodes
+        COMMAND ${CMAKE_COMMAND} ${trace_nees_args} -DFLEET_EXE=$<TARGET_FILE:fleet> -DFIRST=1 -DLAST=20
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/trace_nees_episodes -P ${CMAKE_CURRENT_SOURCE_DIR}/estimation/TraceNees.cmake
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(estimation_trace_nees_checker estimation_trace_nees_episodes PROPERTIES TIMEOUT 600)
+endif()

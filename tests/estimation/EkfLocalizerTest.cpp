@@ -134,3 +134,25 @@ TEST(EkfLocalizer, RecoversWhenTheTruthStopsUnseen)
     EXPECT_LT(recovered, 0.2);
     EXPECT_GT(lost, 0.5);
 }
+
+TEST(EkfLocalizer, OneGpsOutlierDoesNotWidenTwoInARowDo)
+{
+    // GPS fixes at steps 0, 10, 20, ...; a fix drawn from a truth 5 cells from the belief has an NIS far above
+    // chi^2(2) 99.9 %. One such fix is the tail of a consistent filter; two consecutive ones mean divergence.
+    EstimationConfig c;
+    c.mode = EstimationMode::Gps;
+    const fleet::Pose start{4.5, 4.5, 0.0}, far{9.5, 4.5, 0.0};
+    auto recoveries = [&](const std::vector<bool> &farAt)
+    {
+        EkfLocalizer loc(start, c, makeSensorSuite(c, box()), {0.03, 0.03});
+        std::mt19937_64 rng(5);
+        for (std::size_t k = 0; k < farAt.size(); ++k)
+            loc.step(static_cast<int>(10 * k), farAt[k] ? far : start, {0.0, 0.0}, 0.1, rng);
+        return loc.stats().recoveries;
+    };
+    EXPECT_EQ(recoveries({true}), 0);
+    EXPECT_EQ(recoveries({true, false, true}), 0);
+    EXPECT_EQ(recoveries({true, true}), 1);
+    c.recoveryGpsFixes = 1;
+    EXPECT_EQ(recoveries({true}), 1);
+}

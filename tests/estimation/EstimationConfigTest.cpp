@@ -58,11 +58,12 @@ lidar:
   weights: {hit: 0.5, short: 0.05, max: 0.05, rand: 0.5}
 paper: {interval: 8, beams: 2, r_lidar: 2.0, eta: 0.3}
 gated: {interval: 3, beams: 5, gate: 9.0, corner_margin: 0.1, min_incidence: 0.3}
-recovery: {enabled: false, gps_nis: 20, lidar_scans: 5, heading_variance: 0.02}
+recovery: {enabled: false, gps_nis: 20, gps_fixes: 3, lidar_scans: 5, heading_variance: 0.02}
 )");
     EXPECT_FALSE(c.recovery);
     EXPECT_DOUBLE_EQ(c.recoveryGpsNis, 20.0);
     EXPECT_EQ(c.recoveryScans, 5);
+    EXPECT_EQ(c.recoveryGpsFixes, 3);
     EXPECT_DOUBLE_EQ(c.recoveryHeadingVariance, 0.02);
     EXPECT_EQ(c.mode, EstimationMode::Paper);
     EXPECT_DOUBLE_EQ(c.initialCovariance(1, 1), 0.05);
@@ -123,6 +124,7 @@ TEST(EstimationConfig, BadInputNamesTheField)
         {"gsp: {sigma: 1}", "estimation.gsp"},
         {"recovery: {enabled: maybe}", "estimation.recovery.enabled"},
         {"recovery: {lidar_scans: 0}", "estimation.recovery.lidar_scans"},
+        {"recovery: {gps_fixes: 0}", "estimation.recovery.gps_fixes"},
     };
     for (const auto &c : cases)
     {

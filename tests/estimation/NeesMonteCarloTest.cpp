@@ -3,7 +3,8 @@
 // uses the episode's noise model (v' = v + N(0, sigma_v^2), omega' = omega + N(0, sigma_omega^2), none when
 // commanded to stand still). The averaged NEES of a consistent 3-D filter lies in [2.360, 3.716] (95 %) at a
 // step; GPS-only and gated must hold that on at least 90 % of the steps after a warm-up. The paper mode is
-// reported, not asserted.
+// reported, not asserted. A standing robot whose nearest walls lie just inside the LiDAR range must stay
+// consistent too (gated).
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -45,6 +46,21 @@ namespace
         return g;
     }
 
+    /** An empty 30 x 30 room: from (12.8, 12.8) the two nearest walls are 11.8 cells away, just inside the
+        LiDAR's 12-cell range, where a true return is cut off at z_max and reads short on average. */
+    fleet::OccupancyGrid emptyRoom()
+    {
+        fleet::OccupancyGrid g(30, 30);
+        for (int i = 0; i < 30; ++i)
+        {
+            g.setBlocked(i, 0, true);
+            g.setBlocked(i, 29, true);
+            g.setBlocked(0, i, true);
+            g.setBlocked(29, i, true);
+        }
+        return g;
+    }
+
     /** The paper's proportional controller towards the next corner of the loop, from the belief mean. */
     struct LoopController
     {
@@ -74,9 +90,11 @@ namespace
         double aboveBand{0.0};
     };
 
-    Consistency monteCarlo(EstimationMode mode)
+    /** \e still: the robot stands at (12.8, 12.8) in emptyRoom() for the whole run (commanded (0, 0)), instead
+        of driving the loop through room(). */
+    Consistency monteCarlo(EstimationMode mode, bool still = false)
     {
-        const fleet::OccupancyGrid grid = room();
+        const fleet::OccupancyGrid grid = still ? emptyRoom() : room();
         EstimationConfig config;
         config.mode = mode;
         const fleet::ActuationNoise noise{0.03, 0.03};
@@ -88,7 +106,7 @@ namespace
         {
             std::mt19937_64 actuation = fleet::makeRng(static_cast<std::uint64_t>(run), fleet::RandomStream::Actuation);
             std::mt19937_64 sensors = fleet::makeRng(static_cast<std::uint64_t>(run), fleet::RandomStream::Sensors);
-            const fleet::Pose start{6.5, 6.5, 0.0};
+            const fleet::Pose start = still ? fleet::Pose{12.8, 12.8, 0.3} : fleet::Pose{6.5, 6.5, 0.0};
             // The truth starts at a draw from the filter's prior N(start, P0).
             const Eigen::Vector3d e0 =
                 L * Eigen::Vector3d(fleet::gaussian(actuation, 1.0), fleet::gaussian(actuation, 1.0),
@@ -98,7 +116,7 @@ namespace
             LoopController controller;
             for (int step = 0; step < kSteps; ++step)
             {
-                const fleet::Control u = controller(localizer->belief().pose());
+                const fleet::Control u = still ? fleet::Control{} : controller(localizer->belief().pose());
                 fleet::Control executed = u;
                 if (u.v != 0.0 || u.omega != 0.0)
                 {
@@ -127,9 +145,10 @@ namespace
         }
         c.positionRmse = std::sqrt(squaredError / (static_cast<double>(kRuns) * counted));
         std::printf(
-            "NEES %-6s: %.1f %% of steps in [2.360, 3.716] (%.1f %% below, %.1f %% above), mean %.3f, "
+            "NEES %-6s%s: %.1f %% of steps in [2.360, 3.716] (%.1f %% below, %.1f %% above), mean %.3f, "
             "position RMSE %.3f cells\n",
-            modeName(mode).c_str(), 100 * c.inBand, 100 * c.belowBand, 100 * c.aboveBand, c.meanNees, c.positionRmse);
+            modeName(mode).c_str(), still ? " (standing)" : "", 100 * c.inBand, 100 * c.belowBand, 100 * c.aboveBand,
+            c.meanNees, c.positionRmse);
         return c;
     }
 }  // namespace
@@ -155,4 +174,12 @@ TEST(NeesMonteCarlo, PaperModeIsReported)
     // largest innovations picks outliers.
     const Consistency c = monteCarlo(EstimationMode::Paper);
     EXPECT_TRUE(std::isfinite(c.meanNees));
+}
+
+TEST(NeesMonteCarlo, GatedFilterStaysConsistentStandingWithWallsNearMaxRange)
+{
+    // Two walls 11.8 cells away: readings of N(11.8, 0.2^2) cut off at 12 average 0.058 short, and at rest the
+    // same beams are fused scan after scan, so a filter that used them would converge onto that bias.
+    const Consistency c = monteCarlo(EstimationMode::Gated, true);
+    EXPECT_GE(c.inBand, 0.90);
 }

@@ -175,7 +175,8 @@ TEST(LidarFusion, GatedFusionRejectsOutliersAndShrinksTheCovariance)
 TEST(LidarFusion, GateMomentsMatchNumericIntegrationOfTheBeamModel)
 {
     // Oracle: the moments of nu = z - h over the gate window by a fine midpoint rule on the model's own
-    // densities (true returns as N(0, S), short and random returns from BeamModel::shortDensity/randDensity).
+    // densities (true returns as N(0, S) on the readings' range [-h, z_max - h], renormalised there as the
+    // sensor's truncated draw is; short and random returns from BeamModel::shortDensity/randDensity).
     const BeamModel model{BeamModelParams{}};
     for (const double h : {0.4, 1.0, 3.0, 7.5, 11.8})
         for (const double S : {0.04, 0.1, 0.5})
@@ -187,6 +188,8 @@ TEST(LidarFusion, GateMomentsMatchNumericIntegrationOfTheBeamModel)
                 if (c > -half && c < half)
                     cuts.push_back(c);
             std::sort(cuts.begin(), cuts.end());
+            const double zMax = model.params().maxRange;
+            const double hitNorm = 0.5 * (std::erf((zMax - h) / std::sqrt(2 * S)) + std::erf(h / std::sqrt(2 * S)));
             double m0 = 0, m1 = 0, m2 = 0;
             for (std::size_t s = 0; s + 1 < cuts.size(); ++s)
             {
@@ -195,8 +198,10 @@ TEST(LidarFusion, GateMomentsMatchNumericIntegrationOfTheBeamModel)
                 for (int i = 0; i < n; ++i)
                 {
                     const double nu = cuts[s] + (i + 0.5) * dz;
-                    const double p = model.weightHit() * std::exp(-0.5 * nu * nu / S) / std::sqrt(2 * M_PI * S) +
-                                     model.weightShort() * model.shortDensity(h + nu, h) +
+                    const bool readable = nu >= -h && nu <= zMax - h;
+                    const double hit =
+                        readable ? std::exp(-0.5 * nu * nu / S) / std::sqrt(2 * M_PI * S) / hitNorm : 0.0;
+                    const double p = model.weightHit() * hit + model.weightShort() * model.shortDensity(h + nu, h) +
                                      model.weightRand() * model.randDensity(h + nu);
                     m0 += p * dz;
                     m1 += p * nu * dz;
@@ -206,6 +211,9 @@ TEST(LidarFusion, GateMomentsMatchNumericIntegrationOfTheBeamModel)
             const GateMoments gm = gatedInnovationMoments(model, h, S, gate);
             EXPECT_NEAR(gm.bias, m1 / m0, 1e-6 * std::sqrt(S)) << "h " << h << " S " << S;
             EXPECT_NEAR(gm.variance, m2 / m0 - (m1 / m0) * (m1 / m0), 1e-5 * S) << "h " << h << " S " << S;
-            EXPECT_LT(gm.bias, 0.0);  // short returns lie below the expected range
+            if (h > half)
+            {
+                EXPECT_LT(gm.bias, 0.0);  // short returns, and true returns cut off at z_max, lie below h
+            }
         }
 }
