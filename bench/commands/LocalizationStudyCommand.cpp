@@ -145,8 +145,8 @@ namespace fleet
                     << " | " << fmt(mean(m.obstacleHits), 1) << " | " << m.failed << " |\n";
             }
             out << "\n± is the 95 % confidence half-width over episodes. A consistent filter has mean NEES 3 and 95 % "
-                   "of robot-steps with NEES <= 7.815 (chi^2(3)); obstacle reverts are invisible to the motion model "
-                   "and inflate the NEES of the episodes that have them.\n";
+                   "of robot-steps with NEES <= 7.815 (chi^2(3)); obstacle hits are reverted steps, whose blocked "
+                   "translation the odometry reports to the filter.\n";
         }
 
         int localizationStudyCommand(const std::vector<std::string> &args)

@@ -159,6 +159,8 @@ namespace fleet
         // finish_step is NULL when some task was still open at the last step; all_resolved says so explicitly.
         p["all_resolved BOOLEAN"] = ok ? (m.finishStep >= 0 ? "1" : "0") : "";
         p["offline_optimum REAL"] = real(r.offlineOptimum);
+        p["every_task_expected_utility REAL"] = real(r.everyTaskExpectedUtility);
+        p["served_expected_utility REAL"] = ok ? real(r.servedExpectedUtility) : std::string();
         p["fraction_of_optimum REAL"] = real(r.fractionOfOptimum());
         return p;
     }
@@ -201,6 +203,10 @@ namespace fleet
                 r.memory = finiteReal(v);
             else if (key == "offline_optimum REAL")
                 r.offlineOptimum = finiteReal(v);
+            else if (key == "every_task_expected_utility REAL")
+                r.everyTaskExpectedUtility = finiteReal(v);
+            else if (key == "served_expected_utility REAL")
+                r.servedExpectedUtility = finiteReal(v);
             else if (const auto d = metrics.find(key); d != metrics.end())
                 d->second->set(r.metrics, d->second->type == MetricType::Integer ? std::stoi(v) : finiteReal(v));
         }
@@ -268,6 +274,9 @@ namespace fleet
         const World world = buildWorld(scenario_, r.seed);
         if (const auto optimum = offlineOptimum(world))
             r.offlineOptimum = *optimum;
+        r.everyTaskExpectedUtility = 0.0;
+        for (const Task &task : world.tasks)
+            r.everyTaskExpectedUtility += task.success * task.utility;
         const auto t0 = std::chrono::steady_clock::now();
         const double limit = options_.episodeTimeLimit;
         try
@@ -284,7 +293,12 @@ namespace fleet
                 if (secondsSince(t0) > limit)
                     throw EpisodeTimeout{};
             };
-            r.metrics = runEpisode(world, *coordinator, episodeOptions).metrics;
+            const EpisodeResult result = runEpisode(world, *coordinator, episodeOptions);
+            r.metrics = result.metrics;
+            r.servedExpectedUtility = 0.0;
+            for (std::size_t j = 0; j < world.tasks.size(); ++j)
+                if (result.taskStatus[j] == TaskStatus::Succeeded || result.taskStatus[j] == TaskStatus::Failed)
+                    r.servedExpectedUtility += world.tasks[j].success * world.tasks[j].utility;
             r.status = secondsSince(t0) > limit ? RunStatus::TimedOut : RunStatus::Completed;
         }
         catch (const EpisodeTimeout &)

@@ -87,10 +87,17 @@ namespace fleet
         std::string error;       ///< what() of the exception of a crashed run
         /** \brief offlineOptimum() of the episode's world (the same for every policy); NaN when not computed. */
         double offlineOptimum{std::numeric_limits<double>::quiet_NaN()};
-        /** \brief total utility / offline optimum of a completed run; NaN without a positive optimum. */
+        /** \brief The expected utility of what the run served: sum of p_j u_j over the tasks whose service
+            finished inside their windows (succeeded or failed), the same terms as the offline optimum. */
+        double servedExpectedUtility{std::numeric_limits<double>::quiet_NaN()};
+        /** \brief sum of p_j u_j over every task of the episode: "every task served", which the offline optimum
+            reaches when the windows allow it. */
+        double everyTaskExpectedUtility{std::numeric_limits<double>::quiet_NaN()};
+        /** \brief servedExpectedUtility / offline optimum of a completed run (expected against expected, so the
+            success draws do not enter); NaN without a positive optimum. */
         double fractionOfOptimum() const
         {
-            return status == RunStatus::Completed && offlineOptimum > 0 ? metrics.totalUtility / offlineOptimum
+            return status == RunStatus::Completed && offlineOptimum > 0 ? servedExpectedUtility / offlineOptimum
                                                                         : std::numeric_limits<double>::quiet_NaN();
         }
     };

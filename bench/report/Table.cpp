@@ -171,8 +171,9 @@ namespace fleet
                 rows.push_back(metricRow(d));
         rows.push_back(runRow({"Offline optimum", "offline_optimum", "expected utility", 1, false, {}},
                               [](const BenchmarkRun &r) { return r.offlineOptimum; }));
-        rows.push_back(runRow({"Fraction of optimum", "fraction_of_optimum", "utility / offline optimum", 3, false, {}},
-                              [](const BenchmarkRun &r) { return r.fractionOfOptimum(); }));
+        rows.push_back(runRow(
+            {"Fraction of optimum", "fraction_of_optimum", "expected utility served / offline optimum", 3, false, {}},
+            [](const BenchmarkRun &r) { return r.fractionOfOptimum(); }));
         for (const MetricDefinition &d : metricTable())
             if (!d.tableLabel.empty() && !d.reproducible && timing)
                 rows.push_back(metricRow(d));
@@ -216,6 +217,31 @@ namespace fleet
             }
             out << '\n';
         }
+        return out.str();
+    }
+
+    std::string optimumHeadroom(const std::vector<BenchmarkRun> &runs)
+    {
+        std::map<int, std::pair<double, double>> episodes;  // episode -> (optimum, every task served)
+        for (const BenchmarkRun &r : runs)
+            if (std::isfinite(r.offlineOptimum) && std::isfinite(r.everyTaskExpectedUtility))
+                episodes[r.episode] = {r.offlineOptimum, r.everyTaskExpectedUtility};
+        if (episodes.empty())
+            return "";
+        int below = 0;
+        std::vector<double> ratios;
+        for (const auto &[episode, values] : episodes)
+        {
+            below += values.first < values.second - 1e-9 * values.second ? 1 : 0;
+            if (values.second > 0)
+                ratios.push_back(values.first / values.second);
+        }
+        std::ostringstream out;
+        out << "\nOffline optimum below \"every task served\" (sum of p_j u_j over all tasks) in " << below << " of "
+            << episodes.size() << " episodes";
+        if (!ratios.empty())
+            out << "; optimum / every task served: " << formatCell(summarize(ratios), 3);
+        out << ".\n";
         return out.str();
     }
 
@@ -272,6 +298,7 @@ namespace fleet
         out << "\nCells: mean ± sample standard deviation [95% confidence interval of the mean: Student t with "
                "n-1 degrees of freedom; for counts (integer rows) the percentile bootstrap of 10,000 resamples, "
                "which never leaves the observed range]; Finish step over the episodes that resolved every task.\n";
+        out << optimumHeadroom(runs);
         for (const char *baseline : {"greedy", "greedy-feasible"})
             out << pairedUtilityDifferences(policies, runs, baseline);
         for (std::size_t p = 0; p < policies.size(); ++p)

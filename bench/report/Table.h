@@ -68,9 +68,13 @@ namespace fleet
     std::string pairedUtilityDifferences(const std::vector<std::string> &policies,
                                          const std::vector<BenchmarkRun> &runs, const std::string &baseline);
 
-    /** \brief The whole `fleet bench` table: a heading line, the Markdown table of tableRows(), the paired
-        differences of total utility against greedy (when it ran), and a line per policy whose runs crashed or timed
-        out. */
+    /** \brief In how many episodes (with an offline optimum) the optimum lies below "every task served", the sum
+        of p_j u_j over all tasks, and formatCell() of their ratio: one line, empty without an optimum. */
+    std::string optimumHeadroom(const std::vector<BenchmarkRun> &runs);
+
+    /** \brief The whole `fleet bench` table: a heading line, the Markdown table of tableRows(), the optimum's
+        headroom (optimumHeadroom()), the paired differences of total utility against greedy and greedy-feasible
+        (those that ran), and a line per policy whose runs crashed or timed out. */
     std::string benchmarkTable(const std::string &title, const std::vector<std::string> &policies,
                                const std::vector<BenchmarkRun> &runs, bool timing);
 }  // namespace fleet

@@ -76,6 +76,8 @@ TEST(Table, MarkdownHasOneRowPerMetricAndOneColumnPerPolicy)
     a.metrics.finishStep = 120;
     b.metrics.finishStep = -1;  // not all tasks resolved: left out of the finish-step row
     c.metrics.finishStep = 80;
+    a.servedExpectedUtility = 10;
+    b.servedExpectedUtility = 30;
     a.offlineOptimum = 20;  // fraction 10 / 20
     b.offlineOptimum = 40;  // fraction 30 / 40; c has no optimum: left out of both optimum rows
     crashed.status = RunStatus::Crashed;
@@ -211,4 +213,39 @@ TEST(Table, CountIntervalsNeverLeaveTheObservedRange)
     EXPECT_EQ(constant.lo, 2.0);
     EXPECT_EQ(constant.hi, 2.0);
     EXPECT_TRUE(std::isnan(summarizeCount({3}).lo));
+}
+
+TEST(Table, OptimumHeadroomCountsTheEpisodesBelowEveryTaskServed)
+{
+    // Episode 0: optimum 10 of 20 (below); episode 1: 30 of 30 (every task served); a second policy's run of
+    // episode 0 counts once; episode 2 has no optimum (more tasks than the exact solver takes).
+    BenchmarkRun a, b, c, d;
+    a.episode = c.episode = 0;
+    b.episode = 1;
+    d.episode = 2;
+    a.offlineOptimum = c.offlineOptimum = 10;
+    a.everyTaskExpectedUtility = c.everyTaskExpectedUtility = 20;
+    b.offlineOptimum = b.everyTaskExpectedUtility = 30;
+    d.everyTaskExpectedUtility = 40;
+    a.policy = b.policy = d.policy = "p1";
+    c.policy = "p2";
+    // Ratios 0.5 and 1: mean 0.75, s = sqrt(0.125) = 0.354, half-width t(0.975, 1) s / sqrt(2) = 3.177.
+    EXPECT_EQ(optimumHeadroom({a, b, c, d}),
+              "\nOffline optimum below \"every task served\" (sum of p_j u_j over all tasks) in 1 of 2 episodes; "
+              "optimum / every task served: 0.750 ± 0.354 [-2.427, 3.927].\n");
+    EXPECT_EQ(optimumHeadroom({d}), "");
+}
+
+TEST(Table, TheFractionOfTheOptimumIsExpectedAgainstExpected)
+{
+    BenchmarkRun r;
+    r.metrics.totalUtility = 50;  // realised: not what the fraction uses
+    r.servedExpectedUtility = 30;
+    r.offlineOptimum = 40;
+    EXPECT_DOUBLE_EQ(r.fractionOfOptimum(), 0.75);
+    const BenchmarkRun back = runFromProperties("p", runProperties(r));
+    EXPECT_EQ(back.servedExpectedUtility, 30);
+    EXPECT_EQ(back.offlineOptimum, 40);
+    r.everyTaskExpectedUtility = 45;
+    EXPECT_EQ(runFromProperties("p", runProperties(r)).everyTaskExpectedUtility, 45);
 }
