@@ -27,16 +27,23 @@ namespace
     constexpr double kDt = 0.1;
     constexpr double kBandLow = 2.360, kBandHigh = 3.716;  // chi^2(150)/50 at 2.5 % and 97.5 %
 
-    fleet::OccupancyGrid room()
+    /** An n x n room: walls on the border, nothing inside. */
+    fleet::OccupancyGrid walledRoom(int n)
     {
-        fleet::OccupancyGrid g(24, 24);
-        for (int i = 0; i < 24; ++i)
+        fleet::OccupancyGrid g(n, n);
+        for (int i = 0; i < n; ++i)
         {
             g.setBlocked(i, 0, true);
-            g.setBlocked(i, 23, true);
+            g.setBlocked(i, n - 1, true);
             g.setBlocked(0, i, true);
-            g.setBlocked(23, i, true);
+            g.setBlocked(n - 1, i, true);
         }
+        return g;
+    }
+
+    fleet::OccupancyGrid room()
+    {
+        fleet::OccupancyGrid g = walledRoom(24);
         for (int y = 10; y <= 13; ++y)
             for (int x = 10; x <= 13; ++x)
                 g.setBlocked(x, y, true);
@@ -46,19 +53,11 @@ namespace
         return g;
     }
 
-    /** An empty 30 x 30 room: from (12.8, 12.8) the two nearest walls are 11.8 cells away, just inside the
-        LiDAR's 12-cell range, where a true return is cut off at z_max and reads short on average. */
+    /** walledRoom(30): from (12.8, 12.8) the two nearest walls are 11.8 cells away, just inside the LiDAR's
+        12-cell range, where a true return is cut off at z_max and reads short on average. */
     fleet::OccupancyGrid emptyRoom()
     {
-        fleet::OccupancyGrid g(30, 30);
-        for (int i = 0; i < 30; ++i)
-        {
-            g.setBlocked(i, 0, true);
-            g.setBlocked(i, 29, true);
-            g.setBlocked(0, i, true);
-            g.setBlocked(29, i, true);
-        }
-        return g;
+        return walledRoom(30);
     }
 
     /** The paper's proportional controller towards the next corner of the loop, from the belief mean. */
