@@ -5,7 +5,8 @@
 # where they were built.
 #
 # Each library is its own component with its own targets file, so that a component pulls only the packages it
-# needs (fleetConfig.cmake.in): `planners` needs core's and OMPL's, not cairo, CLI11 or nlohmann_json.
+# needs (fleetConfig.cmake.in): `planners` needs core_base's and OMPL's, not yaml-cpp, FCL, cairo, CLI11 or
+# nlohmann_json.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 get_property(fleet_libraries GLOBAL PROPERTY FLEET_LIBRARIES)

@@ -1,15 +1,25 @@
 # fleet_add_library(NAME folder DEPS ...): one library per top-level folder, built from every .cpp in it
-# (recursively; DIRS limits it to some sub-folders), with the repository root as its public include directory so headers are included as
-# "core/Grid.h", "planners/search/GridAStar.h", ...
+# (recursively; DIRS limits it to some sub-folders; FILES names the sources instead, EXCLUDE leaves some out), with
+# the repository root as its public include directory so headers are included as "core/Grid.h",
+# "planners/search/GridAStar.h", ...
 function(fleet_add_library name)
-    cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS;DIRS" ${ARGN})
+    cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS;DIRS;FILES;EXCLUDE" ${ARGN})
     if(NOT ARG_DIRS)
         set(ARG_DIRS .)
     endif()
     set(sources)
-    foreach(dir ${ARG_DIRS})
-        file(GLOB_RECURSE found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
-        list(APPEND sources ${found})
+    if(ARG_FILES)
+        foreach(file ${ARG_FILES})
+            list(APPEND sources ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+        endforeach()
+    else()
+        foreach(dir ${ARG_DIRS})
+            file(GLOB_RECURSE found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+            list(APPEND sources ${found})
+        endforeach()
+    endif()
+    foreach(file ${ARG_EXCLUDE})
+        list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/${file})
     endforeach()
     add_library(${name} ${sources})
     add_library(fleet::${name} ALIAS ${name})

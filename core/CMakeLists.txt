@@ -1,7 +1,12 @@
-# The world: grids and map I/O, inflation, generator, tasks and scenarios, travel times, region graph,
+# What the planners need of the world, and nothing else (no yaml-cpp, Eigen or FCL): the occupancy grid,
+# NAME:key=value specs, errors, seeded draws and the registry template (header-only).
+fleet_add_library(core_base FILES Grid.cpp ComponentSpec.cpp DEPS Threads::Threads)
+
+# The world: map I/O, inflation, generator, tasks and scenarios, travel times, region graph,
 # FCL collision world, unicycle and controller, the episode loop and its metrics.
 fleet_add_library(core
-    DEPS Eigen3::Eigen yaml-cpp Threads::Threads
+    EXCLUDE Grid.cpp ComponentSpec.cpp
+    DEPS core_base Eigen3::Eigen yaml-cpp Threads::Threads
     PRIVATE_DEPS fcl)
 
 # The default scenario is compiled in, so `fleet run` works from the binary alone.

@@ -9,7 +9,7 @@ fleet_add_test_suite(test_core DEPS core)
 fleet_add_test_suite(test_policies DEPS allocation)
 foreach(lib estimation planners allocation bench)
     if(TARGET ${lib} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib})
-        fleet_add_test_suite(test_${lib} DEPS ${lib})
+        fleet_add_test_suite(test_${lib} DEPS ${lib} core)  # planners link only core_base; their tests read maps
     endif()
 endforeach()
 

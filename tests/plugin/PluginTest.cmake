@@ -20,7 +20,7 @@ foreach(header include/fleet/planners/registry/PlannerRegistry.h include/fleet/c
     endif()
 endforeach()
 # The example knows nothing of the build tree: only the installed package, and of it only the planners component
-# (so neither cairo, CLI11 nor nlohmann_json is looked for).
+# (so neither cairo, CLI11, nlohmann_json, yaml-cpp nor FCL is looked for).
 run(${CMAKE_COMMAND} -S ${FLEET_SOURCE_DIR}/examples/plugin -B ${WORK}/build -DCMAKE_PREFIX_PATH=${prefix}
     -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK}/build)
@@ -29,7 +29,7 @@ if(NOT EXISTS ${plugin})
     message(FATAL_ERROR "plugin not built: ${plugin}")
 endif()
 file(READ ${WORK}/build/CMakeCache.txt cache)
-foreach(unwanted CLI11_DIR nlohmann_json_DIR CAIRO_FOUND)
+foreach(unwanted CLI11_DIR nlohmann_json_DIR CAIRO_FOUND yaml-cpp_DIR fcl_DIR)
     if(cache MATCHES "${unwanted}")
         message(FATAL_ERROR "find_package(fleet COMPONENTS planners) looked for a package planners do not need: "
             "${unwanted} in ${WORK}/build/CMakeCache.txt")
