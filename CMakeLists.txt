@@ -13,6 +13,7 @@ option(FLEET_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FLEET_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(FLEET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FLEET_FUZZ "Build the fuzz targets (fuzz/), one per input format" OFF)
+option(BUILD_SHARED_LIBS "Build fleet's libraries as shared libraries (static by default)" OFF)
 
 if(FLEET_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -1,7 +1,7 @@
 # fleet_add_library(NAME folder DEPS ...): one library per top-level folder, built from every .cpp in it
 # (recursively; DIRS limits it to some sub-folders; FILES names the sources instead, EXCLUDE leaves some out), with
 # the repository root as its public include directory so headers are included as "core/Grid.h",
-# "planners/search/GridAStar.h", ...
+# "planners/search/GridAStar.h", ... Static unless BUILD_SHARED_LIBS is ON.
 function(fleet_add_library name)
     cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS;DIRS;FILES;EXCLUDE" ${ARGN})
     if(NOT ARG_DIRS)
@@ -29,7 +29,11 @@ function(fleet_add_library name)
         $<INSTALL_INTERFACE:include/fleet>)
     target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
     target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
-    set_target_properties(${name} PROPERTIES OUTPUT_NAME fleet_${name} EXPORT_NAME ${name})
+    # Shared: found from bin/ and lib/ of a prefix wherever it is moved (the fleet executable adds $ORIGIN/../lib).
+    # No <target>_EXPORTS definition (fleet has no export macros; every symbol is visible), so a shared build
+    # compiles the same commands as a static one.
+    set_target_properties(${name} PROPERTIES OUTPUT_NAME fleet_${name} EXPORT_NAME ${name} INSTALL_RPATH "$ORIGIN"
+        DEFINE_SYMBOL "")
     set_property(GLOBAL APPEND PROPERTY FLEET_LIBRARIES ${name})
 endfunction()
 

@@ -7,7 +7,7 @@ project(fleet_example_plugin LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 # Only the planners component: no cairo, CLI11 or nlohmann_json (fleet's report and command-line libraries),
-# nor yaml-cpp or FCL (core's).
+# nor yaml-cpp or FCL (core's). The same file builds against a static or a shared-library (BUILD_SHARED_LIBS) fleet.
 find_package(fleet 0.1 REQUIRED COMPONENTS planners)
 add_library(fleet_example_plugin MODULE ReversePrioritized.cpp)
 target_compile_options(fleet_example_plugin PRIVATE -Wall -Wextra -Wpedantic)

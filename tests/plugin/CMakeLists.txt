@@ -12,6 +12,20 @@ add_test(NAME plugin_install_build_run
         -P ${CMAKE_CURRENT_SOURCE_DIR}/PluginTest.cmake)
 set_tests_properties(plugin_install_build_run PROPERTIES TIMEOUT 600)
 
+# The same plugin against a shared-library fleet: a second configure of the source tree with BUILD_SHARED_LIBS=ON
+# that builds and installs only core_base and planners (what a planners-only plugin needs), not the whole project.
+find_program(FLEET_READELF readelf)
+if(FLEET_READELF)
+    add_test(NAME plugin_shared_build_run
+        COMMAND ${CMAKE_COMMAND}
+            -DFLEET_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DREADELF=${FLEET_READELF}
+            -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+            -DWORK=${PROJECT_BINARY_DIR}/plugin-shared-test
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/SharedPluginTest.cmake)
+    set_tests_properties(plugin_shared_build_run PROPERTIES TIMEOUT 1200 PROCESSORS 2)
+endif()
+
 find_program(FLEET_OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
 find_program(FLEET_PYTHON3 python3)
 if(FLEET_OMPL_BENCHMARK_STATISTICS AND FLEET_PYTHON3)
