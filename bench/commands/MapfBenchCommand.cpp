@@ -1,7 +1,9 @@
 // `fleet mapf-bench`: registered MAPF planners (built-in or plugins) on the first K agents of a MovingAI scenario
 // for each K given, through the stock ompl::tools::Benchmark over the joint grid space; one OMPL benchmark log
 // for the suite (each run carries its agent count), which Debian's ompl_benchmark_statistics turns into a Planner
-// Arena database; a summary table and plot against the number of agents.
+// Arena database; a summary table and plot against the number of agents, also from existing logs (--from-logs).
+// An interrupt (SIGINT, SIGTERM) or --max-runs stops the suite at the next run boundary; the log then holds the
+// runs done and says so.
 #include <cctype>
 #include <cmath>
 #include <functional>
@@ -13,9 +15,11 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Time.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include "bench/cli/Command.h"
+#include "bench/cli/Interrupt.h"
 #include "bench/cli/Output.h"
 #include "bench/cli/Progress.h"
 #include "bench/cli/ComponentOptions.h"
@@ -78,13 +82,22 @@ namespace fleet
         {
             ot::Benchmark::CompleteExperiment experiment;
             long socLowerBound{0};
+            bool stopped{false};  ///< \e stop fired: the runs before it are recorded, no later one ran
+        };
+
+        /** Thrown from the benchmark's pre-run event to leave Benchmark::benchmark() between runs (not a
+            std::runtime_error, which OMPL catches and reports there). */
+        struct StopRequested
+        {
         };
 
         /** Runs every configuration on the first K agents; each run is tagged with K, the instance's lower bound
-            and the peak resident memory of the run (bench/report/PeakMemory.h). */
+            and the peak resident memory of the run (bench/report/PeakMemory.h). Before each run \e stop is asked;
+            when it says so, no further run starts and the runs done so far are returned. */
         InstanceResult benchmarkInstance(const OccupancyGrid &grid, const std::vector<ScenarioAgent> &agents,
                                          const std::vector<PlannerConfig> &configs,
-                                         const ot::Benchmark::Request &request, const std::function<void()> &runDone)
+                                         const ot::Benchmark::Request &request, const std::function<void()> &runDone,
+                                         const std::function<bool()> &stop)
         {
             planners::MapfProblem problem{grid, {}, {}};
             InstanceResult result;
@@ -111,7 +124,13 @@ namespace fleet
                     first = planner;
             }
             PeakMemory peak;
-            benchmark.setPreRunEvent([&peak](const ob::PlannerPtr &) { peak.reset(); });
+            benchmark.setPreRunEvent(
+                [&peak, &stop](const ob::PlannerPtr &)
+                {
+                    if (stop())
+                        throw StopRequested{};
+                    peak.reset();
+                });
             // The plan of every run is re-checked (docs/mapf-model.md §3); costs are recorded only for valid plans.
             const std::string k = std::to_string(agents.size()), lowerBound = std::to_string(result.socLowerBound);
             benchmark.setPostRunEvent(
@@ -140,7 +159,16 @@ namespace fleet
                     runDone();
                 });
             ss.setPlanner(first);  // pitfall 13: no default planner allocation
-            benchmark.benchmark(request);
+            try
+            {
+                benchmark.benchmark(request);
+            }
+            catch (const StopRequested &)
+            {
+                // Benchmark::benchmark() silenced OMPL's output for the runs and restores it only at its end.
+                ompl::msg::restorePreviousOutputHandler();
+                result.stopped = true;
+            }
             result.experiment = benchmark.getRecordedExperimentData();
             return result;
         }
@@ -176,26 +204,43 @@ namespace fleet
         std::vector<MapfRunRecord> summaryRecords(const ot::Benchmark::CompleteExperiment &suite)
         {
             std::vector<MapfRunRecord> records;
-            auto number = [](const ot::Benchmark::RunProperties &run, const std::string &key)
-            {
-                const auto it = run.find(key);
-                return it == run.end() || it->second.empty() ? std::nan("") : std::stod(it->second);
-            };
             for (const auto &planner : suite.planners)
                 for (const auto &run : planner.runs)
-                {
-                    MapfRunRecord r;
-                    // OMPL's benchmark names a geometric planner "geometric_<name>"; the table shows the name.
-                    const std::string prefix = "geometric_";
-                    r.planner = planner.name.rfind(prefix, 0) == 0 ? planner.name.substr(prefix.size()) : planner.name;
-                    r.agents = static_cast<int>(number(run, "agents INTEGER"));
-                    r.solved = number(run, "valid plan BOOLEAN") == 1.0;
-                    r.time = number(run, "time REAL");
-                    r.sumOfCosts = r.solved ? number(run, "sum_of_costs INTEGER") : std::nan("");
-                    r.lowerBound = number(run, "soc_lower_bound INTEGER");
-                    records.push_back(r);
-                }
+                    records.push_back(mapfRunRecord(planner.name, run));
             return records;
+        }
+
+        /** Writes the summary table (\e table: a checked output, unused when \e tablePath is empty) and plot. */
+        void writeSummary(const std::vector<MapfSummaryRow> &rows, const std::string &heading,
+                          const std::string &plotTitle, const std::string &tablePath, const cli::OutputFile &table,
+                          const std::string &plot)
+        {
+            if (!tablePath.empty())
+                table.write(mapfSummaryTable(heading, rows));
+            if (!plot.empty())
+                drawMapfSummaryPlot(plot, plotTitle, rows);
+        }
+
+        /** `--from-logs`: the summary table and plot of runs already recorded (one suite, possibly in parts). */
+        int summaryFromLogs(const std::vector<std::string> &logs, const std::string &tablePath,
+                            const cli::OutputFile &table, const std::string &plot)
+        {
+            const MapfLogContents contents = readMapfBenchmarkLogs(logs);
+            for (const std::string &log : contents.incomplete)
+                std::cerr << "fleet mapf-bench: " << log << " is the log of a suite that was stopped before its end\n";
+            if (contents.versions.size() > 1)
+                std::cerr << "fleet mapf-bench: the logs were written by different fleet builds ("
+                          << contents.versions.front() << ", " << contents.versions.back()
+                          << (contents.versions.size() > 2 ? ", ..." : "") << ")\n";
+            const std::string on = contents.experiment + " on " + stem(contents.mapFile);
+            std::ostringstream heading;
+            heading << "### " << on << ": " << contents.runs.size() << " runs from " << logs.size()
+                    << (logs.size() == 1 ? " log" : " logs") << ", time limit " << contents.timeLimit << " s";
+            const auto rows = summarizeMapfRuns(contents.runs);
+            if (tablePath != "-")
+                std::cout << mapfSummaryTable(heading.str(), rows);
+            writeSummary(rows, heading.str(), on, tablePath, table, plot);
+            return 0;
         }
 
         int mapfBenchCommand(const std::vector<std::string> &args)
@@ -212,10 +257,10 @@ namespace fleet
             unsigned int runs = 1;
             std::uint64_t seed = 1;
             bool verbose = false;
-            app.add_option("--map", mapPath, "MovingAI .map file")->required();
-            app.add_option("--scen", scenPath, "MovingAI .scen file")->required();
-            app.add_option("--agents", agentCounts, "agent counts K (first K lines of the .scen), all in one log")
-                ->required();
+            app.add_option("--map", mapPath, "MovingAI .map file (required unless --from-logs)");
+            app.add_option("--scen", scenPath, "MovingAI .scen file (required unless --from-logs)");
+            app.add_option("--agents", agentCounts,
+                           "agent counts K (first K lines of the .scen), all in one log (required unless --from-logs)");
             app.add_option("--planner", plannerItems,
                            "planner configuration NAME or NAME:key=value,... (repeatable; default CBS)");
             plugins.add(app);
@@ -233,11 +278,38 @@ namespace fleet
             app.add_option("--plot", plot,
                            "also plot success rate, mean time and SoC / lower bound against agents into FILE "
                            "(.png, .svg or .pdf)");
+            std::size_t maxRuns = 0;
+            app.add_option("--max-runs", maxRuns,
+                           "stop after this many runs in all, as an interrupt does: the log holds the runs done "
+                           "(0: no limit)")
+                ->capture_default_str();
+            std::vector<std::string> fromLogs;
+            app.add_option("--from-logs", fromLogs,
+                           "run nothing: the summary table (stdout, and --table) and --plot of the runs in these "
+                           "logs of one suite (parts of it with other agent counts may be pooled; other maps, "
+                           "scenarios, time limits or settings are refused)");
             app.add_flag("--verbose", verbose, "keep OMPL's informational output");
             bool quiet = false;
             app.add_flag("--quiet", quiet, "no progress line on stderr");
             if (const int rc = cli::parse(app, args); rc >= 0)
                 return rc;
+            if (!fromLogs.empty())
+            {
+                for (const char *option : {"--map", "--scen", "--agents", "--planner", "--plugin", "--runs",
+                                           "--time-limit", "--memory", "--seed", "--output-dir", "--max-runs"})
+                    if (app.count(option) > 0)
+                        throw InputError(option, "--from-logs runs nothing, so it cannot apply");
+                const cli::OutputFile tableFile(table, "--table");
+                if (!plot.empty())
+                    checkFigurePath(plot);
+                const cli::OutputFile plotFile(plot, "--plot");
+                return summaryFromLogs(fromLogs, table, tableFile, plot);
+            }
+            for (const auto &[option, given] : {std::pair<const char *, bool>{"--map", !mapPath.empty()},
+                                                {"--scen", !scenPath.empty()},
+                                                {"--agents", !agentCounts.empty()}})
+                if (!given)
+                    throw InputError(option, "is required (unless --from-logs)");
             if (!(timeLimit >= 1e-6 && timeLimit <= 1e6))  // also NaN, which the range check lets through
                 throw InputError("--time-limit", "must be a number of seconds in [1e-6, 1e6]");
             ompl::RNG::setSeed(seed);  // before any sampler exists
@@ -267,8 +339,12 @@ namespace fleet
             request.simplify = false;           // pitfall 3
             request.saveConsoleOutput = false;  // pitfall 5
             request.displayProgress = false;
-            cli::Progress progress("fleet mapf-bench", agentCounts.size() * configs.size() * runs, "runs", quiet);
+            const std::size_t planned = agentCounts.size() * configs.size() * runs;
+            cli::Progress progress("fleet mapf-bench", planned, "runs", quiet);
             std::size_t done = 0;
+            const cli::InterruptGuard interrupt;  // from here a signal stops the suite between runs
+            auto stop = [&] { return interrupt.signal() != 0 || (maxRuns > 0 && done >= maxRuns); };
+            const ompl::time::point suiteStart = ompl::time::now();
             // One experiment for the whole suite: every run carries its agent count, so Planner Arena and the
             // summary plot the planners against the number of agents.
             const std::string name = stem(scenPath);
@@ -277,15 +353,28 @@ namespace fleet
             std::string counts;
             for (std::size_t k : agentCounts)
             {
-                const auto agents = scenarioInstance(scenario, k, grid, scenPath);
-                mergeInstance(
-                    exp,
-                    benchmarkInstance(grid, agents, configs, request, [&] { progress.update(++done); }).experiment);
                 counts += (counts.empty() ? "" : ",") + std::to_string(k);
+                if (stop())
+                    continue;
+                const auto agents = scenarioInstance(scenario, k, grid, scenPath);
+                mergeInstance(exp, benchmarkInstance(
+                                       grid, agents, configs, request, [&] { progress.update(++done); }, stop)
+                                       .experiment);
             }
             progress.finish();
             exp.name = name;
-            exp.runCount = runs * static_cast<unsigned int>(agentCounts.size());  // runs of each planner
+            exp.totalDuration = ompl::time::seconds(ompl::time::now() - suiteStart);
+            // Runs of each planner: what the log holds (the most any planner has when the suite was stopped, each
+            // planner's own count being its number of run lines).
+            exp.runCount = 0;
+            for (const auto &planner : exp.planners)
+                exp.runCount = std::max(exp.runCount, static_cast<unsigned int>(planner.runs.size()));
+            const bool complete = done == planned;
+            std::string stopReason;
+            if (!complete)
+                stopReason = interrupt.signal() != 0 ? std::string(interrupt.signalName())
+                                                     : "--max-runs " + std::to_string(maxRuns);
+            exp.parameters["complete BOOLEAN"] = complete ? "1" : "0";
             exp.parameters["agent_counts TEXT"] = counts;
             exp.parameters["map_cells INTEGER"] = std::to_string(grid.freeCount());
             exp.parameters["map_file TEXT"] = mapPath;
@@ -293,22 +382,29 @@ namespace fleet
             exp.parameters["scen_file TEXT"] = scenPath;
             exp.parameters["scen_hash TEXT"] = fileContentHash(scenPath, "--scen");
             exp.setupInfo = "fleet " + std::string(FLEET_VERSION_FULL) + " mapf-bench: map " + mapPath + ", scen " +
-                            scenPath + ", agents " + counts + "\n" + exp.setupInfo;
+                            scenPath + ", agents " + counts + "\n" +
+                            (complete ? std::string()
+                                      : "STOPPED (" + stopReason + "): " + std::to_string(done) + " of " +
+                                            std::to_string(planned) + " runs recorded\n") +
+                            exp.setupInfo;
             std::ostringstream text;
             if (!suite.saveResultsToStream(text))
                 throw RuntimeFailure("the OMPL benchmark writer refused the log");
             const std::string log = outDir + "/" + name + ".log";
             cli::OutputFile(log, "--output-dir").write(text.str());
             std::cout << "fleet mapf-bench: " << log << '\n';
+            if (!complete)
+                std::cerr << "fleet mapf-bench: stopped (" << stopReason << ") after " << done << " of " << planned
+                          << " runs; " << log << " holds them\n";
             const auto rows = summarizeMapfRuns(summaryRecords(exp));
             std::ostringstream title;
             title << "### " << name << " on " << stem(mapPath) << ": " << runs << (runs == 1 ? " run" : " runs")
                   << " per planner and agent count, time limit " << timeLimit << " s";
-            if (!table.empty())
-                tableFile.write(mapfSummaryTable(title.str(), rows));
-            if (!plot.empty())
-                drawMapfSummaryPlot(plot, name + " on " + stem(mapPath), rows);
-            return 0;
+            if (!complete)
+                title << " (stopped after " << done << " of " << planned << " runs)";
+            writeSummary(rows, title.str(), name + " on " + stem(mapPath), table, tableFile, plot);
+            // Interrupted: the shell's convention for a process ended by a signal, after the log is written.
+            return interrupt.signal() != 0 ? 128 + interrupt.signal() : 0;
         }
     }  // namespace
 

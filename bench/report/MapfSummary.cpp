@@ -7,13 +7,122 @@
 #include <functional>
 #include <iomanip>
 #include <map>
+#include <set>
 #include <sstream>
+#include <stdexcept>
 
+#include "bench/report/ContentHash.h"
 #include "bench/report/Figure.h"
+#include "bench/report/OmplLog.h"
 #include "bench/report/PlotAxes.h"
+#include "core/Error.h"
 
 namespace fleet
 {
+    MapfRunRecord mapfRunRecord(const std::string &planner, const std::map<std::string, std::string> &run)
+    {
+        auto number = [&run](const std::string &key)
+        {
+            const auto it = run.find(key);
+            if (it == run.end() || it->second.empty())
+                return std::nan("");
+            std::size_t used = 0;
+            const double v = std::stod(it->second, &used);
+            if (used != it->second.size())
+                throw std::invalid_argument(key + ": " + it->second);
+            return v;
+        };
+        MapfRunRecord r;
+        // OMPL's benchmark names a geometric planner "geometric_<name>"; the table shows the name.
+        const std::string prefix = "geometric_";
+        r.planner = planner.rfind(prefix, 0) == 0 ? planner.substr(prefix.size()) : planner;
+        const double agents = number("agents INTEGER");
+        if (!(agents >= 1 && agents <= 1e9) || agents != std::floor(agents))
+            throw std::invalid_argument("agents INTEGER");
+        r.agents = static_cast<int>(agents);
+        r.solved = number("valid plan BOOLEAN") == 1.0;
+        r.time = number("time REAL");
+        r.sumOfCosts = r.solved ? number("sum_of_costs INTEGER") : std::nan("");
+        r.lowerBound = number("soc_lower_bound INTEGER");
+        if (std::isnan(r.time) || std::isnan(r.lowerBound) || (r.solved && std::isnan(r.sumOfCosts)))
+            throw std::invalid_argument("a run without time, lower bound or (solved) sum of costs");
+        return r;
+    }
+
+    MapfLogContents readMapfBenchmarkLogs(const std::vector<std::string> &paths)
+    {
+        // Properties that may differ between parts of one suite: where the files were, which agent counts a part
+        // ran, and whether it finished.
+        const std::set<std::string> mayDiffer{"map_file TEXT", "scen_file TEXT", "agent_counts TEXT",
+                                              "complete BOOLEAN"};
+        MapfLogContents contents;
+        std::map<std::string, std::string> firstProperties;
+        std::map<std::string, std::string> hashes;  // content hash -> path
+        for (const std::string &path : paths)
+        {
+            const OmplLog log = readOmplLog(path);
+            if (!log.properties.count("scen_hash TEXT") || !log.properties.count("agent_counts TEXT"))
+                log.fail(log.experimentLine + 1,
+                         "not a fleet mapf-bench log (no scen_hash and agent_counts "
+                         "experiment properties)");
+            const std::string hash = fileContentHash(path, "--from-logs");
+            if (!hashes.emplace(hash, path).second)
+                log.fail(1, "the same log as " + hashes.at(hash) + " (a log given twice)");
+            if (std::find(contents.versions.begin(), contents.versions.end(), log.version) == contents.versions.end())
+                contents.versions.push_back(log.version);
+            if (log.properties.count("complete BOOLEAN") && log.properties.at("complete BOOLEAN") == "0")
+                contents.incomplete.push_back(path);
+            if (path == paths.front())
+            {
+                contents.experiment = log.experiment;
+                contents.timeLimit = log.timeLimit;
+                contents.mapFile = log.properties.count("map_file TEXT") ? log.properties.at("map_file TEXT") : "";
+                firstProperties = log.properties;
+            }
+            else
+            {
+                const std::string notPooled = ": logs of different suites are not pooled";
+                if (log.experiment != contents.experiment)
+                    log.fail(log.experimentLine, "a log of scenario '" + log.experiment + "', not '" +
+                                                     contents.experiment + "' as " + paths.front() + notPooled);
+                if (log.timeLimit != contents.timeLimit)
+                    log.fail(log.experimentLine, "time limit " + log.timeLimit + " s, not " + contents.timeLimit +
+                                                     " s as " + paths.front() + notPooled);
+                std::set<std::string> keys;
+                for (const auto &p : log.properties)
+                    keys.insert(p.first);
+                for (const auto &p : firstProperties)
+                    keys.insert(p.first);
+                for (const std::string &key : keys)
+                {
+                    if (mayDiffer.count(key))
+                        continue;
+                    const auto here = log.properties.find(key);
+                    const auto there = firstProperties.find(key);
+                    const std::string mine = here == log.properties.end() ? "absent" : here->second;
+                    const std::string theirs = there == firstProperties.end() ? "absent" : there->second;
+                    if (mine != theirs)
+                        log.fail(here == log.properties.end() ? log.experimentLine + 1 : log.propertyLines.at(key),
+                                 "experiment property " + key.substr(0, key.find(' ')) + " = " + mine +
+                                     " differs from " + paths.front() + " (" + theirs + ")" + notPooled);
+                }
+            }
+            for (const OmplLogPlanner &planner : log.planners)
+                for (std::size_t i = 0; i < planner.runs.size(); ++i)
+                {
+                    try
+                    {
+                        contents.runs.push_back(mapfRunRecord(planner.name, planner.runs[i]));
+                    }
+                    catch (const std::logic_error &e)
+                    {
+                        log.fail(planner.runLines[i], std::string("bad value in a run line (") + e.what() + ")");
+                    }
+                }
+        }
+        return contents;
+    }
+
     std::vector<MapfSummaryRow> summarizeMapfRuns(const std::vector<MapfRunRecord> &runs)
     {
         std::vector<std::string> planners;

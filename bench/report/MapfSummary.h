@@ -2,6 +2,7 @@
 #define FLEET_BENCH_REPORT_MAPFSUMMARY_
 
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,28 @@ namespace fleet
         double sumOfCosts{std::numeric_limits<double>::quiet_NaN()};  ///< NaN unless solved
         double lowerBound{0.0};
     };
+
+    /** \brief The record of one run of a `fleet mapf-bench` log from its properties ("name TYPE" -> value, as
+        the post-run event of the benchmark writes them); OMPL's "geometric_" prefix is dropped from \e planner.
+        Throws std::logic_error on a value that is not a number. */
+    MapfRunRecord mapfRunRecord(const std::string &planner, const std::map<std::string, std::string> &run);
+
+    /** \brief The runs of `fleet mapf-bench` logs read back (several logs: parts of one suite). */
+    struct MapfLogContents
+    {
+        std::string experiment;               ///< the experiment (scenario) name
+        std::string mapFile;                  ///< map_file of the first log
+        std::string timeLimit;                ///< seconds per run, as written
+        std::vector<std::string> versions;    ///< distinct fleet versions, in order of first log
+        std::vector<std::string> incomplete;  ///< logs of interrupted or stopped suites
+        std::vector<MapfRunRecord> runs;      ///< in file order
+    };
+
+    /** \brief Reads logs written by `fleet mapf-bench` back into runs, for the summary table and plot of a suite
+        from its logs. Throws InputError naming the file and line on anything else (a policy log among them),
+        on logs of different suites (another experiment name, map or scenario content, time limit or any other
+        experiment property but the file paths and the agent counts), and on a log given twice. */
+    MapfLogContents readMapfBenchmarkLogs(const std::vector<std::string> &paths);
 
     /** \brief One (planner, agent count) cell of the summary. */
     struct MapfSummaryRow

@@ -21,9 +21,9 @@
 #include "bench/report/ContentHash.h"
 #include "bench/report/FleetBenchmark.h"
 #include "bench/report/OfflineOptimum.h"
+#include "bench/report/OmplLog.h"
 #include "core/Episode.h"
 #include "core/Error.h"
-#include "core/io/InputFile.h"
 #include "core/MetricTable.h"
 #include "fleet/Version.h"
 
@@ -515,49 +515,6 @@ namespace fleet
 
 namespace fleet
 {
-    namespace
-    {
-        /** Line-by-line reader of one log with file:line errors. */
-        class LogReader
-        {
-        public:
-            explicit LogReader(const std::string &path) : path_(path), in_(readInputFile(path, "benchmark log"))
-            {
-            }
-
-            std::string next()
-            {
-                if (!std::getline(in_, line_))
-                    fail("the log ends early");
-                ++number_;
-                return line_;
-            }
-
-            /** "<n> suffix" -> n */
-            int count(const std::string &suffix)
-            {
-                const std::string l = next();
-                const auto space = l.find(' ');
-                if (space == std::string::npos || l.substr(space) != suffix ||
-                    l.find_first_not_of("0123456789") != space || space > 9)
-                    fail("expected '<n>" + suffix + "', got '" + l + "'");
-                return std::stoi(l.substr(0, space));
-            }
-
-            [[noreturn]] void fail(const std::string &what) const
-            {
-                throw InputError(path_ + ":" + std::to_string(number_), what);
-            }
-
-        private:
-            std::string path_;
-            std::istringstream in_;
-            std::string line_;
-            int number_{0};
-        };
-
-    }  // namespace
-
     std::vector<std::vector<std::string>> groupLogsByCampaign(const std::vector<std::string> &paths)
     {
         std::vector<std::pair<std::string, std::vector<std::string>>> groups;  // campaign key, its logs
@@ -587,32 +544,17 @@ namespace fleet
         std::set<std::pair<std::string, int>> seen;
         for (const std::string &path : paths)
         {
-            LogReader reader(path);
-            const std::string versionLine = reader.next();
-            if (versionLine.rfind("fleet version ", 0) != 0)
-                reader.fail("not a fleet benchmark log (line 1 is not 'fleet version X')");
-            const std::string version = versionLine.substr(14);
-            if (std::find(contents.versions.begin(), contents.versions.end(), version) == contents.versions.end())
-                contents.versions.push_back(version);
-            const std::string experiment = reader.next();
-            if (experiment.rfind("Experiment ", 0) != 0)
-                reader.fail("expected 'Experiment NAME'");
-            const std::string name = experiment.substr(11);
+            const OmplLog log = readOmplLog(path);
+            if (std::find(contents.versions.begin(), contents.versions.end(), log.version) == contents.versions.end())
+                contents.versions.push_back(log.version);
+            const std::string &name = log.experiment;
             const bool first = path == paths.front();
             if (first)
                 contents.experiment = name;
             else if (name != contents.experiment)
-                reader.fail("a log of scenario '" + name + "', not '" + contents.experiment + "' as " + paths.front() +
-                            ": logs of different campaigns are not pooled");
-            std::map<std::string, std::string> properties;
-            for (int i = reader.count(" experiment properties"); i > 0; --i)
-            {
-                const std::string line = reader.next();
-                const auto eq = line.find(" = ");
-                if (eq == std::string::npos)
-                    reader.fail("expected 'name TYPE = value', got '" + line + "'");
-                properties[line.substr(0, eq)] = line.substr(eq + 3);
-            }
+                log.fail(log.experimentLine, "a log of scenario '" + name + "', not '" + contents.experiment + "' as " +
+                                                 paths.front() + ": logs of different campaigns are not pooled");
+            std::map<std::string, std::string> properties = log.properties;
             if (properties.count("complete BOOLEAN") && properties.at("complete BOOLEAN") == "0")
                 contents.incomplete.push_back(path);
             properties.erase("complete BOOLEAN");
@@ -621,70 +563,40 @@ namespace fleet
             else
                 for (const auto &[key, value] : properties)
                     if (!namesAFile(key) && (!contents.properties.count(key) || contents.properties.at(key) != value))
-                        reader.fail("experiment property " + key.substr(0, key.find(' ')) + " = " + value +
-                                    " differs from " + paths.front() + " (" +
-                                    (contents.properties.count(key) ? contents.properties.at(key) : "absent") +
-                                    "): logs of different campaigns are not pooled");
+                        log.fail(log.propertyLines.at(key),
+                                 "experiment property " + key.substr(0, key.find(' ')) + " = " + value +
+                                     " differs from " + paths.front() + " (" +
+                                     (contents.properties.count(key) ? contents.properties.at(key) : "absent") +
+                                     "): logs of different campaigns are not pooled");
             if (!first)
                 for (const auto &[key, value] : contents.properties)
                     if (!properties.count(key))
-                        reader.fail("experiment property " + key.substr(0, key.find(' ')) + " = " + value + " of " +
-                                    paths.front() + " is absent here: logs of different campaigns are not pooled");
-            reader.next();  // Running on
-            reader.next();  // Starting at
-            for (int block = 0; block < 2; ++block)
+                        log.fail(log.experimentLine + 1,
+                                 "experiment property " + key.substr(0, key.find(' ')) + " = " + value + " of " +
+                                     paths.front() + " is absent here: logs of different campaigns are not pooled");
+            for (const OmplLogPlanner &planner : log.planners)
             {
-                if (reader.next() != "<<<|")
-                    reader.fail("expected '<<<|'");
-                while (reader.next().find("|>>>") == std::string::npos)
-                {
-                }
-            }
-            for (int i = 0; i < 5; ++i)
-                reader.next();  // seed, time limit, memory limit, runs per planner, total time
-            for (int i = reader.count(" enum type"); i > 0; --i)
-                reader.next();
-            for (int p = reader.count(" planners"); p > 0; --p)
-            {
-                const std::string policy = reader.next();
+                const std::string &policy = planner.name;
                 if (std::find(contents.policies.begin(), contents.policies.end(), policy) == contents.policies.end())
                     contents.policies.push_back(policy);
-                for (int i = reader.count(" common properties"); i > 0; --i)
-                    reader.next();
-                std::vector<std::string> keys;
-                for (int i = reader.count(" properties for each run"); i > 0; --i)
-                    keys.push_back(reader.next());
-                for (int i = reader.count(" runs"); i > 0; --i)
+                for (std::size_t i = 0; i < planner.runs.size(); ++i)
                 {
-                    std::vector<std::string> values;
-                    std::string rest = reader.next();
-                    for (auto pos = rest.find("; "); pos != std::string::npos; pos = rest.find("; "))
-                    {
-                        values.push_back(rest.substr(0, pos));
-                        rest.erase(0, pos + 2);
-                    }
-                    if (values.size() != keys.size())
-                        reader.fail("a run line with " + std::to_string(values.size()) + " values for " +
-                                    std::to_string(keys.size()) + " properties");
-                    std::map<std::string, std::string> properties;
-                    for (std::size_t k = 0; k < keys.size(); ++k)
-                        properties[keys[k]] = values[k];
                     BenchmarkRun run;
                     try
                     {
-                        run = runFromProperties(policy, properties);
+                        run = runFromProperties(policy, planner.runs[i]);
                     }
                     catch (const std::logic_error &)
                     {
-                        reader.fail("bad value in a run line");
+                        log.fail(planner.runLines[i], "bad value in a run line");
                     }
                     if (!seen.insert({run.policy, run.episode}).second)
-                        reader.fail("the run of " + run.policy + " on episode " + std::to_string(run.episode) +
-                                    " is already in the logs read (a log given twice, or overlapping shards)");
+                        log.fail(planner.runLines[i], "the run of " + run.policy + " on episode " +
+                                                          std::to_string(run.episode) +
+                                                          " is already in the logs read (a log given twice, or "
+                                                          "overlapping shards)");
                     contents.runs.push_back(run);
                 }
-                if (reader.next() != ".")  // fleet's policies report no progress properties
-                    reader.fail("expected '.' after the runs of " + policy);
             }
         }
         return contents;
