@@ -3,13 +3,7 @@
 # prefix; the host loads the plugin and solves an instance with it. Checks that the shared planners library finds
 # core_base through its RUNPATH ($ORIGIN), that the plugin links libfleet_planners.so, and that neither yaml-cpp,
 # FCL, cairo, CLI11 nor nlohmann_json is looked for.
-function(run)
-    execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-    if(NOT rc EQUAL 0)
-        message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
-    endif()
-    set(last_output "${out}${err}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/Run.cmake)
 
 function(dynamic_section file out)
     run(${READELF} -d ${file})
