@@ -136,3 +136,9 @@ execute_process(COMMAND ${FLEET_EXE} mapf-bench --from-logs ${log} --agents 2 RE
 if(NOT rc EQUAL 2 OR NOT err MATCHES "--agents")
     message(FATAL_ERROR "--from-logs with --agents was not refused (${rc}): ${err}")
 endif()
+# Without --from-logs, --map, --scen and --agents are required.
+execute_process(COMMAND ${FLEET_EXE} mapf-bench --scen ${movingai}/scen/empty-8-8-even-10.scen --agents 2
+    RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--map: is required")
+    message(FATAL_ERROR "mapf-bench without --map (${rc}): ${err}")
+endif()
