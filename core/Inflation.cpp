@@ -1,5 +1,6 @@
 #include "core/Inflation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -10,12 +11,18 @@ namespace fleet
     {
         if (!(radius >= 0.0) || !std::isfinite(radius))
             throw std::invalid_argument("inflate: radius must be finite and non-negative");
-        const int reach = static_cast<int>(std::floor(radius));
-        // For each row offset dy, the widest dx with dx^2 + dy^2 <= r^2: the disc as horizontal spans.
+        // A cell at offset (dx, dy) from an obstacle cell is blocked when the disc of this radius at its centre
+        // reaches the obstacle's unit square: hypot(max(0, |dx| - 1/2), max(0, |dy| - 1/2)) <= r. For each row
+        // offset dy, the widest such dx: the dilation as horizontal spans.
+        const int reach = static_cast<int>(std::floor(radius + 0.5 + 1e-9));
         std::vector<int> span(static_cast<std::size_t>(reach) + 1);
         for (int dy = 0; dy <= reach; ++dy)
+        {
+            const double ey = std::max(0.0, dy - 0.5);
+            const double room = radius * radius - ey * ey;
             span[static_cast<std::size_t>(dy)] =
-                static_cast<int>(std::floor(std::sqrt(std::max(0.0, radius * radius - double(dy) * dy)) + 1e-9));
+                room < -1e-9 ? -1 : static_cast<int>(std::floor(std::sqrt(std::max(0.0, room)) + 0.5 + 1e-9));
+        }
         OccupancyGrid out(grid.width(), grid.height());
         for (int y = 0; y < grid.height(); ++y)
             for (int x = 0; x < grid.width(); ++x)
@@ -28,6 +35,8 @@ namespace fleet
                     if (yy < 0 || yy >= grid.height())
                         continue;
                     const int w = span[static_cast<std::size_t>(std::abs(dy))];
+                    if (w < 0)
+                        continue;
                     for (int xx = std::max(0, x - w); xx <= std::min(grid.width() - 1, x + w); ++xx)
                         out.setBlocked(xx, yy, true);
                 }

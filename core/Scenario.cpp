@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -39,6 +40,83 @@ namespace fleet
             max = v[1];
         }
 
+        std::string num(double v)
+        {
+            std::ostringstream out;
+            out << std::setprecision(4) << v;
+            return out.str();
+        }
+
+        /** The metric frame of a scenario with `units: metres`: the `units` field and the map's metadata. */
+        struct MetricFrame
+        {
+            YAML::Node node;
+            MapInfo info;
+            int height{0};
+        };
+
+        /** A length (a speed when \e speed) of the scenario, in [lo, hi] cells (cells/s): in cells, or with
+            units: metres in metres (m/s), converted to cells and noted. With metres a \e required field must be
+            given: its default is in cells. */
+        double length(const YamlFields &f, const YAML::Node &parent, const std::string &key, const std::string &path,
+                      double fallback, double lo, double hi, ScenarioUnits &u, bool speed, bool required,
+                      bool loOpen = false)
+        {
+            if (!u.metres)
+                return f.number(parent, key, path, fallback, lo, hi, loOpen);
+            const YAML::Node n = f.child(parent, key, path, false);
+            if (!n)
+            {
+                if (required)
+                    f.fail(parent, path,
+                           std::string("required with units: metres (its default, ") + num(fallback) +
+                               (speed ? " cells/s" : " cells") + ", is in cells)");
+                return fallback;
+            }
+            const double r = u.metresPerCell;
+            const double metres = f.number(n, path, lo * r, hi * r, loOpen);
+            const double cells = metres / r;
+            u.conversions.push_back(key + " " + num(metres) + (speed ? " m/s = " : " m = ") + num(cells) +
+                                    (speed ? " cells/s" : " cells"));
+            return cells;
+        }
+
+        /** A position field: with units: metres a metric point [x, y] of the map frame, the cell holding it;
+            else a cell index [x, y]. */
+        Cell position(const YamlFields &f, const YAML::Node &n, const std::string &path, const ScenarioUnits &u,
+                      const MetricFrame &frame)
+        {
+            if (u.metres)
+            {
+                const auto v = f.numbers(n, path, 2, -1e9, 1e9);
+                return metricCell(frame.info, frame.height, v[0], v[1]);
+            }
+            const auto v = f.integers(n, path, 2, -1000000, 1000000);
+            return {v[0], v[1]};
+        }
+
+        /** `units: cells|metres`; metres need a metric map, read here for its resolution, origin and height. */
+        void readUnits(const YamlFields &f, const YAML::Node &root, Scenario &sc, MetricFrame &frame)
+        {
+            frame.node = f.child(root, "units", "units", false);
+            if (!frame.node || f.choice(frame.node, "units", {"cells", "metres"}) == 0)
+                return;
+            const std::string what = sc.map.lorr           ? "the League of Robot Runners problem's map"
+                                     : sc.map.file.empty() ? std::string("the generated warehouse")
+                                                           : "map " + sc.map.file;
+            if (sc.map.lorr || !isRosMapPath(sc.map.file))
+                f.fail(frame.node, "units",
+                       "metres need a metric map (map.file naming a ROS map_server .yaml); " + what +
+                           " has no resolution");
+            frame.height = readRosMap(sc.map.file, &frame.info, sc.map.unknown).height();
+            if (frame.info.originYaw != 0.0)
+                f.fail(frame.node, "units",
+                       "map " + sc.map.file + " has origin yaw " + num(frame.info.originYaw) +
+                           " rad; metres need an unrotated map frame (yaw 0)");
+            sc.units.metres = true;
+            sc.units.metresPerCell = frame.info.resolution;
+        }
+
         void readGenerator(const YamlFields &f, const YAML::Node &g, WarehouseParams &p)
         {
             const std::string s = "map.generator.";
@@ -70,7 +148,7 @@ namespace fleet
             if (!m)
                 return;
             MapSource &out = sc.map;
-            f.onlyKeys(m, "map", {"file", "generator", "lorr"});
+            f.onlyKeys(m, "map", {"file", "generator", "lorr", "unknown"});
             const YAML::Node file = f.child(m, "file", "map.file", false);
             const YAML::Node gen = f.child(m, "generator", "map.generator", false);
             const YAML::Node lorr = f.child(m, "lorr", "map.lorr", false);
@@ -95,9 +173,16 @@ namespace fleet
                 out.file = out.lorr->mapFile;
                 sc.robotCount = out.lorr->teamSize;
             }
+            if (const YAML::Node unknown = f.child(m, "unknown", "map.unknown", false); unknown)
+            {
+                if (!file || !isRosMapPath(out.file))
+                    f.fail(unknown, "map.unknown", "applies to a ROS map_server map (map.file naming a .yaml)");
+                out.unknown = f.choice<UnknownSpace>(
+                    unknown, "map.unknown", {{"occupied", UnknownSpace::Occupied}, {"free", UnknownSpace::Free}});
+            }
         }
 
-        void readRobots(const YamlFields &f, const YAML::Node &r, Scenario &sc)
+        void readRobots(const YamlFields &f, const YAML::Node &r, Scenario &sc, const MetricFrame &frame)
         {
             if (!r)
                 return;
@@ -112,7 +197,20 @@ namespace fleet
                 {
                     const std::string path = "robots.starts[" + std::to_string(i) + "]";
                     const auto v = f.numbers(starts[i], path, 3);
-                    sc.robotStarts.push_back({v[0], v[1], v[2]});
+                    if (sc.units.metres)
+                    {
+                        // The map frame's y axis points up the image, the grid's down: headings change sign.
+                        const Vec2 c = cellCentre(metricCell(frame.info, frame.height, v[0], v[1]));
+                        sc.robotStarts.push_back({c.x, c.y, -v[2]});
+                    }
+                    else
+                    {
+                        const int x = f.integer(starts[i][0], YamlFields::index(path, 0), -1000000, 1000000);
+                        const int y = f.integer(starts[i][1], YamlFields::index(path, 1), -1000000, 1000000);
+                        const Vec2 c = cellCentre({x, y});
+                        sc.robotStarts.push_back({c.x, c.y, v[2]});
+                    }
+                    sc.startFields.push_back(f.where(starts[i], path));
                 }
                 sc.robotCount = static_cast<int>(sc.robotStarts.size());
                 if (const YAML::Node count = f.child(r, "count", "robots.count", false);
@@ -127,32 +225,43 @@ namespace fleet
                            " agents");
         }
 
-        void readLimits(const YamlFields &f, const YAML::Node &l, RobotLimits &lim)
+        void readLimits(const YamlFields &f, const YAML::Node &l, RobotLimits &lim, ScenarioUnits &u,
+                        const MetricFrame &frame)
         {
             if (!l)
+            {
+                if (u.metres)
+                    f.fail(frame.node, "units",
+                           "metres need the robot's limits.radius, limits.v_max, limits.nominal_speed and "
+                           "limits.delta_min in metres");
                 return;
+            }
             f.onlyKeys(l, "limits", {"v_max", "omega_max", "radius", "footprint", "box", "delta_min", "nominal_speed"});
-            lim.vMax = f.number(l, "v_max", "limits.v_max", lim.vMax, kMinSpeed, kMaxSpeed);
+            lim.vMax = length(f, l, "v_max", "limits.v_max", lim.vMax, kMinSpeed, kMaxSpeed, u, true, true);
             lim.omegaMax = f.number(l, "omega_max", "limits.omega_max", lim.omegaMax, kMinSpeed, kMaxSpeed);
-            lim.radius = f.number(l, "radius", "limits.radius", lim.radius, 1e-3, 100.0);
-            lim.deltaMin = f.number(l, "delta_min", "limits.delta_min", lim.deltaMin, 0.0, 100.0);
-            lim.nominalSpeed =
-                f.number(l, "nominal_speed", "limits.nominal_speed", lim.nominalSpeed, kMinSpeed, kMaxSpeed);
+            lim.radius = length(f, l, "radius", "limits.radius", lim.radius, 1e-3, 100.0, u, false, true);
+            lim.deltaMin = length(f, l, "delta_min", "limits.delta_min", lim.deltaMin, 0.0, 100.0, u, false, true);
+            lim.nominalSpeed = length(f, l, "nominal_speed", "limits.nominal_speed", lim.nominalSpeed, kMinSpeed,
+                                      kMaxSpeed, u, true, true);
             if (const YAML::Node fp = f.child(l, "footprint", "limits.footprint", false); fp.IsDefined())
                 lim.footprint = f.choice<FootprintShape>(
                     fp, "limits.footprint", {{"disc", FootprintShape::Disc}, {"box", FootprintShape::Box}});
             if (const YAML::Node box = f.child(l, "box", "limits.box", false); box.IsDefined())
             {
-                const auto v = f.numbers(box, "limits.box", 2, 1e-3, 100.0);  // [length, width], both > 0
-                lim.boxLength = v[0];
-                lim.boxWidth = v[1];
+                const double r = u.metresPerCell;  // [length, width], both > 0
+                const auto v = f.numbers(box, "limits.box", 2, 1e-3 * r, 100.0 * r);
+                lim.boxLength = v[0] / r;
+                lim.boxWidth = v[1] / r;
+                if (u.metres)
+                    u.conversions.push_back("box " + num(v[0]) + " x " + num(v[1]) + " m = " + num(lim.boxLength) +
+                                            " x " + num(lim.boxWidth) + " cells");
             }
             if (lim.nominalSpeed > lim.vMax)
                 f.fail(l["nominal_speed"].IsDefined() ? l["nominal_speed"] : l, "limits.nominal_speed",
                        "must not exceed limits.v_max");
         }
 
-        void readController(const YamlFields &f, const YAML::Node &c, ControllerGains &g)
+        void readController(const YamlFields &f, const YAML::Node &c, ControllerGains &g, ScenarioUnits &u)
         {
             if (!c)
                 return;
@@ -161,32 +270,32 @@ namespace fleet
                         "straight_run_speed"});
             g.kV = f.number(c, "k_v", "controller.k_v", g.kV, 0.0, 1e3, true);
             g.kOmega = f.number(c, "k_omega", "controller.k_omega", g.kOmega, 0.0, 1e3, true);
-            g.waypointTolerance = f.number(c, "waypoint_tolerance", "controller.waypoint_tolerance",
-                                           g.waypointTolerance, 0.0, 10.0, true);
-            g.arrivalTolerance =
-                f.number(c, "arrival_tolerance", "controller.arrival_tolerance", g.arrivalTolerance, 0.0, 10.0, true);
+            g.waypointTolerance = length(f, c, "waypoint_tolerance", "controller.waypoint_tolerance",
+                                         g.waypointTolerance, 0.0, 10.0, u, false, false, true);
+            g.arrivalTolerance = length(f, c, "arrival_tolerance", "controller.arrival_tolerance", g.arrivalTolerance,
+                                        0.0, 10.0, u, false, false, true);
             g.headingScaling = f.boolean(c, "heading_scaling", "controller.heading_scaling", g.headingScaling);
             g.headingGate = f.number(c, "heading_gate", "controller.heading_gate", g.headingGate, 0.0, M_PI, true);
             g.straightRunSpeed =
                 f.boolean(c, "straight_run_speed", "controller.straight_run_speed", g.straightRunSpeed);
         }
 
-        void readNoise(const YamlFields &f, const YAML::Node &n, ActuationNoise &a)
+        void readNoise(const YamlFields &f, const YAML::Node &n, ActuationNoise &a, ScenarioUnits &u)
         {
             if (!n)
                 return;
             f.onlyKeys(n, "noise", {"sigma_v", "sigma_omega"});
-            a.sigmaV = f.number(n, "sigma_v", "noise.sigma_v", a.sigmaV, 0.0, 100.0);
+            a.sigmaV = length(f, n, "sigma_v", "noise.sigma_v", a.sigmaV, 0.0, 100.0, u, true, false);
             a.sigmaOmega = f.number(n, "sigma_omega", "noise.sigma_omega", a.sigmaOmega, 0.0, 100.0);
         }
 
-        Task readTask(const YamlFields &f, const YAML::Node &t, const std::string &path)
+        Task readTask(const YamlFields &f, const YAML::Node &t, const std::string &path, const ScenarioUnits &u,
+                      const MetricFrame &frame)
         {
             f.onlyKeys(t, path, {"id", "location", "release", "deadline", "duration", "utility", "success"});
             Task task;
             task.id = f.integer(f.child(t, "id", path + ".id", true), path + ".id", 0, std::numeric_limits<int>::max());
-            const auto loc = f.integers(f.child(t, "location", path + ".location", true), path + ".location", 2);
-            task.cell = {loc[0], loc[1]};
+            task.cell = position(f, f.child(t, "location", path + ".location", true), path + ".location", u, frame);
             task.release = f.number(f.child(t, "release", path + ".release", true), path + ".release", 0.0, kMaxTime);
             task.deadline =
                 f.number(f.child(t, "deadline", path + ".deadline", true), path + ".deadline", 0.0, kMaxTime);
@@ -293,7 +402,7 @@ namespace fleet
                 f.fail(zonesNode, "tasks.zones", "no zone is named in tasks.stream.zones");
         }
 
-        void readTasks(const YamlFields &f, const YAML::Node &t, Scenario &sc)
+        void readTasks(const YamlFields &f, const YAML::Node &t, Scenario &sc, const MetricFrame &frame)
         {
             if (!t)
                 return;
@@ -306,7 +415,9 @@ namespace fleet
                 f.list(list, "tasks.list");
                 for (std::size_t i = 0; i < list.size(); ++i)
                 {
-                    sc.tasks.push_back(readTask(f, list[i], "tasks.list[" + std::to_string(i) + "]"));
+                    const std::string path = "tasks.list[" + std::to_string(i) + "]";
+                    sc.tasks.push_back(readTask(f, list[i], path, sc.units, frame));
+                    sc.taskFields.push_back(f.where(list[i]["location"], path + ".location"));
                     for (std::size_t k = 0; k + 1 < sc.tasks.size(); ++k)
                         if (sc.tasks[k].id == sc.tasks.back().id)
                             f.fail(list[i]["id"], "tasks.list[" + std::to_string(i) + "].id",
@@ -331,8 +442,8 @@ namespace fleet
         {
             const YamlFields f(name);
             f.onlyKeys(root, "",
-                       {"name", "seed", "dt", "max_steps", "map", "robots", "limits", "controller", "noise", "tasks",
-                        "estimation", "policy"});
+                       {"name", "seed", "dt", "max_steps", "units", "map", "robots", "limits", "controller", "noise",
+                        "tasks", "estimation", "policy"});
             Scenario sc;
             sc.source = name;
             if (const YAML::Node n = f.child(root, "name", "name", false); n.IsDefined())
@@ -344,11 +455,13 @@ namespace fleet
             const YAML::Node maxSteps = root["max_steps"];
             auto section = [&](const char *key) { return f.child(root, key, key, false); };
             readMap(f, section("map"), baseDir, sc);
-            readRobots(f, section("robots"), sc);
-            readLimits(f, section("limits"), sc.limits);
-            readController(f, section("controller"), sc.controller);
-            readNoise(f, section("noise"), sc.noise);
-            readTasks(f, section("tasks"), sc);
+            MetricFrame frame;
+            readUnits(f, root, sc, frame);
+            readRobots(f, section("robots"), sc, frame);
+            readLimits(f, section("limits"), sc.limits, sc.units, frame);
+            readController(f, section("controller"), sc.controller, sc.units);
+            readNoise(f, section("noise"), sc.noise, sc.units);
+            readTasks(f, section("tasks"), sc, frame);
             if (sc.map.lorr && !sc.stream.enabled)
                 f.fail(root["tasks"], "tasks.stream",
                        "a League of Robot Runners problem (map.lorr) needs tasks.stream");
@@ -377,6 +490,26 @@ namespace fleet
     Scenario parseScenario(const std::string &yamlText, const std::string &name, const std::string &baseDir)
     {
         return fromNode(loadYaml(yamlText, name, true), name, baseDir);
+    }
+
+    std::string describeMap(const Scenario &scenario)
+    {
+        const MapSource &m = scenario.map;
+        if (m.lorr || !isRosMapPath(m.file))
+            return {};
+        MapInfo info;
+        const OccupancyGrid grid = readRosMap(m.file, &info, m.unknown);
+        std::ostringstream out;
+        out << "map " << m.file << ": " << num(info.resolution) << " m/cell, origin (" << num(info.originX) << ", "
+            << num(info.originY) << ") m, " << grid.width() << " x " << grid.height() << " cells; " << info.unknownCells
+            << " unknown cells made " << (m.unknown == UnknownSpace::Free ? "free" : "occupied");
+        if (scenario.units.metres)
+            for (const std::string &c : scenario.units.conversions)
+                out << "; " << c;
+        else
+            out << "; lengths in cells: radius " << num(scenario.limits.radius)
+                << " cells = " << num(scenario.limits.radius * info.resolution) << " m";
+        return out.str();
     }
 
     Scenario defaultScenario()

@@ -13,6 +13,7 @@
 #include "core/Task.h"
 #include "core/WarehouseGenerator.h"
 #include "core/io/LorrProblem.h"
+#include "core/io/MapIO.h"
 
 namespace fleet
 {
@@ -97,6 +98,16 @@ namespace fleet
         /** A League of Robot Runners problem (`map.lorr`): its map is \e file, its agents the robot starts and its
             task file the task stream. */
         std::shared_ptr<const LorrProblem> lorr;
+        UnknownSpace unknown{UnknownSpace::Occupied};  ///< `map.unknown`: a ROS map's unknown cells
+    };
+
+    /** \brief The unit of the scenario's lengths and speeds (`units`): cells, or, on a metric (ROS) map, metres,
+        converted to cells once when the scenario is read. */
+    struct ScenarioUnits
+    {
+        bool metres{false};
+        double metresPerCell{1.0};             ///< the map's resolution with metres, else 1
+        std::vector<std::string> conversions;  ///< "radius 0.2 m = 4 cells", one per field given in metres
     };
 
     /** \brief Everything an episode needs, as read from a scenario YAML (see docs/scenario.md). */
@@ -108,6 +119,10 @@ namespace fleet
         int robotCount{4};
         std::vector<Pose> robotStarts;  ///< given starts (then robotCount = size), else drawn per seed
         std::vector<Task> tasks;        ///< given tasks, else generated per seed
+        /** "file:line: robots.starts[i]" and "file:line: tasks.list[j].location" of the given starts and tasks,
+            for the errors the world reports (empty for a scenario built in code). */
+        std::vector<std::string> startFields, taskFields;
+        ScenarioUnits units;
         TaskGeneratorParams taskGenerator;
         bool revealAtRelease{false};  ///< tasks become known to the policy only at their release time
         TaskStream stream;            ///< lifelong tasks instead of a fixed list (stream.enabled)
@@ -126,6 +141,11 @@ namespace fleet
     Scenario loadScenario(const std::string &path);
     /** \brief Parses scenario YAML text; \e name is used in error messages, \e baseDir for relative paths. */
     Scenario parseScenario(const std::string &yamlText, const std::string &name, const std::string &baseDir);
+    /** \brief One line on the scenario's map when it is metric (a ROS map): its resolution, origin and size, how
+        many unknown cells were made occupied or free, and the scenario's lengths converted ("map room.yaml:
+        0.05 m/cell, ...; radius 0.2 m = 4 cells; ..."); empty for other maps. Reads the map. */
+    std::string describeMap(const Scenario &scenario);
+
     /** \brief The default scenario compiled into fleet (data/default.yaml). */
     Scenario defaultScenario();
     /** \brief The text of data/default.yaml as compiled in. */

@@ -38,13 +38,19 @@ namespace fleet
             return static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
         }
 
+        /** "file:line: robots.starts[i]" (or "file: ..." for a scenario built in code). */
+        std::string startField(const World &w, std::size_t i)
+        {
+            return i < w.scenario.startFields.size() ? w.scenario.startFields[i]
+                                                     : w.scenario.source + ": robots.starts[" + std::to_string(i) + "]";
+        }
+
         void checkStarts(const World &w)
         {
-            const std::string &src = w.scenario.source;
             for (std::size_t i = 0; i < w.starts.size(); ++i)
             {
                 const Cell c = cellOf({w.starts[i].x, w.starts[i].y});
-                const std::string field = src + ": robots.starts[" + std::to_string(i) + "]";
+                const std::string field = startField(w, i);
                 if (!w.planning.inBounds(c))
                     throw InputError(field, "start " + cellText(c) + " is outside the map");
                 if (w.planning.blocked(c))
@@ -66,8 +72,7 @@ namespace fleet
                 const bool any = std::any_of(w.tasks.begin(), w.tasks.end(),
                                              [&](const Task &t) { return w.travel->from(c).reachable(t.cell); });
                 if (!any)
-                    throw InputError(w.scenario.source + ": robots.starts[" + std::to_string(i) + "]",
-                                     "no task can be reached from start " + cellText(c));
+                    throw InputError(startField(w, i), "no task can be reached from start " + cellText(c));
             }
         }
 
@@ -118,7 +123,9 @@ namespace fleet
             for (std::size_t i = 0; i < w.tasks.size(); ++i)
             {
                 const Task &t = w.tasks[i];
-                const std::string field = w.scenario.source + ": tasks.list[" + std::to_string(i) + "].location";
+                const std::string field = i < w.scenario.taskFields.size()
+                                              ? w.scenario.taskFields[i]
+                                              : w.scenario.source + ": tasks.list[" + std::to_string(i) + "].location";
                 if (!w.planning.inBounds(t.cell))
                     throw InputError(
                         field, "task " + std::to_string(t.id) + " at " + cellText(t.cell) + " is outside the map");
@@ -364,7 +371,7 @@ namespace fleet
             w.spawnZone = wh.spawnZone;
         }
         else
-            w.grid = readMap(scenario.map.file);
+            w.grid = readMap(scenario.map.file, nullptr, scenario.map.unknown);
         w.planning = inflate(w.grid, scenario.limits.radius);
         if (w.planning.freeCount() == 0)
             throw InputError(scenario.source + ": limits.radius",

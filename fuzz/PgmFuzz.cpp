@@ -5,6 +5,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     fleet::fuzz::expectSuccessOrInputError(
-        "fuzz.pgm", [&] { fleet::parsePgm(fleet::fuzz::text(data, size), "fuzz.pgm", size % 2 == 1, 0.65, 0.196); });
+        "fuzz.pgm",
+        [&] { fleet::parsePgm(fleet::fuzz::text(data, size), "fuzz.pgm", fleet::PixelRule{size % 2 == 1}); });
     return 0;
 }

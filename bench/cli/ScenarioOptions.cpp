@@ -1,6 +1,7 @@
 #include "bench/cli/ScenarioOptions.h"
 
 #include <filesystem>
+#include <iostream>
 
 #include "core/Error.h"
 #include "estimation/EkfLocalizer.h"
@@ -44,6 +45,8 @@ namespace fleet
             Scenario sc = scenario.empty() ? defaultScenario() : loadScenario(scenario);
             if (!map.empty())
             {
+                if (sc.units.metres)
+                    throw InputError("--map", "the scenario's lengths are in metres of its own map (units: metres)");
                 sc.map.file = map;
                 // Logs, tables and figures name the map that ran: "default-warehouse@room-32-32-4".
                 sc.name += "@" + std::filesystem::path(map).stem().string();
@@ -66,6 +69,9 @@ namespace fleet
             }
             if (steps > 0)
                 sc.maxSteps = steps;
+            if (const std::string note = mapDescribed ? std::string() : describeMap(sc); !note.empty())
+                std::cerr << note << "\n";
+            mapDescribed = true;
             return sc;
         }
     }  // namespace cli

@@ -28,10 +28,11 @@ namespace fleet
             int tasks{-1};
             int steps{0};
             std::string estimation;
+            mutable bool mapDescribed{false};
 
             void add(CLI::App &app);
             /** \brief Loads the scenario and applies the overrides (validating them); with --map the scenario's
-                name becomes NAME@MAPSTEM. */
+                name becomes NAME@MAPSTEM. The first load of a metric map prints describeMap() on stderr. */
             Scenario load() const;
             /** \brief Each robot's localizer: the scenario's `estimation:` section with --estimation applied. */
             LocalizerFactory localizer(const World &world) const;

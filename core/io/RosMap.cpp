@@ -1,7 +1,13 @@
+#include <cairo.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <iterator>
+#include <memory>
 #include <sstream>
 
 #include "core/Error.h"
@@ -41,15 +47,103 @@ namespace fleet
                 throw InputError(path, std::string("PGM header: bad ") + what + " '" + tok + "'");
             return std::stoll(tok);
         }
+
+        enum class Pixel
+        {
+            Free,
+            Occupied,
+            Unknown
+        };
+
+        /** map_server's reading of one pixel: grey level \e v in [0, 255], \e opaque false for a transparent
+            pixel (MapIO.h, readRosMap()). */
+        Pixel classify(double v, bool opaque, const PixelRule &rule)
+        {
+            if (rule.negate)
+                v = 255.0 - v;
+            if (rule.mode == RosMapMode::Raw)
+            {
+                if (v > 100.0)
+                    return Pixel::Unknown;
+                const double p = v / 100.0;
+                return p > rule.occupiedThresh ? Pixel::Occupied : p < rule.freeThresh ? Pixel::Free : Pixel::Occupied;
+            }
+            if (rule.mode == RosMapMode::Scale && !opaque)
+                return Pixel::Unknown;
+            const double p = (255.0 - v) / 255.0;
+            if (p > rule.occupiedThresh)
+                return Pixel::Occupied;
+            if (p < rule.freeThresh)
+                return Pixel::Free;
+            return rule.mode == RosMapMode::Trinary ? Pixel::Unknown : Pixel::Occupied;
+        }
+
+        /** Writes pixel \e i of a \e width wide image into \e grid by \e rule, counting unknown pixels. */
+        void setPixel(OccupancyGrid &grid, std::size_t i, double v, bool opaque, const PixelRule &rule,
+                      long long &unknown)
+        {
+            Pixel px = classify(v, opaque, rule);
+            if (px == Pixel::Unknown)
+            {
+                ++unknown;
+                px = rule.unknown == UnknownSpace::Free ? Pixel::Free : Pixel::Occupied;
+            }
+            if (px == Pixel::Occupied)
+            {
+                const auto w = static_cast<std::size_t>(grid.width());
+                grid.setBlocked(static_cast<int>(i % w), static_cast<int>(i / w), true);
+            }
+        }
+
+        void checkDimensions(long long w, long long h, const std::string &path, const char *what)
+        {
+            if (w <= 0 || h <= 0 || w > kMaxMapSide || h > kMaxMapSide || w * h > kMaxMapCells)
+                throw InputError(
+                    path, std::string(what) + ": absurd dimensions " + std::to_string(w) + " x " + std::to_string(h));
+        }
+
+        /** cairo's PNG reader pulls the bytes from here. */
+        struct PngSource
+        {
+            const std::string *bytes;
+            std::size_t pos{0};
+        };
+
+        cairo_status_t readPngBytes(void *closure, unsigned char *data, unsigned int length)
+        {
+            auto *src = static_cast<PngSource *>(closure);
+            if (src->bytes->size() - src->pos < length)
+                return CAIRO_STATUS_READ_ERROR;
+            std::memcpy(data, src->bytes->data() + src->pos, length);
+            src->pos += length;
+            return CAIRO_STATUS_SUCCESS;
+        }
     }  // namespace
 
-    OccupancyGrid readPgm(const std::string &path, bool negate, double occupiedThresh, double freeThresh)
+    long long metricCellIndex(double w, double origin, double resolution)
     {
-        return parsePgm(readInputFile(path, "PGM image"), path, negate, occupiedThresh, freeThresh);
+        double q = (w - origin) / resolution;
+        if (std::abs(q - std::round(q)) < 1e-9)
+            q = std::round(q);
+        return static_cast<long long>(std::floor(q));
     }
 
-    OccupancyGrid parsePgm(const std::string &bytes, const std::string &path, bool negate, double occupiedThresh,
-                           double freeThresh)
+    Cell metricCell(const MapInfo &info, int height, double wx, double wy)
+    {
+        const long long col = metricCellIndex(wx, info.originX, info.resolution);
+        const long long row = height - 1 - metricCellIndex(wy, info.originY, info.resolution);
+        auto clampInt = [](long long v)
+        { return static_cast<int>(std::max<long long>(-1, std::min<long long>(v, kMaxMapSide))); };
+        return {clampInt(col), clampInt(row)};
+    }
+
+    OccupancyGrid readPgm(const std::string &path, const PixelRule &rule, long long *unknownCells)
+    {
+        return parsePgm(readInputFile(path, "PGM image"), path, rule, unknownCells);
+    }
+
+    OccupancyGrid parsePgm(const std::string &bytes, const std::string &path, const PixelRule &rule,
+                           long long *unknownCells)
     {
         std::size_t pos = 0;
         const std::string magic = pgmToken(bytes, pos);
@@ -58,22 +152,14 @@ namespace fleet
         const long long w = pgmNumber(bytes, pos, path, "width");
         const long long h = pgmNumber(bytes, pos, path, "height");
         const long long maxval = pgmNumber(bytes, pos, path, "maxval");
-        if (w <= 0 || h <= 0 || w > kMaxMapSide || h > kMaxMapSide || w * h > kMaxMapCells)
-            throw InputError(path, "PGM header: absurd dimensions " + std::to_string(w) + " x " + std::to_string(h));
+        checkDimensions(w, h, path, "PGM header");
         if (maxval <= 0 || maxval > 255)
             throw InputError(path, "PGM header: maxval " + std::to_string(maxval) + " unsupported (8-bit only)");
         OccupancyGrid grid(static_cast<int>(w), static_cast<int>(h));
         const std::size_t count = static_cast<std::size_t>(w * h);
+        long long unknown = 0;
         auto classify = [&](long long value, std::size_t i)
-        {
-            const double v = static_cast<double>(value) / static_cast<double>(maxval);
-            const double p = negate ? v : 1.0 - v;
-            const bool isFree = p < freeThresh;
-            (void)occupiedThresh;  // occupied (p > occupied_thresh) and unknown are both blocked
-            if (!isFree)
-                grid.setBlocked(static_cast<int>(i % static_cast<std::size_t>(w)),
-                                static_cast<int>(i / static_cast<std::size_t>(w)), true);
-        };
+        { setPixel(grid, i, 255.0 * static_cast<double>(value) / static_cast<double>(maxval), true, rule, unknown); };
         if (magic == "P5")
         {
             ++pos;  // exactly one whitespace byte after maxval
@@ -102,10 +188,55 @@ namespace fleet
             if (!pgmToken(bytes, pos).empty())
                 throw InputError(path, "PGM has more pixels than its header's " + std::to_string(count));
         }
+        if (unknownCells)
+            *unknownCells = unknown;
         return grid;
     }
 
-    OccupancyGrid readRosMap(const std::string &yamlPath, MapInfo *info)
+    OccupancyGrid readPng(const std::string &path, const PixelRule &rule, long long *unknownCells)
+    {
+        return parsePng(readInputFile(path, "PNG image"), path, rule, unknownCells);
+    }
+
+    OccupancyGrid parsePng(const std::string &bytes, const std::string &path, const PixelRule &rule,
+                           long long *unknownCells)
+    {
+        PngSource src{&bytes};
+        const std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t *)> surface(
+            cairo_image_surface_create_from_png_stream(readPngBytes, &src), cairo_surface_destroy);
+        if (const cairo_status_t status = cairo_surface_status(surface.get()); status != CAIRO_STATUS_SUCCESS)
+            throw InputError(path, std::string("cannot decode PNG image: ") + cairo_status_to_string(status));
+        const cairo_format_t format = cairo_image_surface_get_format(surface.get());
+        if (format != CAIRO_FORMAT_ARGB32 && format != CAIRO_FORMAT_RGB24)
+            throw InputError(path, "PNG image: unsupported pixel format (8-bit grey, grey-alpha, RGB or RGBA only)");
+        const int w = cairo_image_surface_get_width(surface.get());
+        const int h = cairo_image_surface_get_height(surface.get());
+        checkDimensions(w, h, path, "PNG image");
+        cairo_surface_flush(surface.get());
+        const unsigned char *data = cairo_image_surface_get_data(surface.get());
+        const int stride = cairo_image_surface_get_stride(surface.get());
+        OccupancyGrid grid(w, h);
+        long long unknown = 0;
+        for (int y = 0; y < h; ++y)
+        {
+            const auto *row = reinterpret_cast<const std::uint32_t *>(data + static_cast<std::ptrdiff_t>(y) * stride);
+            for (int x = 0; x < w; ++x)
+            {
+                // Native-endian 0xAARRGGBB, colour premultiplied by alpha (RGB24: alpha byte unused, opaque).
+                const std::uint32_t px = row[x];
+                const unsigned a = format == CAIRO_FORMAT_ARGB32 ? (px >> 24) & 0xffu : 255u;
+                const double sum = static_cast<double>(((px >> 16) & 0xffu) + ((px >> 8) & 0xffu) + (px & 0xffu));
+                const double grey = a == 0 ? 0.0 : sum / 3.0 * 255.0 / static_cast<double>(a);
+                setPixel(grid, static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x),
+                         std::min(grey, 255.0), a == 255, rule, unknown);
+            }
+        }
+        if (unknownCells)
+            *unknownCells = unknown;
+        return grid;
+    }
+
+    OccupancyGrid readRosMap(const std::string &yamlPath, MapInfo *info, UnknownSpace unknown)
     {
         const YAML::Node root = loadYaml(yamlPath, yamlPath);
         const YamlFields f(yamlPath);
@@ -113,8 +244,10 @@ namespace fleet
             f.fail(root, "", "expected a YAML mapping with 'image', 'resolution', 'origin', ...");
         std::string image = f.string(f.child(root, "image", "image", true), "image");
         if (image.empty())
-            f.fail(root["image"], "image", "expected the PGM file's name, got nothing");
+            f.fail(root["image"], "image", "expected the image file's name (PGM or PNG), got nothing");
         MapInfo meta;
+        meta.metric = true;
+        meta.unknown = unknown;
         meta.resolution = f.number(f.child(root, "resolution", "resolution", true), "resolution", kMinMapResolution,
                                    kMaxMapResolution);
         const auto origin =
@@ -122,25 +255,48 @@ namespace fleet
         meta.originX = origin[0];
         meta.originY = origin[1];
         meta.originYaw = origin[2];
-        const bool negate = f.integer(root, "negate", "negate", 0, 0, 1) == 1;
-        const double occ = f.number(root, "occupied_thresh", "occupied_thresh", 0.65, 0.0, 1.0);
-        const double fre = f.number(root, "free_thresh", "free_thresh", 0.196, 0.0, 1.0);
-        if (fre > occ)
+        PixelRule rule;
+        rule.unknown = unknown;
+        rule.negate = f.integer(root, "negate", "negate", 0, 0, 1) == 1;
+        rule.occupiedThresh = f.number(root, "occupied_thresh", "occupied_thresh", 0.65, 0.0, 1.0);
+        rule.freeThresh = f.number(root, "free_thresh", "free_thresh", 0.196, 0.0, 1.0);
+        if (rule.freeThresh > rule.occupiedThresh)
             f.fail(root, "free_thresh", "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
         if (const YAML::Node mode = f.child(root, "mode", "mode", false); mode.IsDefined())
-            f.choice(mode, "mode", {"trinary", "scale"});
+            rule.mode = f.choice<RosMapMode>(
+                mode, "mode",
+                {{"trinary", RosMapMode::Trinary}, {"scale", RosMapMode::Scale}, {"raw", RosMapMode::Raw}});
         if (image[0] != '/')
         {
             const auto slash = yamlPath.find_last_of('/');
             if (slash != std::string::npos)
                 image = yamlPath.substr(0, slash + 1) + image;
         }
+        auto endsWith = [&](const char *ext)
+        {
+            const std::size_t n = std::strlen(ext);
+            if (image.size() < n)
+                return false;
+            for (std::size_t i = 0; i < n; ++i)
+                if (std::tolower(static_cast<unsigned char>(image[image.size() - n + i])) != ext[i])
+                    return false;
+            return true;
+        };
+        OccupancyGrid grid =
+            endsWith(".png") ? readPng(image, rule, &meta.unknownCells) : readPgm(image, rule, &meta.unknownCells);
         if (info)
             *info = meta;
-        return readPgm(image, negate, occ, fre);
+        return grid;
     }
 
-    OccupancyGrid readMap(const std::string &path, MapInfo *info)
+    bool isRosMapPath(const std::string &path)
+    {
+        auto endsWith = [&](const std::string &s)
+        { return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0; };
+        return endsWith(".yaml") || endsWith(".yml");
+    }
+
+    OccupancyGrid readMap(const std::string &path, MapInfo *info, UnknownSpace unknown)
     {
         auto endsWith = [&](const std::string &s)
         { return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0; };
@@ -148,12 +304,14 @@ namespace fleet
             *info = MapInfo{};
         if (endsWith(".map"))
             return readMovingAiMap(path);
-        if (endsWith(".yaml") || endsWith(".yml"))
-            return readRosMap(path, info);
+        if (isRosMapPath(path))
+            return readRosMap(path, info, unknown);
         if (endsWith(".grid") || endsWith(".txt"))
             return readAsciiMap(path);
         if (endsWith(".pgm"))
-            return readPgm(path, false, 0.65, 0.196);
-        throw InputError(path, "unknown map format (expected .map, .yaml, .grid, .txt or .pgm)");
+            return readPgm(path);
+        if (endsWith(".png"))
+            return readPng(path);
+        throw InputError(path, "unknown map format (expected .map, .yaml, .grid, .txt, .pgm or .png)");
     }
 }  // namespace fleet

@@ -124,7 +124,7 @@ fleet_cli_case(utility_huge 2 "tasks.list[0].utility: must be in (0, 1e+09]" run
 fleet_cli_case(nominal_speed_tiny 2 "speed-tiny.yaml:2: limits.nominal_speed: must be in [0.001, 1000]"
     run ${in}/speed-tiny.yaml)
 fleet_cli_case(message_newline_escaped 2 "unknown field" run ${in}/key-newline.yaml)
-fleet_cli_case(ros_mode_list 2 "ros-mode-list.yaml:4: mode: expected one of trinary, scale, got a list"
+fleet_cli_case(ros_mode_list 2 "ros-mode-list.yaml:4: mode: expected one of trinary, scale, raw, got a list"
     run --map ${in}/ros-mode-list.yaml)
 fleet_cli_case(ros_resolution_inf 2 "ros-resolution-inf.yaml:2: resolution: expected a finite number, got '.inf'"
     run --map ${in}/ros-resolution-inf.yaml)
@@ -136,6 +136,25 @@ fleet_cli_case(ros_image_directory 2 "dir.pgm: cannot read PGM image: a director
 fleet_cli_case(ros_map_runs 0 "map 2 x 2" run --map ${in}/ros-ok.yaml --robots 1 --tasks 0 --steps 1)
 fleet_cli_case(map_too_large 2 "map of 2000 x 2001 cells is larger than the limit of 4000000 cells"
     run --map ${in}/map-too-large.map)
+
+# Metric ROS maps: lengths in metres converted once and printed; metres on a map without a resolution, a start in
+# an obstacle and --map replacing a metric scenario's map are refused.
+fleet_cli_case(run_metric_ros_map 0 "radius 0.2 m = 4 cells" run data/scenarios/warehouse-room-metric.yaml)
+fleet_cli_case(run_png_ros_map 0 "160 x 100 cells; 300 unknown cells made occupied; lengths in cells: radius 0.4 cells"
+    run --map data/ros/warehouse-room-png.yaml --robots 2 --tasks 2 --steps 20)
+set(maps ${PROJECT_SOURCE_DIR}/data)
+fleet_cli_input(metres-movingai.yaml "units: metres\nmap: {file: ${maps}/movingai/maps/empty-8-8.map}\n")
+fleet_cli_case(metres_need_metric_map 2 "metres-movingai.yaml:1: units: metres need a metric map"
+    run ${in}/metres-movingai.yaml)
+fleet_cli_input(start-in-wall.yaml
+    "map: {file: ${maps}/movingai/maps/warehouse-10-20-10-2-1.map}\nrobots:\n  starts:\n    - [0, 0, 0]\n")
+fleet_cli_case(start_in_obstacle 2 "start-in-wall.yaml:4: robots.starts[0]: start (0, 0) is inside an obstacle"
+    run ${in}/start-in-wall.yaml)
+fleet_cli_input(start-between-cells.yaml "robots:\n  starts:\n    - [1.5, 1, 0]\n")
+fleet_cli_case(start_between_cells 2 "start-between-cells.yaml:3: robots.starts[0][0]: expected an integer, got '1.5'"
+    run ${in}/start-between-cells.yaml)
+fleet_cli_case(metric_scenario_other_map 2 "--map: the scenario's lengths are in metres of its own map"
+    run data/scenarios/warehouse-room-metric.yaml --map data/movingai/maps/empty-8-8.map)
 
 # A directory or an unbounded special file given as any input file.
 set(dir "cannot read file: a directory, not a regular file")

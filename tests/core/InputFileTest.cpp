@@ -60,7 +60,7 @@ TEST(InputFile, EveryMapReaderUsesIt)
     const std::string sub = dir() + "/maps.map";
     ::mkdir(sub.c_str(), 0700);
     expectInputError([&] { fleet::readMap(sub); }, {"maps.map: cannot read map file: a directory"});
-    expectInputError([] { fleet::readPgm("/dev/zero", false, 0.65, 0.196); }, {"/dev/zero: cannot read PGM image"});
+    expectInputError([] { fleet::readPgm("/dev/zero"); }, {"/dev/zero: cannot read PGM image"});
     expectInputError([] { fleet::readRosMap("/dev/zero"); }, {"/dev/zero: cannot read file: a character device"});
 }
 

@@ -137,7 +137,7 @@ TEST(RosMap, ThresholdsPixelsAndReadsMetadata)
 TEST(RosMap, ReadsAsciiPgm)
 {
     file("a.pgm", "P2\n3 1\n255\n0 255 128\n");
-    const auto g = fleet::readPgm(dir() + "/a.pgm", false, 0.65, 0.196);
+    const auto g = fleet::readPgm(dir() + "/a.pgm");
     EXPECT_TRUE(g.blocked(0, 0));
     EXPECT_FALSE(g.blocked(1, 0));
     EXPECT_TRUE(g.blocked(2, 0));
@@ -146,13 +146,13 @@ TEST(RosMap, ReadsAsciiPgm)
 TEST(RosMap, RejectsTruncatedOrMismatchedImagesAndBadYaml)
 {
     file("short.pgm", pgmP5(3, 3, std::string(5, char(254))));
-    expectInputError([] { fleet::readPgm(dir() + "/short.pgm", false, 0.65, 0.196); }, {"short.pgm", "truncated"});
+    expectInputError([] { fleet::readPgm(dir() + "/short.pgm"); }, {"short.pgm", "truncated"});
     file("long.pgm", pgmP5(2, 2, std::string(7, char(254))));
-    expectInputError([] { fleet::readPgm(dir() + "/long.pgm", false, 0.65, 0.196); }, {"long.pgm", "beyond"});
+    expectInputError([] { fleet::readPgm(dir() + "/long.pgm"); }, {"long.pgm", "beyond"});
     file("magic.pgm", "P6\n1 1\n255\n...");
-    expectInputError([] { fleet::readPgm(dir() + "/magic.pgm", false, 0.65, 0.196); }, {"magic.pgm", "P6"});
+    expectInputError([] { fleet::readPgm(dir() + "/magic.pgm"); }, {"magic.pgm", "P6"});
     file("p2short.pgm", "P2\n2 2\n255\n0 0 0\n");
-    expectInputError([] { fleet::readPgm(dir() + "/p2short.pgm", false, 0.65, 0.196); }, {"p2short.pgm", "truncated"});
+    expectInputError([] { fleet::readPgm(dir() + "/p2short.pgm"); }, {"p2short.pgm", "truncated"});
     file("ok.pgm", pgmP5(1, 1, std::string(1, char(254))));
     expectInputError([] { fleet::readRosMap(file("r1.yaml", "image: ok.pgm\norigin: [0, 0, 0]\n")); },
                      {"r1.yaml", "resolution"});
@@ -164,7 +164,7 @@ TEST(RosMap, RejectsTruncatedOrMismatchedImagesAndBadYaml)
                      {"r7.yaml:3: origin[0]: expected a finite number, got '.nan'"});
     expectInputError(
         [] { fleet::readRosMap(file("r8.yaml", "image: ok.pgm\nresolution: 1\norigin: [0, 0, 0]\nmode: [raw]\n")); },
-        {"r8.yaml:4: mode: expected one of trinary, scale, got a list"});
+        {"r8.yaml:4: mode: expected one of trinary, scale, raw, got a list"});
     expectInputError(
         [] { fleet::readRosMap(file("r9.yaml", "image: ok.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 2\n")); },
         {"r9.yaml:4: negate"});
@@ -180,4 +180,182 @@ TEST(ReadMap, DispatchesOnExtension)
 {
     EXPECT_EQ(fleet::readMap(fleet::test::movingAiPath("maps/empty-8-8.map")).width(), 8);
     expectInputError([] { fleet::readMap(file("x.bmp", "")); }, {"x.bmp", "unknown map format"});
+}
+
+TEST(RosMap, MetricPointsFallInTheHandComputedCells)
+{
+    // 0.05 m/cell, lower-left pixel at (-1, -0.5) m, 100 rows: column floor((x + 1) / 0.05), row from the bottom
+    // floor((y + 0.5) / 0.05), grid row 99 - that.
+    fleet::MapInfo info;
+    info.metric = true;
+    info.resolution = 0.05;
+    info.originX = -1.0;
+    info.originY = -0.5;
+    EXPECT_EQ(fleet::metricCell(info, 100, -0.5, 4.0), (fleet::Cell{10, 9}));       // 0.5 / 0.05 = 10, 4.5 / 0.05 = 90
+    EXPECT_EQ(fleet::metricCell(info, 100, 0.0, 0.0), (fleet::Cell{20, 89}));       // 20 and 10 from the bottom
+    EXPECT_EQ(fleet::metricCell(info, 100, -0.951, -0.451), (fleet::Cell{0, 99}));  // 0.98 and 0.98: the corner
+    EXPECT_EQ(fleet::metricCell(info, 100, -1.001, 0.0).x, -1);                     // left of the map
+    EXPECT_EQ(fleet::metricCell(info, 100, 0.0, 4.5).y, -1);                        // above the top row
+    // Boundaries: 0.15 / 0.05 is 2.9999999999999996 in doubles, yet the point lies on cell 3's edge.
+    EXPECT_EQ(fleet::metricCellIndex(0.15, 0.0, 0.05), 3);
+    EXPECT_EQ(fleet::metricCellIndex(0.1499, 0.0, 0.05), 2);
+    EXPECT_EQ(fleet::metricCellIndex(-0.05, 0.0, 0.05), -1);
+}
+
+namespace
+{
+    std::uint32_t crc32(const std::string &bytes)
+    {
+        std::uint32_t c = 0xffffffffu;
+        for (const char ch : bytes)
+        {
+            c ^= static_cast<unsigned char>(ch);
+            for (int k = 0; k < 8; ++k)
+                c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+        }
+        return c ^ 0xffffffffu;
+    }
+
+    std::string be32(std::uint32_t v)
+    {
+        return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+    }
+
+    /** A PNG of \e w x \e h pixels of \e channels bytes (colour type: 0 grey, 4 grey+alpha, 2 RGB, 6 RGBA),
+        written by hand: filter 0 rows in one stored (uncompressed) deflate block. */
+    std::string png(int w, int h, int colourType, int channels, const std::string &pixels)
+    {
+        std::string raw;
+        for (int y = 0; y < h; ++y)
+            raw += '\0' +
+                   pixels.substr(static_cast<std::size_t>(y * w * channels), static_cast<std::size_t>(w * channels));
+        std::uint32_t a = 1, b = 0;
+        for (const char ch : raw)
+        {
+            a = (a + static_cast<unsigned char>(ch)) % 65521u;
+            b = (b + a) % 65521u;
+        }
+        const auto n = static_cast<std::uint16_t>(raw.size());
+        const std::string zlib = std::string("\x78\x01\x01", 3) + char(n & 0xff) + char(n >> 8) + char(~n & 0xff) +
+                                 char((~n >> 8) & 0xff) + raw + be32((b << 16) | a);
+        auto chunk = [](const std::string &kind, const std::string &data)
+        { return be32(static_cast<std::uint32_t>(data.size())) + kind + data + be32(crc32(kind + data)); };
+        const std::string ihdr = be32(static_cast<std::uint32_t>(w)) + be32(static_cast<std::uint32_t>(h)) + char(8) +
+                                 char(colourType) + std::string(3, '\0');
+        return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", zlib) + chunk("IEND", "");
+    }
+
+    std::string ros(const std::string &name, const std::string &image, const std::string &extra)
+    {
+        return file(name, "image: " + image + "\nresolution: 0.05\norigin: [0, 0, 0]\n" + extra);
+    }
+}  // namespace
+
+TEST(RosMap, PngAndPgmOfTheShippedRoomGiveTheSameGrid)
+{
+    fleet::MapInfo pgmInfo, pngInfo;
+    const auto pgm = fleet::readRosMap(fleet::test::sourcePath("data/ros/warehouse-room.yaml"), &pgmInfo);
+    const auto pngGrid = fleet::readRosMap(fleet::test::sourcePath("data/ros/warehouse-room-png.yaml"), &pngInfo);
+    ASSERT_EQ(pgm.width(), 160);
+    ASSERT_EQ(pgm.height(), 100);
+    ASSERT_EQ(pngGrid.width(), 160);
+    ASSERT_EQ(pngGrid.height(), 100);
+    for (int i = 0; i < pgm.cellCount(); ++i)
+        ASSERT_EQ(pgm.blocked(pgm.cellAt(i)), pngGrid.blocked(pgm.cellAt(i))) << "cell " << i;
+    // The layout of make-warehouse-room.py: walls, a rack, the dock, the unexplored corner (20 x 15 pixels).
+    EXPECT_TRUE(pgm.blocked(0, 0));
+    EXPECT_TRUE(pgm.blocked(30, 20));
+    EXPECT_FALSE(pgm.blocked(10, 9));
+    EXPECT_TRUE(pgm.blocked(140, 5));
+    EXPECT_EQ(pgmInfo.unknownCells, 300);
+    EXPECT_EQ(pngInfo.unknownCells, 300);
+    EXPECT_TRUE(pgmInfo.metric);
+    EXPECT_DOUBLE_EQ(pgmInfo.originX, -1.0);
+    // Free cells: 160 x 100 minus the walls (two rows of 160 at the top and the bottom, two columns of 96 at either
+    // side), 3 racks of 1000, 2 pillars of 16, the corner's 300 and its two walls (34 + 44, sharing 4).
+    const int blocked = 4 * 160 + 4 * 96 + 3000 + 32 + 300 + 34 + 44 - 4;
+    EXPECT_EQ(pgm.freeCount(), 160 * 100 - blocked);
+
+    const auto freeCorner = fleet::readRosMap(fleet::test::sourcePath("data/ros/warehouse-room-png.yaml"), nullptr,
+                                              fleet::UnknownSpace::Free);
+    EXPECT_FALSE(freeCorner.blocked(140, 5));
+    EXPECT_EQ(freeCorner.freeCount(), pgm.freeCount() + 300);
+}
+
+TEST(RosMap, UnknownCellsFollowTheRuleAndAreCounted)
+{
+    // 0 occupied, 254 free, 205 unknown (p = 0.196...), 150 unknown (p = 0.41).
+    file("u.pgm", pgmP5(4, 1, {char(0), char(254), char(205), char(150)}));
+    const auto yaml = ros("u.yaml", "u.pgm", "");
+    fleet::MapInfo info;
+    const auto occupied = fleet::readRosMap(yaml, &info);
+    EXPECT_EQ(info.unknownCells, 2);
+    EXPECT_EQ(info.unknown, fleet::UnknownSpace::Occupied);
+    EXPECT_EQ(occupied.freeCount(), 1);
+    EXPECT_FALSE(occupied.blocked(1, 0));
+    const auto freed = fleet::readRosMap(yaml, &info, fleet::UnknownSpace::Free);
+    EXPECT_EQ(info.unknownCells, 2);
+    EXPECT_TRUE(freed.blocked(0, 0));
+    EXPECT_FALSE(freed.blocked(2, 0));
+    EXPECT_FALSE(freed.blocked(3, 0));
+}
+
+TEST(RosMap, ModesReadPixelsAsMapServerDocumentsThem)
+{
+    // scale: between the thresholds is partly occupied (blocked), not unknown; only transparency is unknown.
+    file("s.pgm", pgmP5(3, 1, {char(0), char(254), char(150)}));
+    fleet::MapInfo info;
+    const auto scale = fleet::readRosMap(ros("s.yaml", "s.pgm", "mode: scale\n"), &info, fleet::UnknownSpace::Free);
+    EXPECT_EQ(info.unknownCells, 0);
+    EXPECT_TRUE(scale.blocked(2, 0));
+    const auto trinary = fleet::readRosMap(ros("t.yaml", "s.pgm", "mode: trinary\n"), &info, fleet::UnknownSpace::Free);
+    EXPECT_EQ(info.unknownCells, 1);
+    EXPECT_FALSE(trinary.blocked(2, 0));
+    // raw: the value is the occupancy in percent; above 100 (255, map_server's -1) unknown.
+    file("r.pgm", pgmP5(5, 1, {char(0), char(10), char(50), char(100), char(255)}));
+    const auto raw = fleet::readRosMap(ros("raw.yaml", "r.pgm", "mode: raw\n"), &info, fleet::UnknownSpace::Free);
+    EXPECT_EQ(info.unknownCells, 1);
+    EXPECT_FALSE(raw.blocked(0, 0));  // 0 % < free_thresh
+    EXPECT_FALSE(raw.blocked(1, 0));  // 10 % < 19.6 %
+    EXPECT_TRUE(raw.blocked(2, 0));   // 50 %: between the thresholds, partly occupied
+    EXPECT_TRUE(raw.blocked(3, 0));   // 100 %
+    EXPECT_FALSE(raw.blocked(4, 0));  // unknown, made free
+    // negate inverts the grey level first: 0 becomes 255 (free), 254 becomes 1 (occupied).
+    const auto negated = fleet::readRosMap(ros("n2.yaml", "s.pgm", "negate: 1\n"));
+    EXPECT_FALSE(negated.blocked(0, 0));
+    EXPECT_TRUE(negated.blocked(1, 0));
+}
+
+TEST(RosMap, PngColourAndAlphaThroughCairo)
+{
+    // RGBA pixels: black, white, mid grey (trinary unknown), white half transparent, and a colour pixel whose
+    // mean (255 + 255 + 0) / 3 = 170 gives p = 0.33 (unknown).
+    const std::string rgba = {char(0),   char(0),   char(0),   char(255), char(255), char(255), char(255),
+                              char(255), char(150), char(150), char(150), char(255), char(255), char(255),
+                              char(255), char(128), char(255), char(255), char(0),   char(255)};
+    file("c.png", png(5, 1, 6, 4, rgba));
+    fleet::MapInfo info;
+    const auto trinary = fleet::readRosMap(ros("c.yaml", "c.png", ""), &info, fleet::UnknownSpace::Free);
+    EXPECT_TRUE(trinary.blocked(0, 0));
+    EXPECT_FALSE(trinary.blocked(1, 0));
+    EXPECT_EQ(info.unknownCells, 2);  // the grey and the yellow pixel; half-transparent white is free in trinary
+    EXPECT_FALSE(trinary.blocked(3, 0));
+    const auto scale = fleet::readRosMap(ros("cs.yaml", "c.png", "mode: scale\n"), &info);
+    EXPECT_EQ(info.unknownCells, 1);  // only the half-transparent pixel
+    EXPECT_TRUE(scale.blocked(3, 0));
+    EXPECT_TRUE(scale.blocked(2, 0));  // partly occupied
+    EXPECT_FALSE(scale.blocked(1, 0));
+
+    // An 8-bit grey PNG reads like the PGM of the same pixels.
+    const std::string grey = {char(0), char(254), char(205), char(150)};
+    file("g.png", png(4, 1, 0, 1, grey));
+    file("g.pgm", pgmP5(4, 1, grey));
+    const auto a = fleet::readPng(dir() + "/g.png");
+    const auto b = fleet::readPgm(dir() + "/g.pgm");
+    for (int x = 0; x < 4; ++x)
+        EXPECT_EQ(a.blocked(x, 0), b.blocked(x, 0)) << x;
+
+    file("bad.png", "not a png at all");
+    expectInputError([] { fleet::readRosMap(ros("bad.yaml", "bad.png", "")); }, {"bad.png", "cannot decode PNG image"});
+    expectInputError([] { fleet::readRosMap(ros("none.yaml", "none.png", "")); }, {"none.png", "cannot open"});
 }

@@ -19,7 +19,7 @@ namespace
 map:
   file: movingai/maps/warehouse-20-40-10-2-2.map
 robots:
-  starts: [[1.5, 1.5, 0.0]]
+  starts: [[1, 1, 0.0]]
 tasks:
   list:
     - {id: 4, location: [5, 1], release: 0, deadline: 50, duration: 2, utility: 10, success: 0.9}
@@ -134,8 +134,8 @@ TEST(Scenario, RejectsStartsAndTasksInObstaclesOrUnreachable)
             blocked = map.cellAt(i);
     ASSERT_GE(blocked.x, 0);
     std::string startInWall = kTaskList;
-    const std::string cell = "[" + std::to_string(blocked.x + 0.5) + ", " + std::to_string(blocked.y + 0.5) + ", 0]";
-    startInWall.replace(startInWall.find("[1.5, 1.5, 0.0]"), 15, cell);
+    const std::string cell = "[" + std::to_string(blocked.x) + ", " + std::to_string(blocked.y) + ", 0]";
+    startInWall.replace(startInWall.find("[1, 1, 0.0]"), 11, cell);
     expectInputError([&] { fleet::buildWorld(parse(startInWall), 1); }, {"robots.starts[0]", "obstacle"});
     std::string taskInWall = kTaskList;
     taskInWall.replace(taskInWall.find("[5, 1]"), 6,
@@ -145,14 +145,14 @@ TEST(Scenario, RejectsStartsAndTasksInObstaclesOrUnreachable)
     const std::string dir = fleet::test::tempDir("scenario");
     fleet::test::writeFile(dir + "/pocket.grid", "fleet-grid 5 5\n.....\n.###.\n.#.#.\n.###.\n.....\n");
     const std::string pocket =
-        "map: {file: pocket.grid}\nrobots: {starts: [[0.5, 0.5, 0]]}\n"
+        "map: {file: pocket.grid}\nrobots: {starts: [[0, 0, 0]]}\n"
         "limits: {radius: 0.3, delta_min: 0.5}\n"
         "tasks:\n  list:\n    - {id: 0, location: [2, 2], release: 0, deadline: 50, duration: 1, "
         "utility: 1}\n";
     expectInputError([&] { fleet::buildWorld(fleet::parseScenario(pocket, "p.yaml", dir), 1); },
                      {"p.yaml", "tasks.list[0].location", "cannot be reached"});
     const std::string robotInPocket =
-        "map: {file: pocket.grid}\nrobots: {starts: [[0.5, 0.5, 0], [2.5, 2.5, 0]]}\n"
+        "map: {file: pocket.grid}\nrobots: {starts: [[0, 0, 0], [2, 2, 0]]}\n"
         "limits: {radius: 0.3, delta_min: 0.5}\n"
         "tasks:\n  list:\n    - {id: 0, location: [4, 4], release: 0, deadline: 50, "
         "duration: 1, utility: 1}\n";
@@ -179,7 +179,7 @@ namespace
 TEST(Scenario, ErrorsAreLocatedAsFileLineFieldProblem)
 {
     EXPECT_EQ(errorOf("limits:\n  radius: -1\n"), "s.yaml:2: limits.radius: must be in [0.001, 100], got -1");
-    EXPECT_EQ(errorOf("robots:\n  starts:\n    - [1.5, 1.5, 0]\n    - [2.5, 1.5, 0]\n    - [3.5, fast, 0]\n"),
+    EXPECT_EQ(errorOf("robots:\n  starts:\n    - [1, 1, 0]\n    - [2, 1, 0]\n    - [3, fast, 0]\n"),
               "s.yaml:5: robots.starts[2][1]: expected a number, got 'fast'");
     EXPECT_EQ(errorOf("tasks:\n  reveal: later\n"),
               "s.yaml:2: tasks.reveal: expected one of at_start, at_release, got 'later'");
@@ -216,4 +216,124 @@ TEST(Scenario, WrongYamlTypesAreInputErrors)
               "s.yaml:1: map.generator.width: expected an integer, got a list");
     EXPECT_EQ(errorOf("- a\n- b\n"), "s.yaml:1: expected a mapping, got a list");
     EXPECT_EQ(errorOf("seed: 2\ndt:\n"), "s.yaml:2: dt: expected a value, got nothing");
+}
+
+TEST(Scenario, IntegerStartsAreCellCentres)
+{
+    // [1, 1, 0] is cell (1, 1): the robot stands at its centre (1.5, 1.5), clear of the wall around it.
+    const fleet::Scenario sc = parse(kTaskList);
+    ASSERT_EQ(sc.robotStarts.size(), 1u);
+    EXPECT_DOUBLE_EQ(sc.robotStarts[0].x, 1.5);
+    EXPECT_DOUBLE_EQ(sc.robotStarts[0].y, 1.5);
+    ASSERT_EQ(sc.startFields.size(), 1u);
+    EXPECT_EQ(sc.startFields[0], "s.yaml:5: robots.starts[0]");
+    EXPECT_EQ(errorOf("robots:\n  starts: [[1.5, 1, 0]]\n"),
+              "s.yaml:2: robots.starts[0][0]: expected an integer, got '1.5'");
+}
+
+TEST(Scenario, StartsAndTasksOutsideOrInObstaclesAreRefusedAtTheirLine)
+{
+    // warehouse-20-40-10-2-2's border cell (0, 0) is free on G but not on the inflated grid G~ (radius 0.4).
+    const std::string text =
+        "map:\n  file: movingai/maps/warehouse-20-40-10-2-2.map\nrobots:\n  starts:\n"
+        "    - [1, 1, 0]\n    - [-1, 3, 0]\n";
+    expectInputError([&] { fleet::buildWorld(parse(text), 1); },
+                     {"s.yaml:6: robots.starts[1]: start (-1, 3) is outside"});
+    std::string far = kTaskList;
+    far.replace(far.find("[5, 1]"), 6, "[5, 100000]");
+    expectInputError([&] { fleet::buildWorld(parse(far), 1); },
+                     {"s.yaml:8: tasks.list[0].location: task 4 at (5, 100000) is outside the map"});
+}
+
+namespace
+{
+    const char *kMetric = R"(name: metric
+units: metres
+map:
+  file: ros/warehouse-room.yaml
+robots:
+  starts:
+    - [-0.5, 4.0, 0.5]
+    - [-0.5, 3.0, 0.0]
+limits: {radius: 0.2, v_max: 0.5, nominal_speed: 0.3, delta_min: 0.45, box: [0.4, 0.3]}
+controller: {waypoint_tolerance: 0.01}
+tasks:
+  list:
+    - {id: 0, location: [5.0, 0.0], release: 0, deadline: 500, duration: 1, utility: 1}
+)";
+}  // namespace
+
+TEST(Scenario, MetresOnAMetricMapAreConvertedOnce)
+{
+    const fleet::Scenario sc = parse(kMetric);
+    EXPECT_TRUE(sc.units.metres);
+    EXPECT_DOUBLE_EQ(sc.units.metresPerCell, 0.05);
+    EXPECT_NEAR(sc.limits.radius, 4.0, 1e-12);
+    EXPECT_NEAR(sc.limits.vMax, 10.0, 1e-12);
+    EXPECT_NEAR(sc.limits.nominalSpeed, 6.0, 1e-12);
+    EXPECT_NEAR(sc.limits.deltaMin, 9.0, 1e-12);
+    EXPECT_NEAR(sc.limits.boxLength, 8.0, 1e-12);
+    EXPECT_NEAR(sc.limits.boxWidth, 6.0, 1e-12);
+    EXPECT_NEAR(sc.controller.waypointTolerance, 0.2, 1e-12);
+    EXPECT_DOUBLE_EQ(sc.limits.omegaMax, 2.0);  // rad/s, not a length
+    // Origin (-1, -0.5), 100 rows: (-0.5, 4.0) is column 10, row 99 - 90 = 9; its yaw flips with the y axis.
+    ASSERT_EQ(sc.robotStarts.size(), 2u);
+    EXPECT_DOUBLE_EQ(sc.robotStarts[0].x, 10.5);
+    EXPECT_DOUBLE_EQ(sc.robotStarts[0].y, 9.5);
+    EXPECT_DOUBLE_EQ(sc.robotStarts[0].theta, -0.5);
+    EXPECT_DOUBLE_EQ(sc.robotStarts[1].y, 29.5);
+    // (5, 0) m: column 120, row 99 - 10 = 89.
+    ASSERT_EQ(sc.tasks.size(), 1u);
+    EXPECT_EQ(sc.tasks[0].cell, (fleet::Cell{120, 89}));
+    const std::string note = fleet::describeMap(sc);
+    for (const char *part : {"0.05 m/cell", "origin (-1, -0.5) m", "160 x 100 cells", "300 unknown cells made occupied",
+                             "radius 0.2 m = 4 cells", "v_max 0.5 m/s = 10 cells/s", "delta_min 0.45 m = 9 cells"})
+        EXPECT_NE(note.find(part), std::string::npos) << part << " in " << note;
+    const fleet::World w = fleet::buildWorld(sc, 1);
+    EXPECT_EQ(w.grid.width(), 160);
+    EXPECT_TRUE(w.planning.free({10, 9}));
+
+    // The shipped metric scenario loads and builds the same way.
+    const fleet::Scenario shipped =
+        fleet::loadScenario(fleet::test::sourcePath("data/scenarios/warehouse-room-metric.yaml"));
+    EXPECT_NEAR(shipped.limits.radius, 4.0, 1e-12);
+    EXPECT_EQ(fleet::buildWorld(shipped, 1).robotCount(), 4);
+}
+
+TEST(Scenario, MetresNeedAMetricMapAndTheirLengths)
+{
+    EXPECT_EQ(errorOf("units: metres\nmap: {file: movingai/maps/empty-8-8.map}\n")
+                  .rfind("s.yaml:1: units: metres need a metric map", 0),
+              0u);
+    EXPECT_EQ(errorOf("units: metres\n").rfind("s.yaml:1: units: metres need a metric map", 0), 0u);
+    EXPECT_EQ(errorOf("units: feet\n"), "s.yaml:1: units: expected one of cells, metres, got 'feet'");
+    std::string noRadius = kMetric;
+    noRadius.replace(noRadius.find("radius: 0.2, "), 13, "");
+    EXPECT_EQ(errorOf(noRadius).rfind("s.yaml:9: limits.radius: required with units: metres", 0), 0u)
+        << errorOf(noRadius);
+    std::string noLimits = kMetric;
+    noLimits.replace(noLimits.find("limits:"), noLimits.find("controller:") - noLimits.find("limits:"), "");
+    EXPECT_EQ(errorOf(noLimits).rfind("s.yaml:2: units: metres need the robot's limits.radius", 0), 0u);
+    // A metric start inside a rack (x = 1.5 m is column 50, y = 3.5 m row 99 - 80 = 19... the rack spans rows
+    // 20-29: y = 3.4 m is row 99 - 78 = 21).
+    std::string inRack = kMetric;
+    inRack.replace(inRack.find("[-0.5, 3.0, 0.0]"), 16, "[1.5, 3.4, 0.0]");
+    expectInputError([&] { fleet::buildWorld(parse(inRack), 1); },
+                     {"s.yaml:8: robots.starts[1]: start (50, 21) is inside an obstacle of the inflated grid"});
+    EXPECT_EQ(errorOf("map: {file: movingai/maps/empty-8-8.map, unknown: free}\n"),
+              "s.yaml:1: map.unknown: applies to a ROS map_server map (map.file naming a .yaml)");
+    EXPECT_EQ(errorOf("map: {file: ros/warehouse-room.yaml, unknown: maybe}\n"),
+              "s.yaml:1: map.unknown: expected one of occupied, free, got 'maybe'");
+}
+
+TEST(Scenario, UnknownRuleReachesTheWorld)
+{
+    const fleet::Scenario sc = parse("map: {file: ros/warehouse-room.yaml, unknown: free}\nrobots: {count: 2}\n");
+    EXPECT_EQ(sc.map.unknown, fleet::UnknownSpace::Free);
+    const fleet::World w = fleet::buildWorld(sc, 1);
+    EXPECT_FALSE(w.grid.blocked(140, 5));  // the unexplored corner
+    EXPECT_NE(fleet::describeMap(sc).find("300 unknown cells made free"), std::string::npos);
+    EXPECT_NE(fleet::describeMap(sc).find("lengths in cells: radius 0.4 cells = 0.02 m"), std::string::npos);
+    EXPECT_TRUE(
+        fleet::buildWorld(parse("map: {file: ros/warehouse-room.yaml}\nrobots: {count: 2}\n"), 1).grid.blocked(140, 5));
 }
