@@ -8,6 +8,7 @@
 #include <ompl/util/Console.h>
 
 #include "bench/cli/Command.h"
+#include "bench/cli/PngImage.h"
 #include "core/Error.h"
 #include "fleet/Version.h"
 
@@ -31,6 +32,7 @@ int main(int argc, char **argv)
     // OMPL prints its informational and debug messages on stdout, where they would mix with results (`--json -`):
     // only warnings and errors, on stderr, unless a command asks for more (`fleet mapf --verbose`).
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    fleet::setPngDecoder(fleet::cli::decodePngWithCairo);  // ROS map images in PNG
     if (argc < 2)
     {
         usage(std::cerr);

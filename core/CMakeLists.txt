@@ -2,7 +2,7 @@
 # FCL collision world, unicycle and controller, the episode loop and its metrics.
 fleet_add_library(core
     DEPS Eigen3::Eigen yaml-cpp Threads::Threads
-    PRIVATE_DEPS fcl PkgConfig::CAIRO)
+    PRIVATE_DEPS fcl)
 
 # The default scenario is compiled in, so `fleet run` works from the binary alone.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/default.yaml)

@@ -36,6 +36,11 @@ namespace fleet
         j["scenario_source"] = sc.source;
         j["map"] = sc.map.file.empty() ? std::string("generated warehouse") : sc.map.file;
         j["map_size"] = {world.grid.width(), world.grid.height()};
+        if (sc.units.metres)  // the scenario's metres as converted to cells ("radius 0.2 m = 4 cells", ...)
+        {
+            j["metres_per_cell"] = sc.units.metresPerCell;
+            j["unit_conversions"] = sc.units.conversions;
+        }
         j["robots"] = world.robotCount();
         j["tasks"] = world.tasks.size();
         j["dt"] = sc.dt;

@@ -1,8 +1,10 @@
 #ifndef FLEET_CORE_IO_MAPIO_
 #define FLEET_CORE_IO_MAPIO_
 
+#include <cstdint>
 #include <istream>
 #include <string>
+#include <vector>
 
 #include "core/Grid.h"
 
@@ -83,13 +85,12 @@ namespace fleet
 
     /** \brief ROS map_server map: a YAML file (`image`, `resolution`, `origin`, `negate`, `occupied_thresh`,
         `free_thresh`, optional `mode: trinary|scale|raw`) and the image it names: PGM (P2 or P5, 8-bit) or PNG
-        (decoded by cairo; a colour pixel's grey level is the mean of its red, green and blue). As map_server reads
-        it, with grey level v in [0, 255] (255 - v when negate is 1): trinary and scale, occupancy
-        p = (255 - v) / 255, p > occupied_thresh occupied, p < free_thresh free; between them unknown in trinary
-        mode and occupied (partly occupied, not free) in scale mode, where any pixel not opaque (alpha < 255) is
-        unknown; raw, v itself is the occupancy in percent (p = v / 100, the same thresholds; v > 100, map_server's
-        -1, is unknown). Unknown cells become what \e unknown says; \e info counts them. Image row 0 becomes grid
-        row y = 0. */
+        (through setPngDecoder(); a colour pixel's grey level is the mean of its red, green and blue). As map_server
+       reads it, with grey level v in [0, 255] (255 - v when negate is 1): trinary and scale, occupancy p = (255 - v) /
+       255, p > occupied_thresh occupied, p < free_thresh free; between them unknown in trinary mode and occupied
+       (partly occupied, not free) in scale mode, where any pixel not opaque (alpha < 255) is unknown; raw, v itself is
+       the occupancy in percent (p = v / 100, the same thresholds; v > 100, map_server's -1, is unknown). Unknown cells
+       become what \e unknown says; \e info counts them. Image row 0 becomes grid row y = 0. */
     OccupancyGrid readRosMap(const std::string &yamlPath, MapInfo *info = nullptr,
                              UnknownSpace unknown = UnknownSpace::Occupied);
     /** \brief A PGM alone, read by \e rule; \e unknownCells (if given) receives the number of unknown pixels. */
@@ -97,7 +98,23 @@ namespace fleet
     /** \brief The same for a PGM's \e bytes; \e name is used in messages. */
     OccupancyGrid parsePgm(const std::string &bytes, const std::string &name, const PixelRule &rule = {},
                            long long *unknownCells = nullptr);
-    /** \brief A PNG alone (through cairo), read by \e rule. */
+    /** \brief An 8-bit image as a PNG decoder hands it over: row-major grey levels (a colour pixel's mean of red,
+        green and blue) and alpha (255 = opaque). */
+    struct GreyImage
+    {
+        int width{0};
+        int height{0};
+        std::vector<std::uint8_t> grey;
+        std::vector<std::uint8_t> alpha;
+    };
+    /** \brief Decodes a PNG's \e bytes; throws InputError naming \e name when they are not a readable PNG. */
+    using PngDecoder = GreyImage (*)(const std::string &bytes, const std::string &name);
+    /** \brief Sets the PNG decoder: a program that links cairo installs it (the fleet command installs
+        cli::decodePngWithCairo), so that core, and the planners built on it, need no image library. Without one a
+        PNG image is an InputError saying so. */
+    void setPngDecoder(PngDecoder decoder);
+
+    /** \brief A PNG alone, decoded by the installed decoder and read by \e rule. */
     OccupancyGrid readPng(const std::string &path, const PixelRule &rule = {}, long long *unknownCells = nullptr);
     /** \brief The same for a PNG's \e bytes; \e name is used in messages. */
     OccupancyGrid parsePng(const std::string &bytes, const std::string &name, const PixelRule &rule = {},

@@ -1,4 +1,3 @@
-#include <cairo.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -102,22 +101,7 @@ namespace fleet
                     path, std::string(what) + ": absurd dimensions " + std::to_string(w) + " x " + std::to_string(h));
         }
 
-        /** cairo's PNG reader pulls the bytes from here. */
-        struct PngSource
-        {
-            const std::string *bytes;
-            std::size_t pos{0};
-        };
-
-        cairo_status_t readPngBytes(void *closure, unsigned char *data, unsigned int length)
-        {
-            auto *src = static_cast<PngSource *>(closure);
-            if (src->bytes->size() - src->pos < length)
-                return CAIRO_STATUS_READ_ERROR;
-            std::memcpy(data, src->bytes->data() + src->pos, length);
-            src->pos += length;
-            return CAIRO_STATUS_SUCCESS;
-        }
+        PngDecoder pngDecoder = nullptr;
     }  // namespace
 
     long long metricCellIndex(double w, double origin, double resolution)
@@ -198,39 +182,40 @@ namespace fleet
         return parsePng(readInputFile(path, "PNG image"), path, rule, unknownCells);
     }
 
+    void setPngDecoder(PngDecoder decoder)
+    {
+        pngDecoder = decoder;
+    }
+
     OccupancyGrid parsePng(const std::string &bytes, const std::string &path, const PixelRule &rule,
                            long long *unknownCells)
     {
-        PngSource src{&bytes};
-        const std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t *)> surface(
-            cairo_image_surface_create_from_png_stream(readPngBytes, &src), cairo_surface_destroy);
-        if (const cairo_status_t status = cairo_surface_status(surface.get()); status != CAIRO_STATUS_SUCCESS)
-            throw InputError(path, std::string("cannot decode PNG image: ") + cairo_status_to_string(status));
-        const cairo_format_t format = cairo_image_surface_get_format(surface.get());
-        if (format != CAIRO_FORMAT_ARGB32 && format != CAIRO_FORMAT_RGB24)
-            throw InputError(path, "PNG image: unsupported pixel format (8-bit grey, grey-alpha, RGB or RGBA only)");
-        const int w = cairo_image_surface_get_width(surface.get());
-        const int h = cairo_image_surface_get_height(surface.get());
-        checkDimensions(w, h, path, "PNG image");
-        cairo_surface_flush(surface.get());
-        const unsigned char *data = cairo_image_surface_get_data(surface.get());
-        const int stride = cairo_image_surface_get_stride(surface.get());
-        OccupancyGrid grid(w, h);
-        long long unknown = 0;
-        for (int y = 0; y < h; ++y)
+        // The header's size first: a decoder would allocate the whole image of a small file claiming a huge one.
+        if (bytes.size() >= 24 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n", 8) == 0 && bytes.compare(12, 4, "IHDR") == 0)
         {
-            const auto *row = reinterpret_cast<const std::uint32_t *>(data + static_cast<std::ptrdiff_t>(y) * stride);
-            for (int x = 0; x < w; ++x)
+            auto be32 = [&](std::size_t at)
             {
-                // Native-endian 0xAARRGGBB, colour premultiplied by alpha (RGB24: alpha byte unused, opaque).
-                const std::uint32_t px = row[x];
-                const unsigned a = format == CAIRO_FORMAT_ARGB32 ? (px >> 24) & 0xffu : 255u;
-                const double sum = static_cast<double>(((px >> 16) & 0xffu) + ((px >> 8) & 0xffu) + (px & 0xffu));
-                const double grey = a == 0 ? 0.0 : sum / 3.0 * 255.0 / static_cast<double>(a);
-                setPixel(grid, static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x),
-                         std::min(grey, 255.0), a == 255, rule, unknown);
-            }
+                long long v = 0;
+                for (std::size_t k = 0; k < 4; ++k)
+                    v = v * 256 + static_cast<unsigned char>(bytes[at + k]);
+                return v;
+            };
+            checkDimensions(be32(16), be32(20), path, "PNG header");
         }
+        if (!pngDecoder)
+            throw InputError(path,
+                             "PNG images are decoded through cairo, which this program does not link (the "
+                             "fleet command does; or convert the image to PGM)");
+        const GreyImage image = pngDecoder(bytes, path);
+        checkDimensions(image.width, image.height, path, "PNG image");
+        const std::size_t count = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+        if (image.grey.size() != count || image.alpha.size() != count)
+            throw InputError(path, "PNG decoder returned " + std::to_string(image.grey.size()) + " pixels for " +
+                                       std::to_string(image.width) + " x " + std::to_string(image.height));
+        OccupancyGrid grid(image.width, image.height);
+        long long unknown = 0;
+        for (std::size_t i = 0; i < count; ++i)
+            setPixel(grid, i, image.grey[i], image.alpha[i] == 255, rule, unknown);
         if (unknownCells)
             *unknownCells = unknown;
         return grid;
