@@ -108,7 +108,7 @@ namespace fleet
                 f.fail(frame.node, "units",
                        "metres need a metric map (map.file naming a ROS map_server .yaml); " + what +
                            " has no resolution");
-            frame.height = readRosMap(sc.map.file, &frame.info, sc.map.unknown).height();
+            frame.height = readScenarioMap(sc.map, &frame.info).height();
             if (frame.info.originYaw != 0.0)
                 f.fail(frame.node, "units",
                        "map " + sc.map.file + " has origin yaw " + num(frame.info.originYaw) +
@@ -148,7 +148,7 @@ namespace fleet
             if (!m)
                 return;
             MapSource &out = sc.map;
-            f.onlyKeys(m, "map", {"file", "generator", "lorr", "unknown"});
+            f.onlyKeys(m, "map", {"file", "generator", "lorr", "unknown", "cell_size"});
             const YAML::Node file = f.child(m, "file", "map.file", false);
             const YAML::Node gen = f.child(m, "generator", "map.generator", false);
             const YAML::Node lorr = f.child(m, "lorr", "map.lorr", false);
@@ -179,6 +179,20 @@ namespace fleet
                     f.fail(unknown, "map.unknown", "applies to a ROS map_server map (map.file naming a .yaml)");
                 out.unknown = f.choice<UnknownSpace>(
                     unknown, "map.unknown", {{"occupied", UnknownSpace::Occupied}, {"free", UnknownSpace::Free}});
+            }
+            if (const YAML::Node cell = f.child(m, "cell_size", "map.cell_size", false); cell)
+            {
+                if (!file || !isRosMapPath(out.file))
+                    f.fail(cell, "map.cell_size", "applies to a ROS map_server map (map.file naming a .yaml)");
+                out.cellSize = f.number(cell, "map.cell_size", kMinMapResolution, kMaxMapResolution);
+                MapInfo info;
+                readRosMap(out.file, &info, out.unknown);
+                out.cellFactor = cellSizeFactor(out.cellSize, info.resolution);
+                if (out.cellFactor == 0)
+                    f.fail(cell, "map.cell_size",
+                           "planning cells of " + num(out.cellSize) +
+                               " m must be a whole number (at least 1) of the map's " + num(info.resolution) +
+                               " m cells");
             }
         }
 
@@ -498,11 +512,15 @@ namespace fleet
         if (m.lorr || !isRosMapPath(m.file))
             return {};
         MapInfo info;
-        const OccupancyGrid grid = readRosMap(m.file, &info, m.unknown);
+        const OccupancyGrid grid = readScenarioMap(m, &info);
         std::ostringstream out;
-        out << "map " << m.file << ": " << num(info.resolution) << " m/cell, origin (" << num(info.originX) << ", "
-            << num(info.originY) << ") m, " << grid.width() << " x " << grid.height() << " cells; " << info.unknownCells
-            << " unknown cells made " << (m.unknown == UnknownSpace::Free ? "free" : "occupied");
+        out << "map " << m.file << ": " << num(info.resolution) << " m/cell";
+        if (m.cellFactor > 1)
+            out << " (map.cell_size: " << m.cellFactor << " x " << m.cellFactor << " pixels of "
+                << num(info.resolution / m.cellFactor) << " m)";
+        out << ", origin (" << num(info.originX) << ", " << num(info.originY) << ") m, " << grid.width() << " x "
+            << grid.height() << " cells; " << info.unknownCells << " unknown cells made "
+            << (m.unknown == UnknownSpace::Free ? "free" : "occupied");
         if (scenario.units.metres)
             for (const std::string &c : scenario.units.conversions)
                 out << "; " << c;
@@ -510,6 +528,20 @@ namespace fleet
             out << "; lengths in cells: radius " << num(scenario.limits.radius)
                 << " cells = " << num(scenario.limits.radius * info.resolution) << " m";
         return out.str();
+    }
+
+    OccupancyGrid readScenarioMap(const MapSource &map, MapInfo *info)
+    {
+        MapInfo meta;
+        OccupancyGrid grid = readMap(map.file, &meta, map.unknown);
+        if (map.cellFactor > 1)
+        {
+            grid = coarsenGrid(grid, map.cellFactor);
+            meta.resolution = map.cellSize;
+        }
+        if (info)
+            *info = meta;
+        return grid;
     }
 
     Scenario defaultScenario()

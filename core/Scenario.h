@@ -99,7 +99,16 @@ namespace fleet
             task file the task stream. */
         std::shared_ptr<const LorrProblem> lorr;
         UnknownSpace unknown{UnknownSpace::Occupied};  ///< `map.unknown`: a ROS map's unknown cells
+        /** `map.cell_size`: a ROS map planned and simulated in cells of this many metres, each a whole number of
+            the image's pixels (coarsenGrid()); 0 keeps the image's resolution. */
+        double cellSize{0.0};
+        int cellFactor{1};  ///< image pixels per side of a cell (cell_size / resolution)
     };
+
+    /** \brief The scenario's map as the episode uses it: the file read with `map.unknown` and, with
+        `map.cell_size`, coarsened to cells of that size (\e info, if given, then holds the cell size as its
+        resolution). */
+    OccupancyGrid readScenarioMap(const MapSource &map, MapInfo *info = nullptr);
 
     /** \brief The unit of the scenario's lengths and speeds (`units`): cells, or, on a metric (ROS) map, metres,
         converted to cells once when the scenario is read. */

@@ -371,7 +371,7 @@ namespace fleet
             w.spawnZone = wh.spawnZone;
         }
         else
-            w.grid = readMap(scenario.map.file, nullptr, scenario.map.unknown);
+            w.grid = readScenarioMap(scenario.map);
         w.planning = inflate(w.grid, scenario.limits.radius);
         if (w.planning.freeCount() == 0)
             throw InputError(scenario.source + ": limits.radius",

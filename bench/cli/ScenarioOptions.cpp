@@ -47,6 +47,8 @@ namespace fleet
             {
                 if (sc.units.metres)
                     throw InputError("--map", "the scenario's lengths are in metres of its own map (units: metres)");
+                if (sc.map.cellFactor > 1)
+                    throw InputError("--map", "the scenario's map.cell_size coarsens its own map");
                 sc.map.file = map;
                 // Logs, tables and figures name the map that ran: "default-warehouse@room-32-32-4".
                 sc.name += "@" + std::filesystem::path(map).stem().string();

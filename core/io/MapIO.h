@@ -124,6 +124,15 @@ namespace fleet
         ASCII, `.pgm`/`.png` an image alone. */
     OccupancyGrid readMap(const std::string &path, MapInfo *info = nullptr,
                           UnknownSpace unknown = UnknownSpace::Occupied);
+    /** \brief Planning cells of \e factor x \e factor cells of \e fine, counted from the lower-left cell (grid row
+        height - 1, column 0) so that a ROS map's origin stays the lower-left corner of the coarse grid: a coarse
+        cell is blocked when any fine cell in it is blocked, or when it reaches past the top or right edge of
+        \e fine (the part outside is unknown). factor 1 returns \e fine. */
+    OccupancyGrid coarsenGrid(const OccupancyGrid &fine, int factor);
+    /** \brief The fine cells per planning cell of side \e cellSize metres on a map of \e resolution metres per
+        cell: cellSize / resolution when it is a whole number (within 1e-9) from 1 to kMaxMapSide, else 0. */
+    int cellSizeFactor(double cellSize, double resolution);
+
     /** \brief true when \e path names a ROS map YAML (`.yaml`/`.yml`), the one metric format. */
     bool isRosMapPath(const std::string &path);
 }  // namespace fleet

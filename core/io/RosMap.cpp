@@ -274,6 +274,40 @@ namespace fleet
         return grid;
     }
 
+    OccupancyGrid coarsenGrid(const OccupancyGrid &fine, int factor)
+    {
+        if (factor <= 1)
+            return fine;
+        const int w = (fine.width() + factor - 1) / factor;
+        const int h = (fine.height() + factor - 1) / factor;
+        OccupancyGrid coarse(w, h);
+        for (int cy = 0; cy < h; ++cy)
+            for (int cx = 0; cx < w; ++cx)
+            {
+                bool blocked = false;
+                // Coarse row cy counted from the top covers fine rows counted from the bottom.
+                const int fromBottom = (h - 1 - cy) * factor;
+                for (int dy = 0; dy < factor && !blocked; ++dy)
+                    for (int dx = 0; dx < factor && !blocked; ++dx)
+                    {
+                        const int fx = cx * factor + dx;
+                        const int fy = fine.height() - 1 - (fromBottom + dy);
+                        blocked = !fine.inBounds(fx, fy) || fine.blocked(fx, fy);
+                    }
+                coarse.setBlocked(cx, cy, blocked);
+            }
+        return coarse;
+    }
+
+    int cellSizeFactor(double cellSize, double resolution)
+    {
+        const double q = cellSize / resolution;
+        const double k = std::round(q);
+        if (!(k >= 1.0) || std::abs(q - k) > 1e-9 * std::max(1.0, k) || k > kMaxMapSide)
+            return 0;
+        return static_cast<int>(k);
+    }
+
     bool isRosMapPath(const std::string &path)
     {
         auto endsWith = [&](const std::string &s)

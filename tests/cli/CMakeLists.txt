@@ -139,7 +139,7 @@ fleet_cli_case(map_too_large 2 "map of 2000 x 2001 cells is larger than the limi
 
 # Metric ROS maps: lengths in metres converted once and printed; metres on a map without a resolution, a start in
 # an obstacle and --map replacing a metric scenario's map are refused.
-fleet_cli_case(run_metric_ros_map 0 "radius 0.2 m = 4 cells" run data/scenarios/warehouse-room-metric.yaml)
+fleet_cli_case(run_metric_ros_map 0 "radius 0.2 m = 0.4 cells" run data/scenarios/warehouse-room-metric.yaml)
 fleet_cli_case(run_png_ros_map 0 "160 x 100 cells; 300 unknown cells made occupied; lengths in cells: radius 0.4 cells"
     run --map data/ros/warehouse-room-png.yaml --robots 2 --tasks 2 --steps 20)
 set(maps ${PROJECT_SOURCE_DIR}/data)
@@ -153,6 +153,13 @@ fleet_cli_case(start_in_obstacle 2 "start-in-wall.yaml:4: robots.starts[0]: star
 fleet_cli_input(start-between-cells.yaml "robots:\n  starts:\n    - [1.5, 1, 0]\n")
 fleet_cli_case(start_between_cells 2 "start-between-cells.yaml:3: robots.starts[0][0]: expected an integer, got '1.5'"
     run ${in}/start-between-cells.yaml)
+fleet_cli_input(cell-size-fraction.yaml "map: {file: ${maps}/ros/warehouse-room.yaml, cell_size: 0.12}\n")
+fleet_cli_case(cell_size_not_whole_pixels 2
+    "cell-size-fraction.yaml:1: map.cell_size: planning cells of 0.12 m must be a whole number (at least 1) of the map's 0.05 m cells"
+    run ${in}/cell-size-fraction.yaml)
+fleet_cli_input(cell-size-movingai.yaml "map: {file: ${maps}/movingai/maps/empty-8-8.map, cell_size: 1}\n")
+fleet_cli_case(cell_size_needs_ros_map 2 "cell-size-movingai.yaml:1: map.cell_size: applies to a ROS map_server map"
+    run ${in}/cell-size-movingai.yaml)
 fleet_cli_case(metric_scenario_other_map 2 "--map: the scenario's lengths are in metres of its own map"
     run data/scenarios/warehouse-room-metric.yaml --map data/movingai/maps/empty-8-8.map)
 

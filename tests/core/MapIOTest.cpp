@@ -292,3 +292,28 @@ TEST(RosMap, ModesReadPixelsAsMapServerDocumentsThem)
     EXPECT_FALSE(negated.blocked(0, 0));
     EXPECT_TRUE(negated.blocked(1, 0));
 }
+
+TEST(RosMap, CoarseCellsAreBlockedWhenAnyPixelIsAndCountFromTheLowerLeft)
+{
+    // 5 x 5 pixels, one blocked pixel at (4, 0) (top right) and one at (0, 4) (bottom left); factor 2 gives
+    // 3 x 3 cells counted from the bottom-left pixel: column c covers pixels 2c, 2c+1, row r from the bottom
+    // covers pixel rows 4 - 2r, 3 - 2r, and the top row and right column reach past the image (blocked).
+    fleet::OccupancyGrid fine(5, 5);
+    fine.setBlocked(4, 0, true);
+    fine.setBlocked(0, 4, true);
+    const fleet::OccupancyGrid coarse = fleet::coarsenGrid(fine, 2);
+    ASSERT_EQ(coarse.width(), 3);
+    ASSERT_EQ(coarse.height(), 3);
+    const bool expected[3][3] = {{true, true, true},    // grid row 0: pixel rows 0 and -1 (outside)
+                                 {false, false, true},  // pixel rows 1, 2; column 2 reaches pixel column 5
+                                 {true, false, true}};  // pixel rows 3, 4: (0, 4) blocked
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 3; ++x)
+            EXPECT_EQ(coarse.blocked(x, y), expected[y][x]) << x << ", " << y;
+    EXPECT_EQ(fleet::coarsenGrid(fine, 1).cellCount(), 25);
+    EXPECT_EQ(fleet::cellSizeFactor(0.5, 0.05), 10);
+    EXPECT_EQ(fleet::cellSizeFactor(0.15, 0.05), 3);  // 2.9999999999999996 counts as 3
+    EXPECT_EQ(fleet::cellSizeFactor(0.05, 0.05), 1);
+    EXPECT_EQ(fleet::cellSizeFactor(0.12, 0.05), 0);
+    EXPECT_EQ(fleet::cellSizeFactor(0.02, 0.05), 0);
+}

@@ -296,8 +296,18 @@ TEST(Scenario, MetresOnAMetricMapAreConvertedOnce)
     // The shipped metric scenario loads and builds the same way.
     const fleet::Scenario shipped =
         fleet::loadScenario(fleet::test::sourcePath("data/scenarios/warehouse-room-metric.yaml"));
-    EXPECT_NEAR(shipped.limits.radius, 4.0, 1e-12);
-    EXPECT_EQ(fleet::buildWorld(shipped, 1).robotCount(), 4);
+    // map.cell_size 0.5: 10 x 10 pixels per cell, 16 x 10 cells; radius 0.2 m = 0.4 cells.
+    EXPECT_NEAR(shipped.limits.radius, 0.4, 1e-12);
+    EXPECT_NEAR(shipped.limits.deltaMin, 0.8, 1e-12);
+    const fleet::World room = fleet::buildWorld(shipped, 1);
+    EXPECT_EQ(room.robotCount(), 4);
+    EXPECT_EQ(room.grid.width(), 16);
+    EXPECT_EQ(room.grid.height(), 10);
+    // (-0.25, 3.75) m: column floor(0.75 / 0.5) = 1, row from the bottom floor(4.25 / 0.5) = 8, grid row 1.
+    EXPECT_DOUBLE_EQ(shipped.robotStarts[0].x, 1.5);
+    EXPECT_DOUBLE_EQ(shipped.robotStarts[0].y, 1.5);
+    EXPECT_NE(fleet::describeMap(shipped).find("0.5 m/cell (map.cell_size: 10 x 10 pixels of 0.05 m)"),
+              std::string::npos);
 }
 
 TEST(Scenario, MetresNeedAMetricMapAndTheirLengths)
