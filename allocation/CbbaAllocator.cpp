@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "allocation/AllocatorRegistry.h"
 #include "allocation/RouteEvaluation.h"
@@ -34,8 +35,17 @@ namespace fleet
             {
             public:
                 Scorer(const AllocationProblem &p, std::size_t robot, double discountTime)
-                    : p_(p), robot_(robot), discountTime_(discountTime)
+                    : p_(p)
+                    , robot_(robot)
+                    , discountTime_(discountTime)
+                    , releaseFinish_(p.taskCount())
+                    , releaseReward_(p.taskCount())
                 {
+                    for (std::size_t j = 0; j < p.taskCount(); ++j)
+                    {
+                        releaseFinish_[j] = p.task(j).release + p.task(j).duration;
+                        releaseReward_[j] = reward(j, releaseFinish_[j]);
+                    }
                 }
                 /** Time-discounted score of a path, or kNoPath if a task misses its window. */
                 double score(const std::vector<int> &path) const
@@ -56,19 +66,22 @@ namespace fleet
                     }
                     return s;
                 }
-                /** Tabulates \e path (feasible) for the insertion queries. */
-                void prepare(const std::vector<int> &path)
+                /** Tabulates \e path (feasible) for the insertion queries. Entries before \e from are kept: the
+                    caller guarantees that path[0..from) is unchanged since the last call (the same values). */
+                void prepare(const std::vector<int> &path, std::size_t from = 0)
                 {
                     const std::size_t L = path.size();
                     path_ = &path;
                     arrival_.resize(L);
                     finish_.resize(L);
-                    waits_.assign(L + 1, 0.0);  // waits_[k]: waits of tasks 0..k-1
-                    rewardSum_.assign(L + 1, 0.0);
-                    shiftedSum_.assign(L + 1, 0.0);
+                    waits_.resize(L + 1);  // waits_[k]: waits of tasks 0..k-1
+                    rewardSum_.resize(L + 1);
+                    shiftedSum_.resize(L + 1);
                     suffixRoom_.assign(L + 1, std::numeric_limits<double>::infinity());
-                    double t = p_.robotStartTime(robot_);
-                    for (std::size_t k = 0; k < L; ++k)
+                    from = std::min(from, L);
+                    waits_[0] = rewardSum_[0] = shiftedSum_[0] = 0.0;
+                    double t = from == 0 ? p_.robotStartTime(robot_) : finish_[from - 1];
+                    for (std::size_t k = from; k < L; ++k)
                     {
                         const std::size_t j = static_cast<std::size_t>(path[k]);
                         const Task &task = p_.task(j);
@@ -86,6 +99,9 @@ namespace fleet
                         suffixRoom_[k] =
                             std::min(suffixRoom_[k + 1],
                                      p_.task(static_cast<std::size_t>(path[k])).deadline - finish_[k] + waits_[k + 1]);
+                    latestArrival_.resize(L);
+                    for (std::size_t k = 0; k < L; ++k)
+                        latestArrival_[k] = arrival_[k] + (suffixRoom_[k] - waits_[k]);
                 }
                 /** Upper bound on the marginal gain of any insertion of j: its reward at the earliest finish (with
                     the triangle inequality no path reaches j before the direct leg). */
@@ -95,6 +111,13 @@ namespace fleet
                     const Task &task = p_.task(jj);
                     const double leg = p_.metric() ? p_.robotToTask(robot_, jj) : 0.0;
                     return reward(jj, std::max(task.release, p_.robotStartTime(robot_) + leg) + task.duration);
+                }
+                /** True when \e gain, the best insertion of j into the path, is j's reward at r_j + Delta_j with
+                    no task delayed: with the triangle inequality no path does better, and inserting a task after
+                    that position leaves it the best (first) one. */
+                bool unbeatable(std::size_t j, double gain) const
+                {
+                    return gain == releaseReward_[j] && p_.metric();
                 }
                 /** Best marginal gain of inserting j into the prepared path, and where. */
                 std::pair<double, std::size_t> bestInsertion(int j) const
@@ -110,7 +133,15 @@ namespace fleet
                     // that misses the deadline, or its reward cannot beat the best gain, no later one does.
                     const double weight = p_.success(robot_, jj) * task.utility;
                     double latestUseful = task.deadline - task.duration;
-                    for (std::size_t q = 0; q <= L; ++q)
+                    // Inserting j before task q delays it by delta >= r_j + Delta_j - arrival_q: positions whose
+                    // latest arrival is earlier (by more than any rounding) are infeasible. Latest arrivals do not
+                    // decrease along the path, so they are a prefix.
+                    const double earliestFinish = releaseFinish_[jj];
+                    const std::size_t first = static_cast<std::size_t>(
+                        std::lower_bound(latestArrival_.begin(), latestArrival_.end(),
+                                         earliestFinish - kSkipMargin * (1.0 + std::abs(earliestFinish))) -
+                        latestArrival_.begin());
+                    for (std::size_t q = first; q <= L; ++q)
                     {
                         if (q > 0)
                             t = finish_[q - 1];
@@ -120,7 +151,7 @@ namespace fleet
                             std::max(task.release, t + leg(q == 0 ? -1 : path[q - 1], jj)) + task.duration;
                         if (!(finish <= task.deadline) || finish - task.duration > latestUseful)
                             continue;  // late, or its reward alone cannot beat the best gain
-                        double gain = reward(jj, finish);
+                        double gain = finish == releaseFinish_[jj] ? releaseReward_[jj] : reward(jj, finish);
                         if (q < L)
                         {
                             const double delta = finish + leg(j, static_cast<std::size_t>(path[q])) - arrival_[q];
@@ -130,6 +161,8 @@ namespace fleet
                             {
                                 if (delta > suffixRoom_[q] - waits_[q] - kMargin * (1.0 + std::abs(finish)))
                                     continue;  // a later task would miss its window (with a rounding margin)
+                                if (!(waits_[q + 1] < waits_[q] + delta))
+                                    goto scored;  // task q's wait absorbs the delay: nothing later moves
                                 // tasks q..e-1 are delayed: waits_[k + 1] - waits_[q] < delta
                                 const auto end = std::lower_bound(waits_.begin() + static_cast<long>(q) + 1,
                                                                   waits_.end(), waits_[q] + delta);
@@ -142,10 +175,15 @@ namespace fleet
                             if (gain == kNoPath)
                                 continue;
                         }
+                    scored:
                         if (gain > bestGain)
                         {
                             bestGain = gain;
                             where = q;
+                            // No finish precedes r_j + Delta_j and, with the triangle inequality, no insertion
+                            // advances a later task: nothing beats j's reward at that finish.
+                            if (unbeatable(jj, gain))
+                                break;
                             if (gain > 0.0)  // reward(finish) > gain needs finish < now - D ln(gain / (p u))
                                 latestUseful =
                                     std::min(latestUseful, p_.now() - discountTime_ * std::log(gain / weight) +
@@ -157,6 +195,7 @@ namespace fleet
 
             private:
                 static constexpr double kMargin = 1e-9;
+                static constexpr double kSkipMargin = 1e-6;  ///< far above the rounding of a path's times
 
                 double reward(std::size_t j, double finish) const
                 {
@@ -181,7 +220,10 @@ namespace fleet
                 double discountTime_;
                 const std::vector<int> *path_{nullptr};
                 double base_{0.0};
+                /** Per task, the finish when the release binds and its reward (the usual case on loose windows). */
+                std::vector<double> releaseFinish_, releaseReward_;
                 std::vector<double> arrival_, finish_, waits_, rewardSum_, shiftedSum_, suffixRoom_;
+                std::vector<double> latestArrival_;  ///< latest arrival at task k that keeps the path on time
             };
         }  // namespace
 
@@ -247,12 +289,15 @@ namespace fleet
                 touched[i] = 0;
                 std::vector<double> &ceil = ceiling[i];
                 std::vector<char> held(m, 0);
+                std::size_t unchanged = 0;  // path[0..unchanged) as the scorer last saw it
+                // Per task, its best insertion while it stays the best any path can offer (unbeatable()).
+                std::vector<std::optional<std::pair<double, std::size_t>>> kept(m);
                 for (int b : a.bundle)
                     held[static_cast<std::size_t>(b)] = 1;
                 while (maxBundle_ <= 0.0 || a.bundle.size() < static_cast<std::size_t>(maxBundle_))
                 {
                     std::fill(ceil.begin(), ceil.end(), 0.0);
-                    scorers[i].prepare(a.path);
+                    scorers[i].prepare(a.path, unchanged);
                     int pick = -1;
                     double pickBid = 0.0;
                     std::size_t pickPos = 0;
@@ -269,7 +314,11 @@ namespace fleet
                         ceil[j] = bidBound;
                         if (bidBound < seenBid[j])
                             continue;
-                        const auto ins = scorers[i].bestInsertion(static_cast<int>(j));
+                        if (!kept[j])
+                            kept[j] = scorers[i].bestInsertion(static_cast<int>(j));
+                        const auto ins = *kept[j];
+                        if (!scorers[i].unbeatable(j, ins.first))
+                            kept[j].reset();
                         const double bid = std::min(ins.first, cap);
                         ceil[j] = std::max(bid, 0.0);
                         if (!(bid > 0.0))
@@ -286,6 +335,11 @@ namespace fleet
                     a.bundle.push_back(pick);
                     a.bids.push_back(pickBid);
                     a.path.insert(a.path.begin() + static_cast<long>(pickPos), pick);
+                    unchanged = pickPos;
+                    // An unbeatable insertion before the new task keeps its place, finish and zero delay.
+                    for (auto &k : kept)
+                        if (k && k->second >= pickPos)
+                            k.reset();
                     held[static_cast<std::size_t>(pick)] = 1;
                     added = true;
                 }
