@@ -23,7 +23,11 @@ namespace fleet
             of the bundle (non-increasing bids, which keeps the marginal gains diminishing and the iteration
             convergent). The final allocation is scored by the common objective (expected utility).
 
-            Cost: an insertion query is O(log L) per position (prefix sums of the path's rewards and waits); the
+            Cost: an insertion query is O(log L) per position (prefix sums of the path's rewards and waits) and
+            starts at the first position whose latest on-time arrival is not before the task's earliest finish (a
+            binary search: latest arrivals do not decrease along the path); it stops at a position that earns the
+            task's reward at r_j + Delta_j without delaying anything (no insertion does better, and it stays the best
+            while the bundle grows after it); the path tables are re-tabulated only from the insertion point on. The
             bundle step scans tasks by an upper bound on their bid and stops at the first that cannot win; a robot
             whose bundle the consensus left alone and whose bid ceilings outbid nobody skips its bundle phase. None
             of these changes the result. */
