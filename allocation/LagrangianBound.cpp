@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "allocation/TaskSet.h"
 #include "allocation/scoba/PolicySearch.h"
@@ -11,76 +12,132 @@ namespace fleet
 {
     namespace allocation
     {
+        PricedBound::PricedBound(const AllocationProblem &problem, std::vector<double> prices,
+                                 const LagrangianOptions &options)
+            : problem_(problem)
+            , prices_(std::move(prices))
+            , options_(options)
+            , failedAt_(problem.robotCount(), std::numeric_limits<std::size_t>::max())
+        {
+            const std::size_t m = problem.taskCount();
+            for (double lambda : prices_)
+                constant_ += lambda;
+            // robot i's priced utilities: p_ij u'_ij = p_ij u_j - lambda_j, clamped at 0 (a net loss is skipped;
+            // clamping only raises the bound)
+            const std::size_t copies = problem.hasRobotSpecificSuccess() ? problem.robotCount() : 1;
+            for (std::size_t c = 0; c < copies; ++c)
+            {
+                auto priced = std::make_unique<AllocationProblem>(problem);
+                for (std::size_t j = 0; j < m; ++j)
+                {
+                    const double p = problem.success(c, j);
+                    priced->setUtility(j, p > 0.0 ? std::max(0.0, problem.task(j).utility - prices_[j] / p) : 0.0);
+                }
+                search_.push_back(std::make_unique<scoba::PolicySearch>(*priced));
+                priced_.push_back(std::move(priced));
+            }
+        }
+
+        PricedBound::~PricedBound() = default;
+
+        double PricedBound::robot(std::size_t robot, const TaskSet &allowed, std::vector<double> *attempts, bool *exact)
+        {
+            scoba::PolicySearch &search = *search_[search_.size() == 1 ? 0 : robot];
+            TaskSet gaining = allowed;
+            allowed.forEach(
+                [&](std::size_t j)
+                {
+                    if (!(problem_.success(robot, j) * problem_.task(j).utility > prices_[j]))
+                        gaining.reset(j);
+                });
+            const std::size_t count = gaining.count();
+            if (exact)
+                *exact = false;
+            if (count <= options_.exactTasks && count < failedAt_[robot])
+            {
+                search.setStateCap(search.statesSolved() + options_.exactStates);
+                try
+                {
+                    const double value = search.value(robot, gaining);
+                    if (attempts)
+                        *attempts = search.attemptProbabilities(robot, gaining);
+                    if (exact)
+                        *exact = true;
+                    return value;
+                }
+                catch (const scoba::StateCapReached &)
+                {
+                    failedAt_[robot] = count;
+                }
+            }
+            std::vector<double> fractions;
+            const double value = search.rootBound(robot, gaining, fractions);
+            if (attempts)
+                *attempts = std::move(fractions);
+            return value;
+        }
+
         LagrangianResult lagrangianBound(const AllocationProblem &problem, double lowerBound,
                                          const LagrangianOptions &options)
         {
             const std::size_t n = problem.robotCount(), m = problem.taskCount();
             LagrangianResult out;
-            out.prices.assign(m, 0.0);
-            std::vector<double> prices(m, 0.0), share(m), fractions;
-            std::vector<char> exact(n, 1);
+            // cap_j = max_i p_ij u_j over the robots that can be on time for j: the most one attempt earns. At
+            // lambda = cap no robot gains from any task, so L(cap) = sum_j cap_j (every task served, once).
+            std::vector<double> cap(m, 0.0), prices(m, 0.0), share(m), attempts;
+            std::vector<TaskSet> feasible;
             {
-                // Start at u_j (1 - 1/k_j) for a task k_j robots can reach: the price at which k_j robots that
-                // each serve it with certainty stop gaining from it together (0 for a task only one can reach).
+                // Start at cap_j (1 - 1/k_j) for a task k_j robots can reach: the price at which k_j robots that
+                // each attempt it with certainty stop gaining from it together (0 for a task only one can reach).
                 scoba::PolicySearch reach(problem);
                 std::vector<int> reachers(m, 0);
                 for (std::size_t i = 0; i < n; ++i)
                 {
-                    const TaskSet feasible = reach.feasibleFromStart(i);
-                    exact[i] = feasible.count() <= options.exactTasks;
-                    feasible.forEach([&](std::size_t j) { ++reachers[j]; });
+                    feasible.push_back(reach.feasibleFromStart(i));
+                    feasible.back().forEach(
+                        [&](std::size_t j)
+                        {
+                            ++reachers[j];
+                            cap[j] = std::max(cap[j], problem.success(i, j) * problem.task(j).utility);
+                        });
                 }
                 for (std::size_t j = 0; j < m; ++j)
                     if (reachers[j] > 1)
-                        prices[j] = problem.task(j).utility * (1.0 - 1.0 / reachers[j]);
+                        prices[j] = cap[j] * (1.0 - 1.0 / reachers[j]);
             }
-            TaskSet all(m);
+            out.prices = cap;
+            out.bound = 0.0;
             for (std::size_t j = 0; j < m; ++j)
-                all.set(j);
-            out.bound = std::numeric_limits<double>::infinity();
-            double alpha = 1.0;
+                out.bound += cap[j];
+            double alpha = 1.0, best = std::numeric_limits<double>::infinity();
             int stale = 0;
-            AllocationProblem priced = problem;  // every utility is reset from the prices at each step
             for (int step = 0; step < options.iterations; ++step)
             {
                 if (step > 0 && std::chrono::steady_clock::now() > options.deadline)
                     break;
-                double value = 0.0;
-                for (std::size_t j = 0; j < m; ++j)
-                {
-                    priced.setUtility(j, std::max(0.0, problem.task(j).utility - prices[j]));
-                    value += prices[j];
-                }
+                if (out.bound - lowerBound <= 1e-9 * (1.0 + std::abs(lowerBound)))
+                    break;  // it meets a known allocation: no smaller bound exists
+                PricedBound priced(problem, prices, options);
+                double value = priced.constant();
                 std::fill(share.begin(), share.end(), 0.0);
-                scoba::PolicySearch search(priced);
                 out.exactRobots = 0;
                 for (std::size_t i = 0; i < n; ++i)
                 {
-                    if (exact[i])
-                    {
-                        search.setStateCap(search.statesSolved() + options.exactStates);
-                        try
-                        {
-                            value += search.value(i, all);
-                            // the subgradient direction: tasks on the policy's branches, at their success rate
-                            search.used(i, all).forEach([&](std::size_t j) { share[j] += problem.success(i, j); });
-                            ++out.exactRobots;
-                            continue;
-                        }
-                        catch (const scoba::StateCapReached &)
-                        {
-                            exact[i] = 0;
-                        }
-                    }
-                    value += search.rootBound(i, all, fractions);
+                    bool exact = false;
+                    value += priced.robot(i, feasible[i], &attempts, &exact);
+                    out.exactRobots += exact ? 1 : 0;
                     for (std::size_t j = 0; j < m; ++j)
-                        share[j] += fractions[j] * problem.success(i, j);
+                        share[j] += attempts[j];
                 }
                 ++out.iterations;
                 if (value < out.bound)
                 {
                     out.bound = value;
                     out.prices = prices;
+                }
+                if (value < best)
+                {
+                    best = value;
                     stale = 0;
                 }
                 else if (++stale >= 3)
@@ -88,28 +145,23 @@ namespace fleet
                     alpha /= 2.0;
                     stale = 0;
                 }
-                const double gap = value - lowerBound;
-                if (gap <= 1e-9 * (1.0 + std::abs(lowerBound)))
-                    break;  // it meets a known allocation: no smaller bound exists
-                // dL/dlambda_j = 1 - sum_i P(i serves j), estimated by the shares; projected onto [0, u_j].
+                // dL/dlambda_j = 1 - sum_i P(i attempts j on time); projected onto [0, cap_j]. Polyak step towards
+                // the known allocation.
                 double norm = 0.0;
                 std::vector<double> direction(m);
                 for (std::size_t j = 0; j < m; ++j)
                 {
                     direction[j] = 1.0 - share[j];
-                    if ((prices[j] <= 0.0 && direction[j] > 0.0) ||
-                        (prices[j] >= problem.task(j).utility && direction[j] < 0.0))
+                    if ((prices[j] <= 0.0 && direction[j] > 0.0) || (prices[j] >= cap[j] && direction[j] < 0.0))
                         direction[j] = 0.0;
                     norm += direction[j] * direction[j];
                 }
-                if (!(norm > 0.0))
+                const double length = norm > 0.0 ? alpha * std::max(0.0, value - lowerBound) / norm : 0.0;
+                if (!(length > 0.0))
                     break;
-                const double length = alpha * gap / norm;
                 for (std::size_t j = 0; j < m; ++j)
-                    prices[j] = std::min(problem.task(j).utility, std::max(0.0, prices[j] - length * direction[j]));
+                    prices[j] = std::min(cap[j], std::max(0.0, prices[j] - length * direction[j]));
             }
-            if (out.iterations == 0)
-                out.bound = std::numeric_limits<double>::infinity();
             return out;
         }
 

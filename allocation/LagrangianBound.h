@@ -3,15 +3,22 @@
 
 #include <chrono>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "allocation/AllocationProblem.h"
 #include "allocation/Allocator.h"
+#include "allocation/TaskSet.h"
 
 namespace fleet
 {
     namespace allocation
     {
+        namespace scoba
+        {
+            class PolicySearch;
+        }
+
         /** \brief Settings of lagrangianBound(). */
         struct LagrangianOptions
         {
@@ -25,6 +32,39 @@ namespace fleet
             std::chrono::steady_clock::time_point deadline{std::chrono::steady_clock::time_point::max()};
         };
 
+        /** \brief The priced single-robot problems of one price vector lambda (lagrangianBound()): robot i earns
+            p_ij u_j - lambda_j per on-time attempt of task j (clamped at 0), and L(lambda) = sum_j lambda_j + sum_i
+            max_pi_i E_pi_i[its priced earnings] bounds the expected utility of every allocation. A sub-problem's
+            bound is its exact optimum (scoba::PolicySearch over the tasks with a positive priced gain, when at
+            most exactTasks and within exactStates states) or, beyond that, the admissible capacity bound of the
+            search; restricted to an allowed set it bounds every allocation that gives robot i only tasks of it. */
+        class PricedBound
+        {
+        public:
+            PricedBound(const AllocationProblem &problem, std::vector<double> prices, const LagrangianOptions &options);
+            ~PricedBound();
+            /** \brief sum_j lambda_j. */
+            double constant() const
+            {
+                return constant_;
+            }
+            /** \brief Upper bound on robot \e robot's priced optimum over \e allowed; \e attempts (if given) gets
+                its policy's on-time attempt probability per task (the capacity bound's fractions when not exact),
+                the subgradient. Sets \e exact to whether the value is the priced optimum. */
+            double robot(std::size_t robot, const TaskSet &allowed, std::vector<double> *attempts = nullptr,
+                         bool *exact = nullptr);
+
+        private:
+            const AllocationProblem &problem_;
+            std::vector<double> prices_;
+            LagrangianOptions options_;
+            double constant_{0.0};
+            /** One priced problem and search, or one per robot when p_ij depends on the robot. */
+            std::vector<std::unique_ptr<AllocationProblem>> priced_;
+            std::vector<std::unique_ptr<scoba::PolicySearch>> search_;
+            std::vector<std::size_t> failedAt_;  ///< per robot: the task count at which its exact solve hit the cap
+        };
+
         struct LagrangianResult
         {
             double bound{0.0};           ///< the smallest L(lambda) found: >= the expected utility of any allocation
@@ -34,19 +74,21 @@ namespace fleet
         };
 
         /** \brief Upper bound on the expected utility of every allocation of \e problem, by Lagrangian relaxation of
-            "a task counts once" with task prices lambda_j in [0, u_j]:
+            "a task is attempted by at most one robot" with task prices lambda_j in [0, cap_j], cap_j = max_i p_ij
+            u_j over the robots that can be on time for j. With A_ij the probability that robot i attempts j on time
+            (success then comes with probability p_ij, independently), E[U] = sum_ij p_ij u_j A_ij and sum_i A_ij
+            <= 1, so for lambda >= 0
 
-            E[U] = sum_j u_j P(some robot serves j) <= sum_j u_j min(1, sum_i P(i serves j))
-                 <= sum_j [lambda_j + (u_j - lambda_j) sum_i P(i serves j)],
+            E[U] <= sum_j lambda_j + sum_i max_pi_i E_pi_i[sum of (p_ij u_j - lambda_j) over its on-time attempts]
+                  = L(lambda),
 
-            (min(1, a) <= theta + (1 - theta) a for theta in [0, 1]), so E[U] <= L(lambda) = sum_j lambda_j +
-            sum_i max_pi_i E_pi_i[sum of (u_j - lambda_j) over the tasks robot i serves]: each robot's single-robot
-            policy problem with utilities u_j - lambda_j, solved exactly (scoba::PolicySearch, for robots with at
-            most options.exactTasks reachable tasks, within options.exactStates) or bounded from above by its admissible
-           capacity bound. Every lambda gives a bound; subgradient steps (Polyak step towards \e lowerBound, the value
-           of a known allocation, halved after three steps without progress) search for a small one and stop once it
-           meets \e lowerBound. With lambda = 0 and tasks that no two robots can serve it is the optimum itself.
-           Deterministic. */
+            each robot's single-robot policy problem against the prices (PricedBound). L(cap) = sum_j cap_j: every
+            reachable task served once by its best robot. Every lambda gives a bound; from u-weighted start prices,
+            projected subgradient steps (dL/dlambda_j = 1 - sum_i A_ij, the exact policies' attempt probabilities or
+            the capacity bound's fractions; Polyak step towards \e lowerBound, the value of a known allocation,
+            halved after three steps without progress) search for a small one and stop once it meets \e
+            lowerBound. With lambda = 0 and tasks that no two robots can serve it is the optimum itself.
+            Deterministic. */
         LagrangianResult lagrangianBound(const AllocationProblem &problem, double lowerBound,
                                          const LagrangianOptions &options = LagrangianOptions());
 

@@ -430,6 +430,35 @@ namespace fleet
                 return out;
             }
 
+            std::vector<double> PolicySearch::attemptProbabilities(std::size_t robot, const TaskSet &allowed)
+            {
+                // Probability mass pushed forward through the policy's states; every step removes a task from the
+                // remaining set, so states taken by decreasing set size come after all their predecessors.
+                std::vector<double> out(problem_.taskCount(), 0.0);
+                std::vector<std::unordered_map<Key, double, KeyHash>> layers(problem_.taskCount() + 1);
+                const Key root = rootKey(robot, allowed);
+                layers[root.remaining.count()].emplace(root, 1.0);
+                for (std::size_t size = layers.size(); size-- > 0;)
+                    for (const auto &state : layers[size])
+                    {
+                        const int act = solve(state.first, robot, kExact).action;
+                        if (act < 0)
+                            continue;
+                        const std::size_t j = static_cast<std::size_t>(act);
+                        for (const Outcome &o : outcomes(state.first, robot, j))
+                        {
+                            const double mass = state.second * o.probability;
+                            if (!(mass > 0.0))
+                                continue;
+                            if (o.onTime)
+                                out[j] += mass;
+                            const Key next = successor(state.first, robot, j, o.freeAt);
+                            layers[next.remaining.count()][next] += mass;
+                        }
+                    }
+                return out;
+            }
+
             std::vector<int> PolicySearch::nominalRoute(std::size_t robot, const TaskSet &allowed)
             {
                 std::vector<int> route;

@@ -74,6 +74,9 @@ namespace fleet
                 double rootBound(std::size_t robot, const TaskSet &allowed, std::vector<double> &fractions);
                 /** \brief USED(pi): tasks attempted on the branches of positive probability of the optimal policy. */
                 TaskSet used(std::size_t robot, const TaskSet &allowed);
+                /** \brief Per task index, the probability that the optimal policy attempts it on time (the
+                    expected number of on-time attempts; 0 for the tasks it never attempts). */
+                std::vector<double> attemptProbabilities(std::size_t robot, const TaskSet &allowed);
                 /** \brief The policy as a tree (shared sub-policies are written once), at most \e maxNodes nodes. */
                 PolicyTree tree(std::size_t robot, const TaskSet &allowed, std::size_t maxNodes);
                 /** \brief The task indices of the nominal branch: nominal travel, success where p > 0. */

@@ -9,6 +9,7 @@
 #include "allocation/InstanceGenerator.h"
 #include "allocation/LagrangianBound.h"
 #include "allocation/RouteEvaluation.h"
+#include "allocation/scoba/PolicySearch.h"
 #include "tests/allocation/TestInstances.h"
 
 using namespace fleet;
@@ -30,7 +31,8 @@ TEST(LagrangianBound, IsAtLeastTheBruteForceOptimumInEveryModel)
             {
                 const LagrangianResult r = lagrangianBound(problem, lower);
                 EXPECT_GE(r.bound, optimum - 1e-9) << "instance " << k << " model " << static_cast<int>(model);
-                EXPECT_GE(r.iterations, 1);
+                // a step runs unless L(cap), every reachable task served once by its best robot, meets it
+                EXPECT_TRUE(r.iterations >= 1 || r.bound <= lower + 1e-9 * (1.0 + lower));
                 for (std::size_t j = 0; j < problem.taskCount(); ++j)
                 {
                     EXPECT_GE(r.prices[j], 0.0);
@@ -94,4 +96,54 @@ TEST(LagrangianBound, GapBoundOfAResultCoversItsDistanceToTheOptimum)
         EXPECT_GE(nothing.gapBound, optimum - 1e-9);
         EXPECT_GE(nothing.upperBound, optimum - 1e-9);
     }
+}
+
+TEST(LagrangianBound, IsAtMostEveryTaskServedOnceByItsBestRobot)
+{
+    // L(cap) = sum_j max_i p_ij u_j (over the robots that can be on time) is one of the bounds it takes the
+    // smallest of; the sum over every task and robot, from the test instance itself, is above it.
+    std::mt19937_64 rng(1504);
+    for (Model model : {Model::Deterministic, Model::FailureReveal, Model::DiscreteTravel, Model::RobotSpecific})
+        for (int k = 0; k < 30; ++k)
+        {
+            const auto in = test::randomInstance(rng, std::uniform_int_distribution<int>(1, 3)(rng),
+                                                 std::uniform_int_distribution<int>(1, 6)(rng), model);
+            double everyTask = 0.0;
+            for (std::size_t j = 0; j < in.tasks.size(); ++j)
+            {
+                double best = 0.0;
+                for (std::size_t i = 0; i < in.robots.size(); ++i)
+                    best = std::max(best, in.p[i][j] * in.tasks[j].utility);
+                everyTask += best;
+            }
+            const AllocationProblem problem = test::toProblem(in);
+            EXPECT_LE(lagrangianBound(problem, 0.0).bound, everyTask + 1e-9) << "instance " << k;
+        }
+}
+
+TEST(LagrangianBound, PolicyAttemptProbabilitiesReproduceItsValue)
+{
+    // E[U] of a robot's policy = sum_j p_ij u_j P(j attempted on time): the forward pass of the probabilities
+    // against the backward expectimax values.
+    std::mt19937_64 rng(1505);
+    for (Model model : {Model::Deterministic, Model::FailureReveal, Model::DiscreteTravel, Model::RobotSpecific})
+        for (int k = 0; k < 30; ++k)
+        {
+            const auto in = test::randomInstance(rng, 2, std::uniform_int_distribution<int>(1, 7)(rng), model);
+            const AllocationProblem problem = test::toProblem(in);
+            scoba::PolicySearch search(problem);
+            for (std::size_t i = 0; i < problem.robotCount(); ++i)
+            {
+                const TaskSet all = search.feasibleFromStart(i);
+                const std::vector<double> attempts = search.attemptProbabilities(i, all);
+                double value = 0.0;
+                for (std::size_t j = 0; j < problem.taskCount(); ++j)
+                {
+                    EXPECT_GE(attempts[j], 0.0);
+                    EXPECT_LE(attempts[j], 1.0 + 1e-12);
+                    value += problem.success(i, j) * problem.task(j).utility * attempts[j];
+                }
+                EXPECT_NEAR(value, search.value(i, all), 1e-9 * (1.0 + value)) << "instance " << k;
+            }
+        }
 }
