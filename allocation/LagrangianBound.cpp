@@ -22,16 +22,21 @@ namespace fleet
             const std::size_t m = problem.taskCount();
             for (double lambda : prices_)
                 constant_ += lambda;
-            // robot i's priced utilities: p_ij u'_ij = p_ij u_j - lambda_j, clamped at 0 (a net loss is skipped;
-            // clamping only raises the bound)
+            // Robot i's priced utilities: p_ij u'_ij = p_ij u_j - lambda_j, clamped from below (raising a utility
+            // only raises the bound). With deterministic travel and the triangle inequality, skipping a task never
+            // makes a later one later, so a net loss is clamped at 0 and left out. Otherwise a policy may attempt
+            // a task at a loss on its way (two legs with independent travel times can be on time more often than
+            // one): such tasks keep a tiny positive utility, so that they stay actions of the exact priced search.
+            waypoints_ = !(problem.model().isDeterministic() && problem.metric());
             const std::size_t copies = problem.hasRobotSpecificSuccess() ? problem.robotCount() : 1;
             for (std::size_t c = 0; c < copies; ++c)
             {
                 auto priced = std::make_unique<AllocationProblem>(problem);
                 for (std::size_t j = 0; j < m; ++j)
                 {
-                    const double p = problem.success(c, j);
-                    priced->setUtility(j, p > 0.0 ? std::max(0.0, problem.task(j).utility - prices_[j] / p) : 0.0);
+                    const double p = problem.success(c, j), u = problem.task(j).utility;
+                    const double floor = waypoints_ ? kWaypointUtility * u : 0.0;
+                    priced->setUtility(j, p > 0.0 ? std::max(floor, u - prices_[j] / p) : 0.0);
                 }
                 search_.push_back(std::make_unique<scoba::PolicySearch>(*priced));
                 priced_.push_back(std::move(priced));
@@ -50,7 +55,9 @@ namespace fleet
                     if (!(problem_.success(robot, j) * problem_.task(j).utility > prices_[j]))
                         gaining.reset(j);
                 });
-            const std::size_t count = gaining.count();
+            // the exact search's tasks: the gaining ones, or every allowed one when a loss may pay on the way
+            const TaskSet &actions = waypoints_ ? allowed : gaining;
+            const std::size_t count = actions.count();
             if (exact)
                 *exact = false;
             if (count <= options_.exactTasks && count < failedAt_[robot])
@@ -58,9 +65,9 @@ namespace fleet
                 search.setStateCap(search.statesSolved() + options_.exactStates);
                 try
                 {
-                    const double value = search.value(robot, gaining);
+                    const double value = search.value(robot, actions);
                     if (attempts)
-                        *attempts = search.attemptProbabilities(robot, gaining);
+                        *attempts = search.attemptProbabilities(robot, actions);
                     if (exact)
                         *exact = true;
                     return value;
@@ -70,6 +77,7 @@ namespace fleet
                     failedAt_[robot] = count;
                 }
             }
+            // The capacity bound over the gaining tasks: tasks attempted at a loss only use up capacity.
             std::vector<double> fractions;
             const double value = search.rootBound(robot, gaining, fractions);
             if (attempts)

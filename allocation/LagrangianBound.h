@@ -63,6 +63,8 @@ namespace fleet
             std::vector<std::unique_ptr<AllocationProblem>> priced_;
             std::vector<std::unique_ptr<scoba::PolicySearch>> search_;
             std::vector<std::size_t> failedAt_;  ///< per robot: the task count at which its exact solve hit the cap
+            bool waypoints_{false};  ///< a task attempted at a loss may raise a later task's on-time probability
+            static constexpr double kWaypointUtility = 1e-9;  ///< relative utility of such a task
         };
 
         struct LagrangianResult

@@ -9,6 +9,7 @@
 
 #include "allocation/AllocatorRegistry.h"
 #include "allocation/CbbaAllocator.h"
+#include "allocation/LagrangianBound.h"
 #include "allocation/RouteEvaluation.h"
 #include "allocation/TaskSet.h"
 #include "allocation/scoba/PolicySearch.h"
@@ -26,7 +27,9 @@ namespace fleet
                 std::vector<double> values;
                 std::vector<TaskSet> used;
                 double total{0.0};
-                std::size_t conflicts{0};  ///< tasks on two or more USED sets (tie-break only)
+                std::size_t conflicts{0};    ///< tasks on two or more USED sets (tie-break only)
+                std::vector<double> priced;  ///< per robot, the Lagrangian bound of its priced problem over allowed
+                double pricedTotal{std::numeric_limits<double>::infinity()};  ///< sum_j lambda_j + sum of priced
                 std::size_t serial{0};
             };
 
@@ -381,6 +384,10 @@ namespace fleet
             declareParam<bool>(
                 "strong_branching", [this](bool v) { strongBranching_ = v; }, [this] { return strongBranching_; },
                 "0,1");
+            // 1 = the Lagrangian upper bound certifies an incumbent that meets it, closes the conflict-search nodes
+            // whose bound cannot beat the incumbent and bounds the gap; 0 = the conflict search alone
+            declareParam<bool>(
+                "lagrangian_bound", [this](bool v) { lagrangian_ = v; }, [this] { return lagrangian_; }, "0,1");
             // 1 = return each robot's policy tree
             declareParam<bool>(
                 "policy_tree", [this](bool v) { setPolicyTrees(v); }, [this] { return policyTrees_; }, "0,1");
@@ -402,13 +409,32 @@ namespace fleet
             if (timeBudget_ > 0.0)  // CBBA's rounds get half of it at most
                 cbbaAllocator.setDeadline(clockStart + (deadline - clockStart) / 2);
             const AllocationResult cbba = cbbaAllocator.allocate(problem);
+            // The Lagrangian upper bound towards CBBA's value: the gap of every answer, the pruning bound of the
+            // conflict search, and a certificate for CBBA's plan when it meets it.
+            LagrangianOptions lagrangian;
+            if (timeBudget_ > 0.0)
+                lagrangian.deadline = deadline;
+            LagrangianResult bound;
+            bound.bound = std::numeric_limits<double>::infinity();
+            if (lagrangian_)
+                bound = lagrangianBound(problem, cbba.expectedUtility, lagrangian);
+            if (!policyTrees_ && cbba.expectedUtility >= bound.bound - 1e-9 * (1.0 + std::abs(bound.bound)))
+            {
+                AllocationResult plan = cbba;
+                plan.solver = name();
+                plan.certified = true;
+                plan.note = "CBBA warm-start plan meets the Lagrangian upper bound: optimal";
+                attachGapBound(plan, bound.bound);
+                plan.runtimeSeconds = elapsed();
+                return plan;
+            }
             scoba::PolicySearch search(problem);  // one memo per planning epoch, fresh every call (defect 10)
             if (timeBudget_ > 0.0)
                 search.setDeadline(deadline);
             AllocationResult result;
             try
             {
-                result = solveEpoch(problem, cbba, search);
+                result = solveEpoch(problem, cbba, search, bound, lagrangian);
             }
             catch (const scoba::StateCapReached &)
             {
@@ -421,13 +447,16 @@ namespace fleet
                                               "SCoBA allocation was known: CBBA warm-start plan");
             }
             result = atLeastWarmStart(std::move(result), cbba);
+            if (lagrangian_)
+                attachGapBound(result, bound.bound);
             result.lowLevelStates = search.statesSolved();
             result.runtimeSeconds = elapsed();
             return result;
         }
 
         AllocationResult ScobaAllocator::solveEpoch(const AllocationProblem &problem, const AllocationResult &cbba,
-                                                    scoba::PolicySearch &search)
+                                                    scoba::PolicySearch &search, const LagrangianResult &bound,
+                                                    const LagrangianOptions &lagrangian)
         {
             const auto clockStart = std::chrono::steady_clock::now();
             auto elapsed = [&]
@@ -442,6 +471,21 @@ namespace fleet
             const bool restricted =
                 solveRoot(*root, problem, search, cbbaRoutes, rootStateBudget_, restrictedStateBudget_, stateCap_);
             root->conflicts = countConflicts(*root, m);
+            // Lagrangian pruning: a node's priced bound (sum_j lambda_j plus each robot's priced optimum within its
+            // allowed set) bounds every allocation of its subtree; a node whose bound cannot beat the incumbent is
+            // closed. Its robots' priced values change only where the allowed sets do.
+            std::unique_ptr<PricedBound> priced;
+            if (lagrangian_ && !restricted)
+            {
+                priced = std::make_unique<PricedBound>(problem, bound.prices, lagrangian);
+                root->priced.resize(n);
+                root->pricedTotal = priced->constant();
+                for (std::size_t i = 0; i < n; ++i)
+                {
+                    root->priced[i] = priced->robot(i, root->allowed[i]);
+                    root->pricedTotal += root->priced[i];
+                }
+            }
             std::unordered_set<std::vector<TaskSet>, AllowedHash> generated;
             generated.insert(root->allowed);
             open.push(root.get());
@@ -463,14 +507,21 @@ namespace fleet
             if (!restricted)
                 offer(routeNode(cbbaRoutes, m, search));
             SearchNode final;
-            std::size_t expanded = 0;
+            std::size_t expanded = 0, pruned = 0;
             double poppedBound = incumbent.total;  // value of the node being expanded
             Conflict conflict;
             try
             {
                 while (true)
                 {
-                    if (open.empty() || open.top()->total <= incumbent.total + 1e-9 * (1.0 + std::abs(incumbent.total)))
+                    const double tolerance = 1e-9 * (1.0 + std::abs(incumbent.total));
+                    if (incumbent.total >= bound.bound - tolerance)
+                    {
+                        final = incumbent;  // it meets the Lagrangian bound of every allocation
+                        result.certified = true;
+                        break;
+                    }
+                    if (open.empty() || open.top()->total <= incumbent.total + tolerance)
                     {
                         final = incumbent;  // no open node can do better
                         result.certified = !restricted;
@@ -478,6 +529,8 @@ namespace fleet
                     }
                     const SearchNode *best = open.top();
                     open.pop();
+                    if (best->pricedTotal <= incumbent.total + tolerance)
+                        continue;  // closed: its subtree cannot beat the incumbent
                     poppedBound = best->total;
                     if (!findConflict(*best, m, conflict))
                     {
@@ -522,11 +575,25 @@ namespace fleet
                             continue;  // reached before through another branching order
                         for (std::size_t i : conflict.robots)
                             if (i != keeper)
+                            {
                                 replan(*child, i, search);
+                                if (priced)
+                                {
+                                    child->pricedTotal -= child->priced[i];
+                                    child->priced[i] = priced->robot(i, child->allowed[i]);
+                                    child->pricedTotal += child->priced[i];
+                                }
+                            }
                         child->total = sum(child->values);
                         child->conflicts = countConflicts(*child, m);
                         if (child->conflicts == 0)
                             offer(*child);
+                        if (std::min(child->total, child->pricedTotal) <=
+                            incumbent.total + 1e-9 * (1.0 + std::abs(incumbent.total)))
+                        {
+                            ++pruned;
+                            continue;  // closed at creation
+                        }
                         open.push(child.get());
                         nodes.push_back(std::move(child));
                     }
@@ -545,13 +612,17 @@ namespace fleet
 
             if (restricted)
             {
-                result.gapBound = 0.0;
+                result.gapBound = 0.0;  // the restricted search's own bound covers its candidate sets only
                 result.note = "exact root policies need more than root_state_budget (" +
                               std::to_string(rootStateBudget_) +
-                              ") states: search restricted to the tasks insertable into each robot's CBBA route, "
-                              "not certified, gap unknown" +
+                              ") states: search restricted to the tasks insertable into each robot's CBBA route, " +
+                              (result.certified ? "optimal: the allocation meets the Lagrangian upper bound"
+                                                : "not certified, gap from the Lagrangian bound only") +
                               (result.note.empty() ? "" : "; " + result.note);
             }
+            if (pruned > 0)
+                result.note += (result.note.empty() ? "" : "; ") + std::to_string(pruned) +
+                               " conflict-search nodes closed by the Lagrangian bound";
             for (std::size_t i = 0; i < n; ++i)
             {
                 RobotAssignment a;

@@ -13,6 +13,8 @@ namespace fleet
         {
             class PolicySearch;
         }
+        struct LagrangianResult;
+        struct LagrangianOptions;
 
         /** \brief SCoBA (Choudhury et al., RSS 2020), as specified in docs/scoba.md §3-§4 for the warehouse
             model of paper §III-A: per robot an exact expectimax policy tree (scoba::PolicySearch), and across robots
@@ -77,7 +79,8 @@ namespace fleet
 
         private:
             AllocationResult solveEpoch(const AllocationProblem &problem, const AllocationResult &cbba,
-                                        scoba::PolicySearch &search);
+                                        scoba::PolicySearch &search, const LagrangianResult &bound,
+                                        const LagrangianOptions &lagrangian);
 
             std::size_t nodeBudget_{2000};
             std::size_t stateCap_{60000};
@@ -87,6 +90,7 @@ namespace fleet
             double timeBudget_{0.0};  ///< seconds, 0 = none
             bool policyTrees_{false};
             bool strongBranching_{true};
+            bool lagrangian_{true};
             std::size_t treeNodeCap_{10000};
         };
     }  // namespace allocation

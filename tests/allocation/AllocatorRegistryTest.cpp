@@ -57,6 +57,7 @@ namespace
             {"scoba", "restricted_state_budget", "int", {"0", "3", "20000"}, {"-1", "2.5"}},
             {"scoba", "time_budget", "double", {"0", "0.5", "3600"}, {"-0.1", "nan", "1e7", "0.5s"}},
             {"scoba", "strong_branching", "bool", {"0", "1", "true", "false"}, {"2", "yes", "-1", "on"}},
+            {"scoba", "lagrangian_bound", "bool", {"0", "1", "true", "false"}, {"2", "yes", "-1", "on"}},
             {"scoba", "policy_tree", "bool", {"1", "0"}, {"maybe", "10"}},
             {"scoba", "tree_node_cap", "int", {"0", "10000"}, {"-1", "1.5"}},
         };

@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "allocation/CbbaAllocator.h"
 #include "allocation/ExactAllocator.h"
 #include "allocation/InstanceGenerator.h"
 #include "allocation/LagrangianBound.h"
@@ -18,19 +19,29 @@ using test::Model;
 
 TEST(LagrangianBound, IsAtLeastTheBruteForceOptimumInEveryModel)
 {
-    std::mt19937_64 rng(1501);
-    for (Model model : {Model::Deterministic, Model::FailureReveal, Model::DiscreteTravel, Model::RobotSpecific})
-        for (int k = 0; k < 60; ++k)
+    // With uncertain travel a task attempted at a loss can make a later one more likely on time (two legs with
+    // independent times): the streams below hold such instances, which a bound that left those tasks out misses.
+    const std::vector<std::pair<Model, std::uint64_t>> streams{{Model::Deterministic, 101},
+                                                               {Model::FailureReveal, 202},
+                                                               {Model::DiscreteTravel, 303},
+                                                               {Model::RobotSpecific, 404}};
+    for (const auto &stream : streams)
+    {
+        std::mt19937_64 rng(stream.second);
+        for (int k = 0; k < 1000; ++k)
         {
             const int robots = std::uniform_int_distribution<int>(1, 3)(rng);
-            const auto in = test::randomInstance(rng, robots, std::uniform_int_distribution<int>(1, 6)(rng), model);
+            const int tasks = std::uniform_int_distribution<int>(1, robots == 3 ? 6 : 7)(rng);
+            const auto in = test::randomInstance(rng, robots, tasks, stream.first);
             const AllocationProblem problem = test::toProblem(in);
             const double optimum = test::brutePartitionValue(in);
-            // towards the optimum itself (the subgradient steps run) and towards 0 (large steps)
-            for (double lower : {optimum, 0.0})
+            CbbaAllocator cbba;
+            // towards the optimum itself, towards an allocation's value (the subgradient steps run) and towards
+            // 0 (large steps)
+            for (double lower : {optimum, cbba.allocate(problem).expectedUtility, 0.0})
             {
                 const LagrangianResult r = lagrangianBound(problem, lower);
-                EXPECT_GE(r.bound, optimum - 1e-9) << "instance " << k << " model " << static_cast<int>(model);
+                ASSERT_GE(r.bound, optimum - 1e-9) << "instance " << k << " seed " << stream.second;
                 // a step runs unless L(cap), every reachable task served once by its best robot, meets it
                 EXPECT_TRUE(r.iterations >= 1 || r.bound <= lower + 1e-9 * (1.0 + lower));
                 for (std::size_t j = 0; j < problem.taskCount(); ++j)
@@ -40,6 +51,7 @@ TEST(LagrangianBound, IsAtLeastTheBruteForceOptimumInEveryModel)
                 }
             }
         }
+    }
 }
 
 TEST(LagrangianBound, IsAtLeastTheExactOptimumOnTheMixedFamily)

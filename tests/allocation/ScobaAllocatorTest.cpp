@@ -107,6 +107,21 @@ namespace
             const double oracle = test::brutePartitionValue(in);
             ASSERT_NEAR(r.expectedUtility, oracle, 1e-9) << "instance " << k << " seed " << seed;
             ASSERT_TRUE(r.certified);
+            // the Lagrangian bound is reported and never below the optimum
+            EXPECT_GE(r.upperBound, oracle - 1e-9) << "instance " << k << " seed " << seed;
+            EXPECT_EQ(r.gapBound, 0.0);
+            if (k % 4 == 0)
+            {
+                // Lagrangian pruning (and CBBA's plan certified by the bound, without trees) never changes the
+                // value of the exact answer: the search alone, and without policy trees, both equal the oracle.
+                ScobaAllocator alone, noTrees;
+                fleet::applyParam(alone.params(), "lagrangian_bound", "0", "test", "scoba");
+                const AllocationResult a = alone.allocate(problem), b = noTrees.allocate(problem);
+                EXPECT_TRUE(a.certified && b.certified) << "instance " << k << " seed " << seed;
+                EXPECT_NEAR(a.expectedUtility, oracle, 1e-9) << "instance " << k << " seed " << seed;
+                EXPECT_NEAR(b.expectedUtility, oracle, 1e-9) << "instance " << k << " seed " << seed;
+                expectConflictFree(problem, b);
+            }
             double sum = 0.0;
             for (const auto &a : r.assignments)
                 sum += a.expectedUtility;
@@ -317,6 +332,7 @@ TEST(ScobaAllocator, Defect7ExhaustedBudgetIsConflictFreeAndFlagged)
     ScobaAllocator a;
     a.setNodeBudget(0);
     a.setPolicyTrees(true);
+    fleet::applyParam(a.params(), "lagrangian_bound", "0", "test", "scoba");  // it would certify 0.9 at once
     const auto r = a.allocate(p);
     EXPECT_TRUE(r.budgetExhausted);
     EXPECT_FALSE(r.certified);
@@ -614,7 +630,11 @@ TEST(ScobaAllocator, RestrictedSearchIsFlaggedConflictFreeAndNotBelowCbba)
         if (r.note.find("restricted") != std::string::npos)
         {
             ++restricted;
-            EXPECT_FALSE(r.certified);
+            if (r.certified)  // only through the Lagrangian bound, which it then meets: the optimum
+            {
+                EXPECT_GE(r.expectedUtility, r.upperBound - 1e-9 * (1.0 + r.upperBound));
+                EXPECT_NEAR(r.expectedUtility, test::brutePartitionValue(in), 1e-9);
+            }
         }
     }
     EXPECT_GT(restricted, 30);
