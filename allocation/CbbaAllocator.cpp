@@ -133,6 +133,7 @@ namespace fleet
                     // that misses the deadline, or its reward cannot beat the best gain, no later one does.
                     const double weight = p_.success(robot_, jj) * task.utility;
                     double latestUseful = task.deadline - task.duration;
+                    double undelayedFinish = std::numeric_limits<double>::infinity();  // of a best gain
                     // Inserting j before task q delays it by delta >= r_j + Delta_j - arrival_q: positions whose
                     // latest arrival is earlier (by more than any rounding) are infeasible. Latest arrivals do not
                     // decrease along the path, so they are a prefix.
@@ -151,7 +152,11 @@ namespace fleet
                             std::max(task.release, t + leg(q == 0 ? -1 : path[q - 1], jj)) + task.duration;
                         if (!(finish <= task.deadline) || finish - task.duration > latestUseful)
                             continue;  // late, or its reward alone cannot beat the best gain
-                        double gain = finish == releaseFinish_[jj] ? releaseReward_[jj] : reward(jj, finish);
+                        // A position that delays nothing earns j's reward at its finish; it cannot beat a best
+                        // gain of that kind at an earlier or equal finish (the reward decreases with the finish),
+                        // so its reward is computed only when it might.
+                        bool undelayed = q == L;
+                        double gain = 0.0;
                         if (q < L)
                         {
                             const double delta = finish + leg(j, static_cast<std::size_t>(path[q])) - arrival_[q];
@@ -161,25 +166,34 @@ namespace fleet
                             {
                                 if (delta > suffixRoom_[q] - waits_[q] - kMargin * (1.0 + std::abs(finish)))
                                     continue;  // a later task would miss its window (with a rounding margin)
-                                if (!(waits_[q + 1] < waits_[q] + delta))
-                                    goto scored;  // task q's wait absorbs the delay: nothing later moves
-                                // tasks q..e-1 are delayed: waits_[k + 1] - waits_[q] < delta
-                                const auto end = std::lower_bound(waits_.begin() + static_cast<long>(q) + 1,
-                                                                  waits_.end(), waits_[q] + delta);
-                                const std::size_t e = static_cast<std::size_t>(end - waits_.begin()) - 1;
-                                if (e > q)
-                                    gain += std::exp(-(delta + waits_[q]) / discountTime_) *
-                                                (shiftedSum_[e] - shiftedSum_[q]) -
-                                            (rewardSum_[e] - rewardSum_[q]);
+                                // task q's wait absorbs the delay: nothing later moves
+                                undelayed = !(waits_[q + 1] < waits_[q] + delta);
+                                if (!undelayed)
+                                {
+                                    // tasks q..e-1 are delayed: waits_[k + 1] - waits_[q] < delta (e > q)
+                                    const auto end = std::lower_bound(waits_.begin() + static_cast<long>(q) + 1,
+                                                                      waits_.end(), waits_[q] + delta);
+                                    const std::size_t e = static_cast<std::size_t>(end - waits_.begin()) - 1;
+                                    gain = rewardAt(jj, finish) + (std::exp(-(delta + waits_[q]) / discountTime_) *
+                                                                       (shiftedSum_[e] - shiftedSum_[q]) -
+                                                                   (rewardSum_[e] - rewardSum_[q]));
+                                }
                             }
-                            if (gain == kNoPath)
+                            if (!undelayed && gain == kNoPath)
                                 continue;
                         }
-                    scored:
+                        if (undelayed)
+                        {
+                            if (finish >= undelayedFinish)
+                                continue;
+                            gain = rewardAt(jj, finish);
+                        }
                         if (gain > bestGain)
                         {
                             bestGain = gain;
                             where = q;
+                            if (undelayed)
+                                undelayedFinish = finish;
                             // No finish precedes r_j + Delta_j and, with the triangle inequality, no insertion
                             // advances a later task: nothing beats j's reward at that finish.
                             if (unbeatable(jj, gain))
@@ -197,6 +211,11 @@ namespace fleet
                 static constexpr double kMargin = 1e-9;
                 static constexpr double kSkipMargin = 1e-6;  ///< far above the rounding of a path's times
 
+                /** reward(), from the table when the release binds. */
+                double rewardAt(std::size_t j, double finish) const
+                {
+                    return finish == releaseFinish_[j] ? releaseReward_[j] : reward(j, finish);
+                }
                 double reward(std::size_t j, double finish) const
                 {
                     return p_.success(robot_, j) * p_.task(j).utility * std::exp(-(finish - p_.now()) / discountTime_);
