@@ -90,6 +90,9 @@ namespace fleet
         {
             const std::size_t n = problem.robotCount(), m = problem.taskCount();
             LagrangianResult out;
+            out.bound = std::numeric_limits<double>::infinity();
+            if (std::chrono::steady_clock::now() > options.deadline)
+                return out;  // no time even for L(cap): no bound
             // cap_j = max_i p_ij u_j over the robots that can be on time for j: the most one attempt earns. At
             // lambda = cap no robot gains from any task, so L(cap) = sum_j cap_j (every task served, once).
             std::vector<double> cap(m, 0.0), prices(m, 0.0), share(m), attempts;
@@ -121,7 +124,7 @@ namespace fleet
             int stale = 0;
             for (int step = 0; step < options.iterations; ++step)
             {
-                if (step > 0 && std::chrono::steady_clock::now() > options.deadline)
+                if (std::chrono::steady_clock::now() > options.deadline)
                     break;
                 if (out.bound - lowerBound <= 1e-9 * (1.0 + std::abs(lowerBound)))
                     break;  // it meets a known allocation: no smaller bound exists
@@ -129,14 +132,22 @@ namespace fleet
                 double value = priced.constant();
                 std::fill(share.begin(), share.end(), 0.0);
                 out.exactRobots = 0;
+                bool late = false;
                 for (std::size_t i = 0; i < n; ++i)
                 {
+                    if (std::chrono::steady_clock::now() > options.deadline)
+                    {
+                        late = true;
+                        break;
+                    }
                     bool exact = false;
                     value += priced.robot(i, feasible[i], &attempts, &exact);
                     out.exactRobots += exact ? 1 : 0;
                     for (std::size_t j = 0; j < m; ++j)
                         share[j] += attempts[j];
                 }
+                if (late)
+                    break;  // a step cut short is no bound
                 ++out.iterations;
                 if (value < out.bound)
                 {

@@ -28,7 +28,8 @@ namespace fleet
             std::size_t exactStates{500};
             /** Only robots that can be on time for at most this many tasks try the exact solve. */
             std::size_t exactTasks{12};
-            /** No step starts after it (the bound of the steps done is returned). */
+            /** No step starts or goes on after it: the bound of the steps done, at least L(cap), is returned
+                (infinite, with no prices, when it has passed already at the call). */
             std::chrono::steady_clock::time_point deadline{std::chrono::steady_clock::time_point::max()};
         };
 

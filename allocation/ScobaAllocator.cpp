@@ -410,24 +410,15 @@ namespace fleet
                 cbbaAllocator.setDeadline(clockStart + (deadline - clockStart) / 2);
             const AllocationResult cbba = cbbaAllocator.allocate(problem);
             // The Lagrangian upper bound towards CBBA's value: the gap of every answer, the pruning bound of the
-            // conflict search, and a certificate for CBBA's plan when it meets it.
+            // conflict search, and a certificate for any incumbent that meets it. Within a time budget it gets up
+            // to three quarters of it (CBBA half), so that its set-up and the search's end fit in the rest.
             LagrangianOptions lagrangian;
             if (timeBudget_ > 0.0)
-                lagrangian.deadline = deadline;
+                lagrangian.deadline = clockStart + (deadline - clockStart) * 3 / 4;
             LagrangianResult bound;
             bound.bound = std::numeric_limits<double>::infinity();
             if (lagrangian_)
                 bound = lagrangianBound(problem, cbba.expectedUtility, lagrangian);
-            if (!policyTrees_ && cbba.expectedUtility >= bound.bound - 1e-9 * (1.0 + std::abs(bound.bound)))
-            {
-                AllocationResult plan = cbba;
-                plan.solver = name();
-                plan.certified = true;
-                plan.note = "CBBA warm-start plan meets the Lagrangian upper bound: optimal";
-                attachGapBound(plan, bound.bound);
-                plan.runtimeSeconds = elapsed();
-                return plan;
-            }
             scoba::PolicySearch search(problem);  // one memo per planning epoch, fresh every call (defect 10)
             if (timeBudget_ > 0.0)
                 search.setDeadline(deadline);
@@ -447,7 +438,7 @@ namespace fleet
                                               "SCoBA allocation was known: CBBA warm-start plan");
             }
             result = atLeastWarmStart(std::move(result), cbba);
-            if (lagrangian_)
+            if (lagrangian_ && std::isfinite(bound.bound))
                 attachGapBound(result, bound.bound);
             result.lowLevelStates = search.statesSolved();
             result.runtimeSeconds = elapsed();
@@ -475,7 +466,7 @@ namespace fleet
             // allowed set) bounds every allocation of its subtree; a node whose bound cannot beat the incumbent is
             // closed. Its robots' priced values change only where the allowed sets do.
             std::unique_ptr<PricedBound> priced;
-            if (lagrangian_ && !restricted)
+            if (lagrangian_ && !restricted && bound.prices.size() == m)
             {
                 priced = std::make_unique<PricedBound>(problem, bound.prices, lagrangian);
                 root->priced.resize(n);
