@@ -439,7 +439,17 @@ namespace fleet
             }
             result = atLeastWarmStart(std::move(result), cbba);
             if (lagrangian_ && std::isfinite(bound.bound))
+            {
+                if (!result.certified && result.expectedUtility >= bound.bound - 1e-9 * (1.0 + std::abs(bound.bound)))
+                {
+                    // whatever the budgets left (CBBA's plan included), it meets the bound of every allocation
+                    result.certified = true;
+                    result.budgetExhausted = false;  // a budget ended the search, not the answer's quality
+                    result.note += (result.note.empty() ? "" : "; ") +
+                                   std::string("the allocation meets the Lagrangian upper bound: optimal");
+                }
                 attachGapBound(result, bound.bound);
+            }
             result.lowLevelStates = search.statesSolved();
             result.runtimeSeconds = elapsed();
             return result;

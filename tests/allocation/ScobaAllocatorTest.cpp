@@ -359,10 +359,15 @@ TEST(ScobaAllocator, ExhaustedBudgetOnRandomInstancesStaysConflictFree)
         a.setPolicyTrees(true);
         const auto r = a.allocate(problem);
         expectConflictFree(problem, r);
-        EXPECT_LE(r.expectedUtility, test::brutePartitionValue(in) + 1e-9);
+        const double optimum = test::brutePartitionValue(in);
+        EXPECT_LE(r.expectedUtility, optimum + 1e-9);
         if (r.budgetExhausted)
         {
             EXPECT_FALSE(r.certified);
+        }
+        if (r.certified)  // by the search or by the Lagrangian bound
+        {
+            EXPECT_NEAR(r.expectedUtility, optimum, 1e-9);
         }
     }
 }
