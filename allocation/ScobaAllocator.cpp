@@ -369,7 +369,7 @@ namespace fleet
             const auto cap = count(stateCap_);
             declareParam<int>("state_cap", cap.first, cap.second, "0:1000:1000000000");
             // low-level states for the exact root policies; beyond it the search is restricted to candidate sets
-            // from CBBA's routes (never certified)
+            // from CBBA's routes (certified only by the Lagrangian bound)
             const auto root = count(rootStateBudget_);
             declareParam<int>("root_state_budget", root.first, root.second, "0:1000:1000000000");
             // low-level states for the restricted root policies and their first incumbent; beyond it: CBBA's plan

@@ -36,8 +36,8 @@ namespace fleet
 
             Large epochs: if the exact root policies need more than root_state_budget low-level states, each robot
             is limited to the tasks of its CBBA route and those insertable into it with its nominal schedule on time
-            (the restricted search, never certified). An uncertified result worth less than CBBA's plan is replaced
-            by that plan, flagged.
+            (the restricted search, certified only by the Lagrangian bound). An uncertified result worth less than
+           CBBA's plan is replaced by that plan, flagged.
 
             Online use: call it at every replanning event with the robots' free cells and times and only the open
             (uncommitted) tasks; committed tasks are held fixed simply by leaving them out of the problem. Each
