@@ -37,7 +37,12 @@ namespace fleet
             Large epochs: if the exact root policies need more than root_state_budget low-level states, each robot
             is limited to the tasks of its CBBA route and those insertable into it with its nominal schedule on time
             (the restricted search, certified only by the Lagrangian bound). An uncertified result worth less than
-           CBBA's plan is replaced by that plan, flagged.
+            CBBA's plan is replaced by that plan, flagged.
+
+            Lagrangian bound (lagrangian_bound, allocation/LagrangianBound.h), computed towards CBBA's value: an
+            incumbent, or after a budget ran out the answer, that meets it is certified; a conflict-search node
+            whose priced bound (sum_j lambda_j plus each robot's priced optimum over its allowed set) cannot beat
+            the incumbent is closed; every answer's gap is bounded by it.
 
             Online use: call it at every replanning event with the robots' free cells and times and only the open
             (uncommitted) tasks; committed tasks are held fixed simply by leaving them out of the problem. Each
