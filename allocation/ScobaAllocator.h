@@ -13,6 +13,8 @@ namespace fleet
         {
             class PolicySearch;
         }
+        struct LagrangianResult;
+        struct LagrangianOptions;
 
         /** \brief SCoBA (Choudhury et al., RSS 2020), as specified in docs/scoba.md §3-§4 for the warehouse
             model of paper §III-A: per robot an exact expectimax policy tree (scoba::PolicySearch), and across robots
@@ -34,8 +36,13 @@ namespace fleet
 
             Large epochs: if the exact root policies need more than root_state_budget low-level states, each robot
             is limited to the tasks of its CBBA route and those insertable into it with its nominal schedule on time
-            (the restricted search, never certified). An uncertified result worth less than CBBA's plan is replaced
-            by that plan, flagged.
+            (the restricted search, certified only by the Lagrangian bound). An uncertified result worth less than
+            CBBA's plan is replaced by that plan, flagged.
+
+            Lagrangian bound (lagrangian_bound, allocation/LagrangianBound.h), computed towards CBBA's value: an
+            incumbent, or after a budget ran out the answer, that meets it is certified; a conflict-search node
+            whose priced bound (sum_j lambda_j plus each robot's priced optimum over its allowed set) cannot beat
+            the incumbent is closed; every answer's gap is bounded by it.
 
             Online use: call it at every replanning event with the robots' free cells and times and only the open
             (uncommitted) tasks; committed tasks are held fixed simply by leaving them out of the problem. Each
@@ -77,7 +84,8 @@ namespace fleet
 
         private:
             AllocationResult solveEpoch(const AllocationProblem &problem, const AllocationResult &cbba,
-                                        scoba::PolicySearch &search);
+                                        scoba::PolicySearch &search, const LagrangianResult &bound,
+                                        const LagrangianOptions &lagrangian);
 
             std::size_t nodeBudget_{2000};
             std::size_t stateCap_{60000};
@@ -87,6 +95,7 @@ namespace fleet
             double timeBudget_{0.0};  ///< seconds, 0 = none
             bool policyTrees_{false};
             bool strongBranching_{true};
+            bool lagrangian_{true};
             std::size_t treeNodeCap_{10000};
         };
     }  // namespace allocation
