@@ -8,11 +8,12 @@
 namespace fleet::execution
 {
     void ActionDependencyGraph::build(std::vector<std::vector<Cell>> routes, const std::vector<std::vector<int>> &steps,
-                                      const std::vector<int> &startedMoves)
+                                      const std::vector<int> &startedMoves, const std::vector<int> &completedMoves)
     {
         routes_ = std::move(routes);
         const std::size_t n = routes_.size();
-        if (steps.size() != n || (!startedMoves.empty() && startedMoves.size() != n))
+        if (steps.size() != n || (!startedMoves.empty() && startedMoves.size() != n) ||
+            (!completedMoves.empty() && completedMoves.size() != n))
             throw std::logic_error("ActionDependencyGraph: one steps list and started count per robot");
         deps_.assign(n, {});
         started_.assign(n, 0);
@@ -27,6 +28,12 @@ namespace fleet::execution
             if (!startedMoves.empty())
                 started_[r] = std::min<std::size_t>(static_cast<std::size_t>(std::max(0, startedMoves[r])),
                                                     routes_[r].size() - 1);
+            if (!completedMoves.empty())
+            {
+                if (completedMoves[r] < 0 || static_cast<std::size_t>(completedMoves[r]) > started_[r])
+                    throw std::logic_error("ActionDependencyGraph: more moves completed than started");
+                completed_[r] = static_cast<std::size_t>(completedMoves[r]);
+            }
             for (std::size_t k = 0; k < routes_[r].size(); ++k)
                 visits[routes_[r][k]].emplace_back(steps[r][k], static_cast<int>(r), k);
         }

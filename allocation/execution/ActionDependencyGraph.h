@@ -32,11 +32,13 @@ namespace fleet::execution
         using MoveId = std::pair<int, std::size_t>;
 
         /** \brief \e routes[r]: the cells of robot r, the cell it holds first; \e steps[r][k]: planned step of
-            reaching routes[r][k]. \e startedMoves[r] (0 or 1; empty: all 0): leading moves of r already under way
-            when the plan is issued (they keep their place: they start first and depend on nothing). Throws
-            std::logic_error for an empty route or a steps list of another length. */
+            reaching routes[r][k]. \e startedMoves[r] (empty: all 0): leading moves of r already started when the
+            plan is issued (they keep their place: they depend on nothing), \e completedMoves[r] (empty: all 0, at
+            most startedMoves[r]) those of them already completed, so that a plan kept from an earlier graph keeps
+            its progress. Throws std::logic_error for an empty route, a steps list of another length or more
+            completed than started moves. */
         void build(std::vector<std::vector<Cell>> routes, const std::vector<std::vector<int>> &steps,
-                   const std::vector<int> &startedMoves = {});
+                   const std::vector<int> &startedMoves = {}, const std::vector<int> &completedMoves = {});
 
         std::size_t robotCount() const
         {

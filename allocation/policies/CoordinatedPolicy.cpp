@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <chrono>
+#include <functional>
+#include <limits>
+#include <tuple>
 #include <map>
 #include <sstream>
 
@@ -10,6 +14,7 @@
 #include "allocation/AllocatorRegistry.h"
 #include "allocation/io/InstanceYaml.h"
 #include "core/Error.h"
+#include "core/io/YamlFields.h"
 #include "planners/mapf/MapfInstance.h"
 #include "planners/mapf/MapfSetup.h"
 #include "planners/mapf/PlanCheck.h"
@@ -17,13 +22,16 @@
 #include "planners/pmcbs/PMCBS.h"
 #include "planners/registry/PlannerRegistry.h"
 #include "planners/registry/PlannerSpec.h"
+#include "planners/search/SafeIntervalTable.h"
+#include "planners/search/Sipp.h"
 
 namespace fleet
 {
     namespace
     {
-        constexpr int kParkSteps = 100000;  // a parked robot holds its cell until the next plan
-        constexpr double kPlanningTimeLimit = 1.0;
+        constexpr int kParkSteps = 100000;          // a parked robot holds its cell until the next plan
+        constexpr double kPlanningTimeLimit = 1.0;  ///< each independent path of the fallback
+        constexpr double kPlanningBudget = 0.5;     ///< policy.planning_budget's default (s)
         /** The planner of the independent-path fallback. */
         const char *const kIndependentPlanner = "GridAStar";
 
@@ -149,6 +157,35 @@ namespace fleet
         if (section && section.IsMap() && section["travel_uncertainty"])
             travelModel_ = allocation::readTravelModel(section["travel_uncertainty"], world.scenario.source,
                                                        "policy.travel_uncertainty");
+        readPolicyOptions(world);
+        budgetOverruns_ = 0;
+        unplanned_ = 0;
+        absoluteSteps_.clear();
+        planTask_.assign(world.starts.size(), -1);
+        mustPlan_.assign(world.starts.size(), 1);
+        gridGraph_.reset();
+        if (scope_ == ReplanScope::Changed)
+            gridGraph_ = std::make_unique<planners::GridGraph>(world.planning);
+    }
+
+    void CoordinatedPolicy::readPolicyOptions(const World &world)
+    {
+        scope_ = ReplanScope::All;
+        budget_ = kPlanningBudget;
+        window_ = -1;
+        candidates_ = 0;
+        const YAML::Node &section = world.scenario.policy;
+        if (!section || !section.IsMap())
+            return;
+        const YamlFields fields(world.scenario.source);
+        if (const YAML::Node n = fields.child(section, "replan", "policy.replan", false))
+            scope_ = fields.choice<ReplanScope>(n, "policy.replan",
+                                                {{"all", ReplanScope::All}, {"changed", ReplanScope::Changed}});
+        budget_ = fields.number(section, "planning_budget", "policy.planning_budget", kPlanningBudget, 0.001, 60.0);
+        window_ = fields.integer(section, "window", "policy.window", 0, 0, 1000000);
+        candidates_ = fields.integer(section, "candidates", "policy.candidates", 0, 0, 1000000);
+        if (window_ == 0)
+            window_ = -1;
     }
 
     std::vector<Cell> CoordinatedPolicy::committedStarts(const Snapshot &snap,
@@ -178,7 +215,8 @@ namespace fleet
     }
 
     std::vector<CoordinatedPolicy::Goal> CoordinatedPolicy::chooseGoals(const Snapshot &snap,
-                                                                        const std::vector<Cell> &starts)
+                                                                        const std::vector<Cell> &starts,
+                                                                        const std::vector<std::optional<Cell>> &parked)
     {
         const double v = world_->scenario.limits.nominalSpeed;
         std::vector<Goal> goals(snap.robots.size());
@@ -202,7 +240,7 @@ namespace fleet
             }
             else
             {
-                const int moves = std::max(0, world_->travel->steps(g.start, t.cell));
+                const int moves = std::max(0, world_->travel->steps(t.cell, g.start));
                 const double wait = std::max(0.0, t.release - (snap.time + moves / v));
                 g.holdSteps = static_cast<int>(std::ceil((wait + t.duration) * v));
             }
@@ -214,8 +252,16 @@ namespace fleet
         for (std::size_t j = 0; j < snap.tasks.size(); ++j)
             if (!resolved(snap.tasks[j]))
                 taken.push_back(world_->tasks[j].cell);
-        for (Goal &g : goals)
-            if (g.task < 0)
+        for (std::size_t i = 0; i < goals.size(); ++i)
+            if (goals[i].task < 0 && i < parked.size() && parked[i])
+            {
+                goals[i].park = true;
+                goals[i].goal = *parked[i];
+                goals[i].holdSteps = kParkSteps;
+                taken.push_back(goals[i].goal);
+            }
+        for (std::size_t i = 0; i < goals.size(); ++i)
+            if (Goal &g = goals[i]; g.task < 0 && !g.park)
             {
                 g.park = true;
                 g.goal = parkingCell(g.start, taken);
@@ -236,7 +282,9 @@ namespace fleet
         std::map<int, int> indexOfId;
         for (std::size_t j = 0; j < world_->tasks.size(); ++j)
             indexOfId[world_->tasks[j].id] = static_cast<int>(j);
-        // Each robot enters the allocation where and when it will be free: busy robots after their task.
+        // Each robot enters the allocation where and when it will be free: busy robots after their task. Distances
+        // are read from the fields of the task cells (4-connected BFS is symmetric), which the travel-time cache
+        // holds anyway, not from fields of the robots' ever-changing cells.
         const double v = world_->scenario.limits.nominalSpeed;
         std::vector<allocation::RobotStart> robots;
         for (std::size_t i = 0; i < goals.size(); ++i)
@@ -244,8 +292,32 @@ namespace fleet
             const Goal &g = goals[i];
             double ready = snap.time;
             if (g.task >= 0)
-                ready += (std::max(0, world_->travel->steps(g.start, g.goal)) + g.holdSteps) / v;
+                ready += (std::max(0, world_->travel->steps(g.goal, g.start)) + g.holdSteps) / v;
             robots.push_back({static_cast<int>(i), g.goal, ready});
+        }
+        if (candidates_ > 0 && robots.size() > static_cast<std::size_t>(candidates_) * open.size())
+        {
+            // Only the robots that can start each open task first: per task the candidates_ earliest arrivals
+            // (ready time + nominal travel, ties by robot), so the allocation's size follows the open tasks.
+            std::vector<char> chosen(robots.size(), 0);
+            std::vector<std::pair<double, std::size_t>> arrivals(robots.size());
+            for (const Task &t : open)
+            {
+                const DistanceField &field = world_->travel->from(t.cell);
+                for (std::size_t k = 0; k < robots.size(); ++k)
+                    arrivals[k] = {field.reachable(robots[k].cell) ? robots[k].ready + field.steps(robots[k].cell) / v
+                                                                   : std::numeric_limits<double>::infinity(),
+                                   k};
+                const auto end = arrivals.begin() + candidates_;
+                std::partial_sort(arrivals.begin(), end, arrivals.end());
+                for (auto it = arrivals.begin(); it != end; ++it)
+                    chosen[it->second] = 1;
+            }
+            std::vector<allocation::RobotStart> subset;
+            for (std::size_t k = 0; k < robots.size(); ++k)
+                if (chosen[k])
+                    subset.push_back(robots[k]);
+            robots = std::move(subset);
         }
         const auto problem =
             allocation::AllocationProblem::fromTravelTimes(robots, open, *world_->travel, travelModel_, snap.time);
@@ -261,7 +333,7 @@ namespace fleet
             g.goal = t.cell;
             g.deadline = t.deadline;
             g.utility = t.utility;
-            const int moves = std::max(0, world_->travel->steps(g.start, t.cell));
+            const int moves = std::max(0, world_->travel->steps(t.cell, g.start));
             g.holdSteps =
                 static_cast<int>(std::ceil((std::max(0.0, t.release - (snap.time + moves / v)) + t.duration) * v));
         }
@@ -322,12 +394,12 @@ namespace fleet
         }
         planner->setProblemDefinition(ompl.pdef);
         planner->setup();
-        const ompl::base::PlannerStatus status =
-            planner->solve(ompl::base::timedPlannerTerminationCondition(kPlanningTimeLimit));
+        const ompl::base::PlannerStatus status = planner->solve(ompl::base::timedPlannerTerminationCondition(budget_));
         if (status == ompl::base::PlannerStatus::TIMEOUT)
         {
+            ++budgetOverruns_;
             std::ostringstream text;
-            text << "planner timeout (" << std::fixed << std::setprecision(1) << kPlanningTimeLimit << " s)";
+            text << "planner timeout (" << std::fixed << std::setprecision(1) << budget_ << " s)";
             source_.fallback = text.str();
             return false;
         }
@@ -434,6 +506,8 @@ namespace fleet
 
     std::vector<std::optional<RobotPlan>> CoordinatedPolicy::plan(const Snapshot &snap)
     {
+        if (scope_ == ReplanScope::Changed)
+            return planChanged(snap);
         std::vector<std::optional<Cell>> leaving;
         const std::vector<Cell> starts = committedStarts(snap, leaving);
         const std::vector<Goal> goals = chooseGoals(snap, starts);
@@ -477,6 +551,196 @@ namespace fleet
             out[i] = std::move(p);
         }
         graph_.build(std::move(routes), steps, started);
+        if (!graph_.acyclic())
+            ++cyclicPlans_;
+        return out;
+    }
+
+    std::vector<std::optional<RobotPlan>> CoordinatedPolicy::planChanged(const Snapshot &snap)
+    {
+        using Clock = std::chrono::steady_clock;
+        const auto deadline =
+            Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget_));
+        const std::function<bool()> stop = [&] { return Clock::now() > deadline; };
+        const std::size_t n = snap.robots.size();
+        const double v = world_->scenario.limits.nominalSpeed;
+        const int base = static_cast<int>(std::floor(snap.time * v + 1e-9));
+        source_ = {"SIPP", ""};
+        std::vector<std::optional<Cell>> leaving;
+        const std::vector<Cell> starts = committedStarts(snap, leaving);
+        const bool first = graph_.robotCount() != n;
+        std::vector<char> changed(n, 1);
+        std::vector<std::optional<Cell>> parked(n);
+        for (std::size_t i = 0; i < n && !first; ++i)
+        {
+            const RobotView &view = snap.robots[i];
+            const bool blocked = snap.reason == ReplanReason::Blocked && view.activity == RobotActivity::Waiting;
+            changed[i] = mustPlan_[i] || starts[i] != graph_.committedCell(static_cast<int>(i)) ||
+                         view.task != planTask_[i] || blocked;
+            if (!changed[i] && view.task < 0)
+                parked[i] = graph_.route(static_cast<int>(i)).back();
+        }
+        const std::vector<Goal> goals = chooseGoals(snap, starts, parked);
+        for (std::size_t i = 0; i < n; ++i)
+            if (goals[i].task != planTask_[i] && !(goals[i].park && planTask_[i] < 0))
+                changed[i] = 1;  // a newly allocated task
+
+        // The new graph orders the visits of every cell by 4 x planned step: a cell already left before every
+        // cell being left, before every cell held, before every visit still to come (so a robot's cell is
+        // entered only after it leaves it, whatever the timing); SIPP sees the kept plans timed from now.
+        planners::SafeIntervalTable table(gridGraph_->cellCount(), window_);
+        std::vector<std::vector<Cell>> routes(n);
+        std::vector<std::vector<int>> order(n), absolute(n);
+        std::vector<int> started(n, 0), completed(n, 0);
+        const auto keep = [&](std::size_t i)
+        {
+            const int r = static_cast<int>(i);
+            routes[i] = graph_.route(r);
+            const std::size_t s = graph_.started(r);
+            started[i] = static_cast<int>(s);
+            completed[i] = static_cast<int>(graph_.completed(r));
+            absolute[i] = absoluteSteps_[i];
+            order[i].assign(routes[i].size(), 0);
+            planners::CellPath path;
+            for (std::size_t k = 0; k < routes[i].size(); ++k)
+            {
+                if (k < s)
+                    order[i][k] =
+                        k + 1 == s && graph_.inFlight(r) ? 4 * base - 2 : 4 * std::min(absolute[i][k], base) - 3;
+                else if (k == s)
+                {
+                    absolute[i][k] = base;
+                    order[i][k] = 4 * base - 1;
+                }
+                else
+                {
+                    // A robot behind its plan: its later cells are re-timed from now.
+                    absolute[i][k] = std::max(absolute[i][k], absolute[i][k - 1] + 1);
+                    order[i][k] = 4 * absolute[i][k];
+                }
+                if (k >= s)
+                    while (static_cast<int>(path.size()) <= absolute[i][k] - base)
+                        path.push_back(gridGraph_->index(routes[i][k]));
+            }
+            table.reserve(path);
+        };
+        std::vector<std::optional<RobotPlan>> out(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (snap.robots[i].activity == RobotActivity::Serving)
+                planTask_[i] = snap.robots[i].task;
+            if (changed[i] && snap.robots[i].activity != RobotActivity::Serving)
+                continue;
+            if (!first)
+                keep(i);
+            else
+            {
+                // A robot serving at the first plan holds its task cell.
+                routes[i] = {goals[i].start};
+                order[i] = {4 * base - 1};
+                absolute[i] = {base};
+                table.reserve({gridGraph_->index(goals[i].start)});
+            }
+        }
+
+        // The changed robots, one after another: committed tasks by deadline, then new tasks, then parking.
+        std::vector<std::size_t> queue;
+        for (std::size_t i = 0; i < n; ++i)
+            if (changed[i] && snap.robots[i].activity != RobotActivity::Serving)
+                queue.push_back(i);
+        const auto rank = [&](std::size_t i)
+        {
+            const Goal &g = goals[i];
+            const int kind = g.park ? 2 : (snap.robots[i].task == g.task ? 0 : 1);
+            return std::make_tuple(kind, g.park ? 0.0 : g.deadline, i);
+        };
+        std::sort(queue.begin(), queue.end(), [&](std::size_t a, std::size_t b) { return rank(a) < rank(b); });
+        int notPlanned = 0, noPath = 0;
+        offset_.resize(n, 0);
+        mustPlan_.assign(n, 0);
+        for (const std::size_t i : queue)
+        {
+            const Goal &g = goals[i];
+            const int r = static_cast<int>(i);
+            planners::SpaceTimeResult found;
+            const bool inTime = !stop();
+            if (inTime)
+            {
+                const std::vector<int> distances = gridGraph_->distancesFrom(gridGraph_->index(g.goal));
+                planners::SippQuery query;
+                query.start = gridGraph_->index(g.start);
+                query.goal = gridGraph_->index(g.goal);
+                query.distances = &distances;
+                query.reservations = &table;
+                found = planners::sipp(*gridGraph_, query, stop);
+            }
+            const bool outOfBudget = !inTime || found.stopped;
+            if (outOfBudget)
+            {
+                ++notPlanned;
+                mustPlan_[i] = 1;
+                if (!first && starts[i] == graph_.committedCell(r) && snap.robots[i].task == planTask_[i])
+                {
+                    keep(i);  // its plan and its progress stay until the next event
+                    continue;
+                }
+            }
+            else if (!found.found)
+            {
+                ++noPath;
+                mustPlan_[i] = 1;
+            }
+            // A robot without a path waits in its cell without a task.
+            if (!found.found)
+                found.path = {gridGraph_->index(g.start)};
+            std::vector<Cell> cells;
+            std::vector<int> times;
+            for (std::size_t t = 0; t < found.path.size(); ++t)
+            {
+                cells.push_back(gridGraph_->cell(found.path[t]));
+                times.push_back(static_cast<int>(t));
+            }
+            table.reserve(found.path);
+            std::vector<int> steps;
+            compress(g.start, cells, times, routes[i], steps);
+            started[i] = 0;
+            completed[i] = 0;
+            offset_[i] = 0;
+            if (leaving[i])
+            {
+                routes[i].insert(routes[i].begin(), *leaving[i]);
+                steps.insert(steps.begin(), -1);
+                started[i] = 1;
+                offset_[i] = 1;
+            }
+            RobotPlan p;
+            p.task = found.found && !g.park ? g.task : -1;
+            p.cells = routes[i];
+            for (std::size_t k = 0; k < routes[i].size(); ++k)
+            {
+                absolute[i].push_back(base + steps[k]);
+                order[i].push_back(steps[k] < 0 ? 4 * base - 2 : 4 * (base + steps[k]) - (steps[k] == 0 ? 1 : 0));
+                if (k >= offset_[i])
+                    p.waypoints.push_back(cellCentre(routes[i][k]));
+                p.times.push_back(snap.time + steps[k] / v);
+            }
+            planTask_[i] = p.task;
+            out[i] = std::move(p);
+        }
+        unplanned_ += noPath;
+        if (notPlanned > 0)
+        {
+            ++budgetOverruns_;
+            std::ostringstream text;
+            text << "planning budget (" << std::fixed << std::setprecision(2) << budget_ << " s): " << notPlanned
+                 << " robots kept their plans or waited";
+            source_.fallback = text.str();
+        }
+        if (noPath > 0)
+            source_.fallback += std::string(source_.fallback.empty() ? "" : "; ") +
+                                "no path: " + std::to_string(noPath) + " robots wait without a task";
+        graph_.build(std::move(routes), order, started, completed);
+        absoluteSteps_ = std::move(absolute);
         if (!graph_.acyclic())
             ++cyclicPlans_;
         return out;

@@ -10,6 +10,7 @@
 #include "allocation/execution/ActionDependencyGraph.h"
 #include "core/ComponentSpec.h"
 #include "core/Coordinator.h"
+#include "planners/mapf/GridGraph.h"
 #include "planners/regions/RegionGraph.h"
 
 namespace fleet
@@ -36,7 +37,18 @@ namespace fleet
         its own previous move and the move out of that cell of the robot planned there before it have completed
         (mayProceed(), with completions from reached()), so no two robots are ever in one cell whatever the
         timing. The allocation plans with late-leg travel-time uncertainty (executed legs include turns and waits
-        for other robots), or the scenario's `policy.travel_uncertainty`. */
+        for other robots), or the scenario's `policy.travel_uncertainty`.
+
+        The scenario's `policy.replan: changed` (docs/scenario.md) replans at an event only the robots whose plan
+        the event changes: a robot without a plan, off its plan, whose task ended or was newly allocated, or (at a
+        blocked event) waiting at a gate. The others keep their plans and their progress in the dependency graph;
+        the changed robots are planned one after another by SIPP (planners::sipp, Phillips and Likhachev ICRA
+        2011) against the kept plans, as timed from now, and the plans planned before them (committed tasks by
+        deadline first, then new tasks, then parking), with conflicts resolved in the first `policy.window` steps
+        only when given (rolling-horizon planning, Li et al. AAAI 2021). A robot SIPP finds no path for waits in its
+        cell without a task; robots not planned when `policy.planning_budget` runs out keep their plans (or wait
+        without a task); both are recorded in lastPlanSource().fallback. With `policy.replan: all` (the default)
+        every robot is planned jointly at every event, the joint planner stopped by the same budget. */
     class CoordinatedPolicy : public Coordinator
     {
     public:
@@ -128,6 +140,32 @@ namespace fleet
         {
             return fallbacks_;
         }
+        /** \brief How much is replanned at an event: every robot jointly, or only the robots the event changes. */
+        enum class ReplanScope
+        {
+            All,
+            Changed
+        };
+        ReplanScope replanScope() const
+        {
+            return scope_;
+        }
+        /** \brief Wall-clock seconds the planning of one event may take (`policy.planning_budget`). */
+        double planningBudget() const
+        {
+            return budget_;
+        }
+        /** \brief Events at which the planning budget ran out before every changed robot was planned. */
+        int budgetOverruns() const
+        {
+            return budgetOverruns_;
+        }
+        /** \brief Robots for which SIPP found no path against the kept plans (they waited without a task). */
+        int unplannedRobots() const
+        {
+            return unplanned_;
+        }
+
         /** \brief PM-CBS plans whose refined cell paths met and were re-timed in the region corridors (the PMCBS
             planner's "cells repaired" rule). */
         int cellRepairs() const
@@ -147,7 +185,12 @@ namespace fleet
             double utility{0.0};
         };
 
-        std::vector<Goal> chooseGoals(const Snapshot &snapshot, const std::vector<Cell> &starts);
+        /** \brief \e parked[r], when set, is the parking cell robot r keeps if the allocation gives it no task. */
+        std::vector<Goal> chooseGoals(const Snapshot &snapshot, const std::vector<Cell> &starts,
+                                      const std::vector<std::optional<Cell>> &parked = {});
+        /** \brief policy.replan: changed (class comment). */
+        std::vector<std::optional<RobotPlan>> planChanged(const Snapshot &snapshot);
+        void readPolicyOptions(const World &world);
         /** \brief Per robot, the cell it is planned from; \e leaving[r] is set for a robot between two cells. */
         std::vector<Cell> committedStarts(const Snapshot &snapshot, std::vector<std::optional<Cell>> &leaving);
         void allocateOpenTasks(const Snapshot &snapshot, std::vector<Goal> &goals);
@@ -174,6 +217,18 @@ namespace fleet
         int cyclicPlans_{0};
         int fallbacks_{0};
         int cellRepairs_{0};
+        ReplanScope scope_{ReplanScope::All};
+        double budget_{0.5};
+        int window_{-1};
+        int candidates_{0};  ///< policy.candidates: robots per open task in the allocation (0: every robot)
+        int budgetOverruns_{0};
+        int unplanned_{0};
+        std::unique_ptr<planners::GridGraph> gridGraph_;  ///< SIPP's graph of the planning grid
+        /** Per robot, of the graph's route: the absolute planned step (nominal-speed moves since t = 0) of each
+            cell, the task of the plan (-1: parking or none) and whether it must be planned at the next event. */
+        std::vector<std::vector<int>> absoluteSteps_;
+        std::vector<int> planTask_;
+        std::vector<char> mustPlan_;
         std::vector<std::vector<std::vector<int>>> regionPaths_;
     };
 }  // namespace fleet

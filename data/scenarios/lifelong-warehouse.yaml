@@ -28,3 +28,10 @@ tasks:
   utility: [10, 70]
   success: [0.7, 1.0]
   slack: [240, 600]       # deadline = earliest finish from the robots' starts + slack
+
+# The coordinated policies (scoba-cbs, ...) replan at each event only the robots it changes, SIPP against the kept
+# plans, within 0.5 s; the allocation sees the 3 robots that can start each open task first (docs/scenario.md).
+policy:
+  replan: changed
+  planning_budget: 0.5
+  candidates: 3
