@@ -295,29 +295,62 @@ namespace fleet
                 ready += (std::max(0, world_->travel->steps(g.goal, g.start)) + g.holdSteps) / v;
             robots.push_back({static_cast<int>(i), g.goal, ready});
         }
-        if (candidates_ > 0 && robots.size() > static_cast<std::size_t>(candidates_) * open.size())
+        if (candidates_ > 0)
         {
-            // Only the robots that can start each open task first: per task the candidates_ earliest arrivals
-            // (ready time + nominal travel, ties by robot), so the allocation's size follows the open tasks.
-            std::vector<char> chosen(robots.size(), 0);
-            std::vector<std::pair<double, std::size_t>> arrivals(robots.size());
-            for (const Task &t : open)
+            // Only what the allocation can commit: the free robots (a busy robot's later tasks are not committed),
+            // the candidates_ open tasks each of them reaches first, and for each of those tasks the candidates_
+            // robots that reach it first (nominal travel, ties by robot), so the problem's size stays bounded.
+            robots.erase(std::remove_if(robots.begin(), robots.end(),
+                                        [&](const allocation::RobotStart &r)
+                                        { return goals[static_cast<std::size_t>(r.id)].task >= 0; }),
+                         robots.end());
+            if (robots.empty())
+                return;
+            const auto k = static_cast<std::size_t>(candidates_);
+            const auto nearest =
+                [](std::vector<std::pair<double, std::size_t>> &ranked, std::size_t count, std::vector<char> &chosen)
             {
-                const DistanceField &field = world_->travel->from(t.cell);
-                for (std::size_t k = 0; k < robots.size(); ++k)
-                    arrivals[k] = {field.reachable(robots[k].cell) ? robots[k].ready + field.steps(robots[k].cell) / v
-                                                                   : std::numeric_limits<double>::infinity(),
-                                   k};
-                const auto end = arrivals.begin() + candidates_;
-                std::partial_sort(arrivals.begin(), end, arrivals.end());
-                for (auto it = arrivals.begin(); it != end; ++it)
+                const auto end = ranked.begin() + static_cast<std::ptrdiff_t>(std::min(count, ranked.size()));
+                std::partial_sort(ranked.begin(), end, ranked.end());
+                for (auto it = ranked.begin(); it != end; ++it)
                     chosen[it->second] = 1;
+            };
+            std::vector<std::vector<double>> arrival(open.size(), std::vector<double>(robots.size()));
+            for (std::size_t j = 0; j < open.size(); ++j)
+            {
+                const DistanceField &field = world_->travel->from(open[j].cell);
+                for (std::size_t q = 0; q < robots.size(); ++q)
+                    arrival[j][q] = field.reachable(robots[q].cell) ? robots[q].ready + field.steps(robots[q].cell) / v
+                                                                    : std::numeric_limits<double>::infinity();
             }
-            std::vector<allocation::RobotStart> subset;
-            for (std::size_t k = 0; k < robots.size(); ++k)
-                if (chosen[k])
-                    subset.push_back(robots[k]);
-            robots = std::move(subset);
+            std::vector<char> taskChosen(open.size(), open.size() <= k * robots.size() ? 1 : 0);
+            if (!taskChosen.empty() && !taskChosen[0])
+                for (std::size_t q = 0; q < robots.size(); ++q)
+                {
+                    std::vector<std::pair<double, std::size_t>> ranked;
+                    for (std::size_t j = 0; j < open.size(); ++j)
+                        ranked.emplace_back(arrival[j][q], j);
+                    nearest(ranked, k, taskChosen);
+                }
+            std::vector<char> robotChosen(robots.size(), 0);
+            for (std::size_t j = 0; j < open.size(); ++j)
+                if (taskChosen[j])
+                {
+                    std::vector<std::pair<double, std::size_t>> ranked;
+                    for (std::size_t q = 0; q < robots.size(); ++q)
+                        ranked.emplace_back(arrival[j][q], q);
+                    nearest(ranked, k, robotChosen);
+                }
+            std::vector<allocation::RobotStart> robotSubset;
+            for (std::size_t q = 0; q < robots.size(); ++q)
+                if (robotChosen[q])
+                    robotSubset.push_back(robots[q]);
+            std::vector<Task> taskSubset;
+            for (std::size_t j = 0; j < open.size(); ++j)
+                if (taskChosen[j])
+                    taskSubset.push_back(open[j]);
+            robots = std::move(robotSubset);
+            open = std::move(taskSubset);
         }
         const auto problem =
             allocation::AllocationProblem::fromTravelTimes(robots, open, *world_->travel, travelModel_, snap.time);

@@ -40,10 +40,11 @@ namespace fleet::testing
     /** Empty when the log is a safe execution of the plan, else the first problem found:
         - every robot's moves follow its planned cells, in order (a prefix of them when \e complete is false);
         - for every cell, the robots entering it (the one starting there first) come in the plan's order, which
-          is the order of the planned steps of their visits;
+          is the order of the planned steps of their visits (only when \e entryOrder);
         - a robot holds the cell it leaves and the cell it enters from the start to the end of a move, and never
           shares a cell with another robot (this excludes robots in one cell and robots swapping along an edge). */
-    inline std::string checkExecution(const CellPlan &plan, const std::vector<MoveEvent> &log, bool complete)
+    inline std::string checkExecution(const CellPlan &plan, const std::vector<MoveEvent> &log, bool complete,
+                                      bool entryOrder = true)
     {
         const std::size_t n = plan.cells.size();
         // 1. Moves follow the planned cells.
@@ -75,6 +76,8 @@ namespace fleet::testing
             executed[e.to].emplace_back(e.begin, e.robot);
         for (auto &[cell, visits] : planned)
         {
+            if (!entryOrder)
+                break;
             std::sort(visits.begin(), visits.end());
             auto &done = executed[cell];
             std::sort(done.begin(), done.end());
