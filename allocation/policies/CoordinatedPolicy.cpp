@@ -625,6 +625,15 @@ namespace fleet
         std::vector<std::vector<Cell>> routes(n);
         std::vector<std::vector<int>> order(n), absolute(n);
         std::vector<int> started(n, 0), completed(n, 0);
+        // A path whose last cell another reserved path already holds for good (a robot waiting in the cell a kept
+        // plan ends in) is not reserved: the graph still orders the two robots there, SIPP just cannot see it.
+        std::vector<planners::SafeInterval> spans;
+        const auto reserve = [&](const planners::CellPath &path)
+        {
+            table.intervals(path.back(), spans);
+            if (!spans.empty() && spans.back().hi == planners::SafeInterval::kForever)
+                table.reserve(path);
+        };
         const auto keep = [&](std::size_t i)
         {
             const int r = static_cast<int>(i);
@@ -655,7 +664,7 @@ namespace fleet
                     while (static_cast<int>(path.size()) <= absolute[i][k] - base)
                         path.push_back(gridGraph_->index(routes[i][k]));
             }
-            table.reserve(path);
+            reserve(path);
         };
         std::vector<std::optional<RobotPlan>> out(n);
         for (std::size_t i = 0; i < n; ++i)
@@ -672,7 +681,7 @@ namespace fleet
                 routes[i] = {goals[i].start};
                 order[i] = {4 * base - 1};
                 absolute[i] = {base};
-                table.reserve({gridGraph_->index(goals[i].start)});
+                reserve({gridGraph_->index(goals[i].start)});
             }
         }
 
@@ -733,7 +742,7 @@ namespace fleet
                 cells.push_back(gridGraph_->cell(found.path[t]));
                 times.push_back(static_cast<int>(t));
             }
-            table.reserve(found.path);
+            reserve(found.path);
             std::vector<int> steps;
             compress(g.start, cells, times, routes[i], steps);
             started[i] = 0;

@@ -205,7 +205,7 @@ TEST(CoordinatedPolicy, PlannerTimeoutFailureAndInvalidPlansFallBackToGridAStarA
 {
     registerFixedStatusPlanners();
     const fleet::World w = pocketWorld();
-    const std::vector<std::pair<const char *, const char *>> cases = {{"TestTimesOut", "planner timeout (1.0 s)"},
+    const std::vector<std::pair<const char *, const char *>> cases = {{"TestTimesOut", "planner timeout (0.5 s)"},
                                                                       {"TestAborts", "planner failure: ABORT"},
                                                                       {"TestStaysPut", "invalid plan: "}};
     for (const auto &c : cases)
