@@ -117,11 +117,11 @@ namespace
                     view.task = b.task;
                     view.busyUntil = b.busyUntil;
                     view.waypoint = b.waypoint;
-                    view.activity = b.serving                ? fleet::RobotActivity::Serving
-                                    : b.moving               ? fleet::RobotActivity::Moving
+                    view.activity = b.serving               ? fleet::RobotActivity::Serving
+                                    : b.moving              ? fleet::RobotActivity::Moving
                                     : b.waitingSince >= 0.0 ? fleet::RobotActivity::Waiting
-                                    : b.hasPlan              ? fleet::RobotActivity::Moving
-                                                             : fleet::RobotActivity::Idle;
+                                    : b.hasPlan             ? fleet::RobotActivity::Moving
+                                                            : fleet::RobotActivity::Idle;
                     snap.robots.push_back(view);
                 }
                 pending = false;
