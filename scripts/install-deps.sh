@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(cmake g++ make pkg-config libompl-dev libfcl-dev libccd-dev libeigen3-dev libboost-dev
           libboost-serialization-dev libboost-filesystem-dev libboost-program-options-dev libyaml-cpp-dev
-          nlohmann-json3-dev libcairo2-dev libcli11-dev libbenchmark-dev libgtest-dev ompl-demos sqlite3 clang-format)
+          nlohmann-json3-dev libcairo2-dev libcli11-dev libbenchmark-dev libgtest-dev ompl-demos sqlite3 clang-format
+          python3 binutils)
 sudo=""
 [[ $(id -u) -eq 0 ]] || sudo="sudo"
 export DEBIAN_FRONTEND=noninteractive

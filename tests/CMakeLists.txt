@@ -36,4 +36,6 @@ if(TARGET fleet AND Python3_Interpreter_FOUND)
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/trace_nees_episodes -P ${CMAKE_CURRENT_SOURCE_DIR}/estimation/TraceNees.cmake
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(estimation_trace_nees_checker estimation_trace_nees_episodes PROPERTIES TIMEOUT 600)
+elseif(TARGET fleet)
+    message(WARNING "python3 not found: the trace NEES tests are not added (scripts/install-deps.sh installs it)")
 endif()

@@ -24,6 +24,8 @@ if(FLEET_READELF)
             -DWORK=${PROJECT_BINARY_DIR}/plugin-shared-test
             -P ${CMAKE_CURRENT_SOURCE_DIR}/SharedPluginTest.cmake)
     set_tests_properties(plugin_shared_build_run PROPERTIES TIMEOUT 1200 PROCESSORS 2)
+else()
+    message(WARNING "readelf not found: plugin_shared_build_run is not added (scripts/install-deps.sh installs it)")
 endif()
 
 find_program(FLEET_OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
@@ -38,6 +40,9 @@ if(FLEET_OMPL_BENCHMARK_STATISTICS AND FLEET_PYTHON3)
             -DWORK=${PROJECT_BINARY_DIR}/mapf-bench-test
             -P ${CMAKE_CURRENT_SOURCE_DIR}/MapfBenchLogTest.cmake)
     set_tests_properties(mapf_bench_log_converts PROPERTIES TIMEOUT 300)
+else()
+    message(WARNING "ompl_benchmark_statistics or python3 not found: mapf_bench_log_converts is not added "
+                    "(scripts/install-deps.sh installs ompl-demos and python3)")
 endif()
 
 # `fleet train-rl` with its defaults reproduces the shipped Q-table byte for byte.
