@@ -46,7 +46,11 @@ namespace fleet
         {
             std::ostringstream s;
             s << std::fixed << std::setprecision(decimals) << v;
-            return s.str();
+            std::string text = s.str();
+            // A value that rounds to zero prints as 0, not -0 (-0.004 at one decimal is "0.0").
+            if (text.front() == '-' && text.find_first_not_of("-0.") == std::string::npos)
+                text.erase(0, 1);
+            return text;
         }
     }  // namespace
 

@@ -57,6 +57,9 @@ TEST(Table, SummaryOfGivenNumbersMatchesHandComputation)
     EXPECT_TRUE(std::isnan(one.sd));
     EXPECT_EQ(formatCell(one, 1), "3.5 ± n/a");
     EXPECT_EQ(formatCell(summarize({}), 1), "-");
+    // Values that round to zero print without a sign; others keep theirs.
+    EXPECT_EQ(formatCell(fleet::Summary{10, -0.004, 0.02, -0.3, -0.03}, 1), "0.0 ± 0.0 [-0.3, 0.0]");
+    EXPECT_EQ(formatCell(fleet::Summary{10, -0.05, 0.02, -0.3, -0.06}, 1), "-0.1 ± 0.0 [-0.3, -0.1]");
     const Summary constant = summarize({4, 4, 4});
     EXPECT_EQ(constant.sd, 0.0);
     EXPECT_EQ(constant.lo, 4.0);
