@@ -180,13 +180,25 @@ namespace fleet
                 out.unknown = f.choice<UnknownSpace>(
                     unknown, "map.unknown", {{"occupied", UnknownSpace::Occupied}, {"free", UnknownSpace::Free}});
             }
+            // A ROS map is read here (its resolution converts metres and cell sizes), so one that cannot be read is
+            // reported at the scenario's field.
+            MapInfo info;
+            if (file && isRosMapPath(out.file))
+            {
+                try
+                {
+                    readRosMap(out.file, &info, out.unknown);
+                }
+                catch (const InputError &e)
+                {
+                    f.fail(file, "map.file", e.what());
+                }
+            }
             if (const YAML::Node cell = f.child(m, "cell_size", "map.cell_size", false); cell)
             {
                 if (!file || !isRosMapPath(out.file))
                     f.fail(cell, "map.cell_size", "applies to a ROS map_server map (map.file naming a .yaml)");
                 out.cellSize = f.number(cell, "map.cell_size", kMinMapResolution, kMaxMapResolution);
-                MapInfo info;
-                readRosMap(out.file, &info, out.unknown);
                 out.cellFactor = cellSizeFactor(out.cellSize, info.resolution);
                 if (out.cellFactor == 0)
                     f.fail(cell, "map.cell_size",

@@ -157,6 +157,9 @@ fleet_cli_input(cell-size-fraction.yaml "map: {file: ${maps}/ros/warehouse-room.
 fleet_cli_case(cell_size_not_whole_pixels 2
     "cell-size-fraction.yaml:1: map.cell_size: planning cells of 0.12 m must be a whole number (at least 1) of the map's 0.05 m cells"
     run ${in}/cell-size-fraction.yaml)
+fleet_cli_input(ros-map-missing.yaml "map: {file: nothere.yaml}\n")
+fleet_cli_case(ros_map_missing_at_its_field 2 "ros-map-missing.yaml:1: map.file: "
+    run ${in}/ros-map-missing.yaml)
 fleet_cli_input(cell-size-movingai.yaml "map: {file: ${maps}/movingai/maps/empty-8-8.map, cell_size: 1}\n")
 fleet_cli_case(cell_size_needs_ros_map 2 "cell-size-movingai.yaml:1: map.cell_size: applies to a ROS map_server map"
     run ${in}/cell-size-movingai.yaml)
