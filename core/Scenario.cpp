@@ -47,7 +47,8 @@ namespace fleet
             return out.str();
         }
 
-        /** The metric frame of a scenario with `units: metres`: the `units` field and the map's metadata. */
+        /** The metric frame of a scenario: the `units` field and, for a ROS map, its metadata (the resolution that of
+            the cells the episode uses) and height in those cells, read once with the map section. */
         struct MetricFrame
         {
             YAML::Node node;
@@ -108,7 +109,6 @@ namespace fleet
                 f.fail(frame.node, "units",
                        "metres need a metric map (map.file naming a ROS map_server .yaml); " + what +
                            " has no resolution");
-            frame.height = readScenarioMap(sc.map, &frame.info).height();
             if (frame.info.originYaw != 0.0)
                 f.fail(frame.node, "units",
                        "map " + sc.map.file + " has origin yaw " + num(frame.info.originYaw) +
@@ -143,7 +143,8 @@ namespace fleet
             return !file.empty() && file[0] != '/' && !baseDir.empty() ? baseDir + "/" + file : file;
         }
 
-        void readMap(const YamlFields &f, const YAML::Node &m, const std::string &baseDir, Scenario &sc)
+        void readMap(const YamlFields &f, const YAML::Node &m, const std::string &baseDir, Scenario &sc,
+                     MetricFrame &frame)
         {
             if (!m)
                 return;
@@ -182,12 +183,13 @@ namespace fleet
             }
             // A ROS map is read here (its resolution converts metres and cell sizes), so one that cannot be read is
             // reported at the scenario's field.
-            MapInfo info;
+            MapInfo &info = frame.info;
+            OccupancyGrid grid;
             if (file && isRosMapPath(out.file))
             {
                 try
                 {
-                    readRosMap(out.file, &info, out.unknown);
+                    grid = readRosMap(out.file, &info, out.unknown);
                 }
                 catch (const InputError &e)
                 {
@@ -205,7 +207,9 @@ namespace fleet
                            "planning cells of " + num(out.cellSize) +
                                " m must be a whole number (at least 1) of the map's " + num(info.resolution) +
                                " m cells");
+                info.resolution = out.cellSize;
             }
+            frame.height = out.cellFactor > 1 ? coarsenGrid(grid, out.cellFactor).height() : grid.height();
         }
 
         void readRobots(const YamlFields &f, const YAML::Node &r, Scenario &sc, const MetricFrame &frame)
@@ -480,8 +484,8 @@ namespace fleet
             sc.maxSteps = f.integer(root, "max_steps", "max_steps", sc.maxSteps, 1, 100000000);
             const YAML::Node maxSteps = root["max_steps"];
             auto section = [&](const char *key) { return f.child(root, key, key, false); };
-            readMap(f, section("map"), baseDir, sc);
             MetricFrame frame;
+            readMap(f, section("map"), baseDir, sc, frame);
             readUnits(f, root, sc, frame);
             readRobots(f, section("robots"), sc, frame);
             readLimits(f, section("limits"), sc.limits, sc.units, frame);
