@@ -18,7 +18,8 @@ namespace fleet
         TaskResolved,  ///< a service finished (success or failure) or a task expired
         TaskReleased,  ///< a task's release time passed (and, with reveal at release, it became known)
         Deviation,     ///< a robot is farther from its plan than the tolerance
-        Blocked        ///< a robot waited at an execution gate for too long
+        Blocked,       ///< a robot waited at an execution gate for too long
+        Unfinished     ///< the previous plan() left robots without a new plan (PlanSource::unfinished)
     };
 
     enum class TaskStatus
@@ -83,6 +84,9 @@ namespace fleet
     {
         std::string planner;
         std::string fallback;
+        /** \brief Some robots that needed a new plan did not get one (a planning budget ran out): the episode asks
+            again at the next step, so a robot left waiting without a plan is never forgotten. */
+        bool unfinished{false};
     };
 
     /** \brief A policy: decides at replanning events which robot does what and how it gets there. The episode

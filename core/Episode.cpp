@@ -248,6 +248,8 @@ namespace fleet
                 ++result_.metrics.replans;
                 if (!source.fallback.empty())
                     ++result_.metrics.plannerFallbacks;
+                if (source.unfinished)
+                    requestReplan(ReplanReason::Unfinished);
                 if (plans.size() != robots_.size())
                     throw std::logic_error(coordinator_.name() + ": plan() must return one entry per robot");
                 for (std::size_t i = 0; i < plans.size(); ++i)
@@ -670,6 +672,8 @@ namespace fleet
                 return "deviation";
             case ReplanReason::Blocked:
                 return "blocked";
+            case ReplanReason::Unfinished:
+                return "unfinished";
         }
         return "unknown";
     }

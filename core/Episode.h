@@ -54,7 +54,7 @@ namespace fleet
         std::string fallback;         ///< why a fallback rule fired (empty: none did)
     };
 
-    /** \brief "start", "task_resolved", "task_released", "deviation", "blocked". */
+    /** \brief "start", "task_resolved", "task_released", "deviation", "blocked", "unfinished". */
     const char *toString(ReplanReason reason);
 
     struct EpisodeResult

@@ -705,7 +705,13 @@ namespace fleet
             const Goal &g = goals[i];
             const int r = static_cast<int>(i);
             planners::SpaceTimeResult found;
-            const bool inTime = !stop();
+            // The first robot of the queue is planned even when the allocation spent the budget (with a budget of
+            // its own), so every event makes progress; the rest wait for the next event when the budget is gone.
+            const bool firstOfEvent = &i == &queue.front();
+            const auto ownDeadline =
+                Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget_));
+            const std::function<bool()> firstStop = [&] { return Clock::now() > ownDeadline; };
+            const bool inTime = firstOfEvent || !stop();
             if (inTime)
             {
                 const std::vector<int> distances = gridGraph_->distancesFrom(gridGraph_->index(g.goal));
@@ -714,7 +720,7 @@ namespace fleet
                 query.goal = gridGraph_->index(g.goal);
                 query.distances = &distances;
                 query.reservations = &table;
-                found = planners::sipp(*gridGraph_, query, stop);
+                found = planners::sipp(*gridGraph_, query, firstOfEvent ? firstStop : stop);
             }
             const bool outOfBudget = !inTime || found.stopped;
             if (outOfBudget)
@@ -777,6 +783,7 @@ namespace fleet
             text << "planning budget (" << std::fixed << std::setprecision(2) << budget_ << " s): " << notPlanned
                  << " robots kept their plans or waited";
             source_.fallback = text.str();
+            source_.unfinished = true;  // the episode asks again at the next step
         }
         if (noPath > 0)
             source_.fallback += std::string(source_.fallback.empty() ? "" : "; ") +
