@@ -119,6 +119,7 @@ namespace fleet
                     const auto ua = static_cast<std::size_t>(a);
                     const int shortest = inst_.distance(ua, inst_.starts[ua]);
                     SippQuery hard{inst_.starts[ua], inst_.goals[ua], &inst_.distanceToGoal[ua], &reserved_};
+                    hard.workspace = &sippWorkspace_;
                     hard.costLimit = static_cast<int>(options_.w * std::max(shortest, 1));
                     SpaceTimeResult r = sipp(*inst_.graph, hard, stop_);
                     stats_.expanded += r.expanded;
@@ -297,6 +298,7 @@ namespace fleet
                 ConflictTable table_;
                 SafeIntervalTable reserved_;  // the same paths, for the SIPP low level
                 SpaceTimeWorkspace workspace_;
+                SippWorkspace sippWorkspace_;
                 std::vector<std::vector<int>> visitors_;  // per cell: the agents on it, once per step
                 std::vector<int> goalOwner_;
                 std::vector<CellPath> paths_;

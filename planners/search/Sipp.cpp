@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <queue>
-#include <unordered_map>
 
 namespace fleet
 {
@@ -24,15 +23,15 @@ namespace fleet
             struct Entry
             {
                 int f;
-                int t;
+                int h;
                 std::uint32_t seq;
                 int idx;
                 bool operator>(const Entry &o) const
                 {
                     if (f != o.f)
                         return f > o.f;
-                    if (t != o.t)
-                        return t > o.t;  // earlier arrivals first: fewer states reopened
+                    if (h != o.h)
+                        return h > o.h;
                     return seq > o.seq;
                 }
             };
@@ -40,31 +39,50 @@ namespace fleet
             class Search
             {
             public:
-                Search(const GridGraph &graph, const SippQuery &q) : graph_(graph), q_(q)
+                Search(const GridGraph &graph, const SippQuery &q)
+                    : graph_(graph), q_(q), ws_(q.workspace != nullptr ? *q.workspace : local_)
                 {
+                    const auto cells = static_cast<std::size_t>(graph.cellCount());
+                    if (ws_.stamp.size() != cells)
+                    {
+                        ws_.stamp.assign(cells, 0);
+                        ws_.record.assign(cells, -1);
+                        ws_.generation = 0;
+                    }
+                    if (++ws_.generation == 0)  // wrapped: no stamp may look current
+                    {
+                        std::fill(ws_.stamp.begin(), ws_.stamp.end(), 0);
+                        ws_.generation = 1;
+                    }
+                    ws_.used = 0;
+                    ws_.best.clear();
                 }
 
+                /** The record of \e cell's safe intervals, read from the table on first use in this search. */
+                const SippWorkspace::CellRecord &recordOf(int cell)
+                {
+                    const auto uc = static_cast<std::size_t>(cell);
+                    if (ws_.stamp[uc] != ws_.generation)
+                    {
+                        ws_.stamp[uc] = ws_.generation;
+                        if (ws_.used == ws_.records.size())
+                            ws_.records.emplace_back();
+                        ws_.record[uc] = static_cast<int>(ws_.used);
+                        SippWorkspace::CellRecord &r = ws_.records[ws_.used++];
+                        q_.reservations->intervals(cell, r.intervals);
+                        r.firstState = static_cast<int>(ws_.best.size());
+                        ws_.best.resize(ws_.best.size() + r.intervals.size(), -1);
+                    }
+                    return ws_.records[static_cast<std::size_t>(ws_.record[uc])];
+                }
                 const std::vector<SafeInterval> &intervalsOf(int cell)
                 {
-                    auto it = intervals_.find(cell);
-                    if (it == intervals_.end())
-                    {
-                        std::vector<SafeInterval> v;
-                        q_.reservations->intervals(cell, v);
-                        it = intervals_.emplace(cell, std::move(v)).first;
-                    }
-                    return it->second;
+                    return recordOf(cell).intervals;
                 }
                 int h(int cell) const
                 {
                     return (*q_.distances)[static_cast<std::size_t>(cell)];
                 }
-                static std::uint64_t key(int cell, int interval)
-                {
-                    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(cell)) << 32) |
-                           static_cast<std::uint32_t>(interval);
-                }
-
                 SpaceTimeResult run(const std::function<bool()> &stop)
                 {
                     SpaceTimeResult out;
@@ -111,14 +129,14 @@ namespace fleet
                 void offer(int cell, int interval, int t, int parent)
                 {
                     // A state is kept at its earliest arrival; an earlier arrival found after the state was expanded
-                    // reopens it (with f non-decreasing along paths and earlier arrivals first among equal f this
-                    // does not happen, but the search stays correct if it does). Later arrivals first made the
-                    // search reopen states and expand about three times as many on warehouse instances.
-                    const std::uint64_t k = key(cell, interval);
-                    const auto it = best_.find(k);
-                    if (it != best_.end())
+                    // reopens it (the f plateau below a late-free goal is searched nearest-the-goal first, so this
+                    // happens there; the cost stays optimal, as f stays a lower bound). Nearest first halved the
+                    // states expanded by LNS's repairs on a 1,000-agent warehouse against earliest arrivals first.
+                    const auto slot = static_cast<std::size_t>(recordOf(cell).firstState + interval);
+                    const int known = ws_.best[slot];
+                    if (known >= 0)
                     {
-                        Node &old = nodes_[static_cast<std::size_t>(it->second)];
+                        Node &old = nodes_[static_cast<std::size_t>(known)];
                         if (old.t <= t)
                             return;
                         old.dead = true;
@@ -128,8 +146,8 @@ namespace fleet
                         return;
                     const int idx = static_cast<int>(nodes_.size());
                     nodes_.push_back({cell, interval, t, parent, false});
-                    best_[k] = idx;
-                    open_.push({f, t, seq_++, idx});
+                    ws_.best[slot] = idx;
+                    open_.push({f, h(cell), seq_++, idx});
                 }
 
                 void expand(int idx, const SafeInterval here)
@@ -191,9 +209,9 @@ namespace fleet
 
                 const GridGraph &graph_;
                 const SippQuery &q_;
-                std::unordered_map<int, std::vector<SafeInterval>> intervals_;
+                SippWorkspace local_;
+                SippWorkspace &ws_;
                 std::vector<Node> nodes_;
-                std::unordered_map<std::uint64_t, int> best_;  // state -> node of its earliest arrival so far
                 std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
                 std::uint32_t seq_{0};
                 long expanded_{0};

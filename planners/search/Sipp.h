@@ -3,6 +3,8 @@
 #ifndef FLEET_PLANNERS_SEARCH_SIPP_
 #define FLEET_PLANNERS_SEARCH_SIPP_
 
+#include <cstdint>
+#include <deque>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -15,6 +17,24 @@ namespace fleet
 {
     namespace planners
     {
+        /** \brief Scratch memory a caller can keep between many sipp() calls on one graph: the safe intervals read
+            so far and the best node per state, indexed by cell and reset in O(1) by a generation stamp, so repeated
+            searches allocate nothing once the buffers have grown. */
+        struct SippWorkspace
+        {
+            struct CellRecord
+            {
+                std::vector<SafeInterval> intervals;
+                int firstState;  // index of the cell's first interval in best
+            };
+            std::vector<std::uint32_t> stamp;  // per cell: generation that read its intervals
+            std::vector<int> record;           // per cell: index into records
+            std::deque<CellRecord> records;    // a deque: records stay in place as it grows
+            std::size_t used{0};               // records in use by the current search
+            std::vector<int> best;             // per state: node of its earliest arrival so far, -1
+            std::uint32_t generation{0};
+        };
+
         /** \brief One single-agent query against reserved paths: from \e start at t = 0 to \e goal, where it stays,
             with \e distances[c] = exact static distance from c to the goal (the heuristic; -1 = unreachable). */
         struct SippQuery
@@ -26,13 +46,16 @@ namespace fleet
             /** \brief Paths costing more are not wanted: states with f above it are pruned (found = false then
                 means no path within the limit). */
             int costLimit{std::numeric_limits<int>::max()};
+            SippWorkspace *workspace{nullptr};  ///< optional; speeds up repeated searches
         };
 
         /** \brief Safe interval path planning (Phillips and Likhachev, ICRA 2011) on the 4-connected grid graph with
             unit steps: A* over (cell, safe interval) states, each reached at its earliest arrival (waiting is free
             inside an interval), moves into a neighbour's interval at the first departure that leaves both
             intervals safe and does not swap with a reserved move. The agent finishes on its goal's last, unbounded
-            interval. f = max(t + distance, start of the goal's unbounded interval); ties go to earlier arrivals. The
+            interval. f = max(t + distance, start of the goal's unbounded interval); ties go to the state nearer the
+            goal (among equal t + distance the later arrival; when the goal is free only late, the search runs
+            toward it along that plateau instead of expanding every state below it). The
             path's cost is optimal against the reservations (the same as spaceTimeAStar's under the equivalent
             ReservationTable), and the search is finite: an unsolvable query ends with found = false. Memory
             grows with the states visited, which are at most the safe intervals. \e stop is polled every 128

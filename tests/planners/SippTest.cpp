@@ -1,7 +1,9 @@
 // SIPP (planners/search/Sipp.h) against space-time A* (the independent oracle here: another search over another
-// state space) under the same reserved paths; the safe interval table's bookkeeping, with and without a window.
+// state space) under the same reserved paths, unbounded, bounded at and below the optimum, and with a workspace
+// shared by the searches; the safe interval table's bookkeeping, with and without a window.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numeric>
 #include <random>
 
@@ -42,6 +44,7 @@ namespace
         std::shuffle(order.begin(), order.end(), rng);
         SafeIntervalTable intervals(inst.graph->cellCount());
         ReservationTable reservations;
+        SippWorkspace workspace;
         std::vector<Cell> starts, goals;
         std::vector<CellPath> planned;
         int compared = 0;
@@ -62,6 +65,19 @@ namespace
             if (!s.found || !r.found)
                 return compared;
             EXPECT_EQ(s.path.size(), r.path.size()) << "agent " << a << ": SIPP and space-time A* costs differ";
+            // Bounded by the optimum (space-time A*'s cost) it still finds a path of that cost; bounded below it,
+            // none. A workspace shared by all the searches gives the same answers.
+            const int optimum = static_cast<int>(r.path.size()) - 1;
+            SippQuery bounded = sq;
+            bounded.workspace = &workspace;
+            bounded.costLimit = optimum;
+            const SpaceTimeResult atLimit = sipp(*inst.graph, bounded);
+            EXPECT_TRUE(atLimit.found) << "agent " << a << ": no path within the optimal cost " << optimum;
+            EXPECT_EQ(atLimit.path.size(), r.path.size()) << "agent " << a;
+            bounded.costLimit = optimum - 1;
+            EXPECT_FALSE(sipp(*inst.graph, bounded).found) << "agent " << a << ": a path below the optimum";
+            bounded.costLimit = std::numeric_limits<int>::max();
+            EXPECT_EQ(sipp(*inst.graph, bounded).path.size(), r.path.size()) << "agent " << a;
             intervals.reserve(s.path);
             reservations.reserve(s.path);
             planned.push_back(s.path);
