@@ -15,6 +15,7 @@ namespace fleet
             declareParam<bool>("swap", this, &LaCAM::setSwap, &LaCAM::getSwap, "0,1");
             declareParam<bool>("dodge", this, &LaCAM::setDodge, &LaCAM::getDodge, "0,1");
             declareParam<double>("restart", this, &LaCAM::setRestart, &LaCAM::getRestart, "0.:0.001:1.");
+            declareParam<int>("guide", this, &LaCAM::setGuide, &LaCAM::getGuide, "0:1:10");
             declareParam<unsigned int>("seed", this, &LaCAM::setSeed, &LaCAM::getSeed, "0:1:4294967295");
             addAnytimeProgressProperties(bestSumOfCosts_, firstSolutionSeconds_, bestSolutionSeconds_);
         }
@@ -24,6 +25,13 @@ namespace fleet
             if (!(p >= 0.0 && p <= 1.0))
                 throw ompl::Exception(getName(), "restart must be a probability in [0, 1]");
             restart_ = p;
+        }
+
+        void LaCAM::setGuide(int rounds)
+        {
+            if (rounds < 0 || rounds > 10)
+                throw ompl::Exception(getName(), "guide must be in 0 .. 10");
+            guide_ = rounds;
         }
 
         void LaCAM::resetRecords()
@@ -62,6 +70,7 @@ namespace fleet
             options.swap = swap_;
             options.dodge = dodge_;
             options.restartProbability = restart_;
+            options.guideRounds = guide_;
             options.seed = seed_;
             options.clockStart = solveStart_;
             LacamSearch search(instance, options,

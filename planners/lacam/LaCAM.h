@@ -29,17 +29,20 @@ namespace fleet
            each other in corridors), `dodge` (an agent pushed by PIBT prefers cells off its pusher's shortest path,
            so it steps aside at a junction instead of being driven ahead through the next corridor), `restart` (after
            the first plan, the chance per search step of resuming at the start configuration, so that the improvement
-           phase revisits early decisions; 0 = plain depth-first LaCAM*), `seed` (PIBT's and the constraint order's
-           random tie-breaking: the same seed gives the same search, so the same plan whenever the search ends by
-           itself, with anytime off or on exhaustion; an anytime run cut by its time limit returns the best plan found
-           by then). Progress properties "best sum of costs INTEGER" (-1
-           before the first plan) "first solution time REAL" and "best solution time REAL" (seconds since solve() began
-           at the first plan and at the last improvement, -1 before), so benchmark logs show the anytime curve;
-           improvements() lists every improvement with its time. "high level expanded" counts the configurations stored,
-           "low level expanded" the PIBT calls.
+           phase revisits early decisions; 0 = plain depth-first LaCAM*), `guide` (rounds of Guides before the search:
+           collision-avoiding shortest guide paths whose next cell PIBT prefers among the cells equally near the goal,
+           after LaCAM3's space utilization optimization; 0 = off, the default), `seed` (PIBT's and the constraint
+           order's random tie-breaking: the same seed gives the same search, so the same plan whenever the search ends
+           by itself, with anytime off or on exhaustion; an anytime run cut by its time limit returns the best plan
+           found by then). Progress properties "best sum of costs INTEGER" (-1 before the first plan) "first solution
+           time REAL" and "best solution time REAL" (seconds since solve() began at the first plan and at the last
+           improvement, -1 before), so benchmark logs show the anytime curve; improvements() lists every improvement
+           with its time. "high level expanded" counts the configurations stored, "low level expanded" the PIBT calls.
            @par External documentation
            K. Okumura, LaCAM: Search-Based Algorithm for Quick Multi-Agent Pathfinding, AAAI 2023.
            K. Okumura, Improving LaCAM for Scalable Eventually Optimal Multi-Agent Pathfinding, IJCAI 2023.
+           K. Okumura, Engineering LaCAM*: Towards Real-Time, Large-Scale, and Near-Optimal Multi-Agent Pathfinding,
+           AAMAS 2024.
            K. Okumura, M. Machida, X. Défago, Y. Tamura, Priority Inheritance with Backtracking for Iterative
            Multi-agent Path Finding, Artificial Intelligence 310, 2022.
         */
@@ -99,6 +102,13 @@ namespace fleet
                 return provedOptimal_;
             }
 
+            /** \brief Rounds of guide paths computed before the search (0: PIBT unguided). */
+            void setGuide(int rounds);
+            int getGuide() const
+            {
+                return guide_;
+            }
+
         protected:
             JointSearchResult solveInstance(const MapfInstance &instance, const std::function<bool()> &stop) override;
 
@@ -109,6 +119,7 @@ namespace fleet
             bool swap_{true};
             bool dodge_{true};
             double restart_{0.01};
+            int guide_{0};
             unsigned int seed_{0};
             std::chrono::steady_clock::time_point solveStart_;
             std::atomic<long> bestSumOfCosts_{-1};

@@ -243,6 +243,17 @@ namespace fleet
                 result.outcome = JointSearchResult::Stopped;
                 return result;
             }
+            if (options_.guideRounds > 0)
+            {
+                SplitMix64 guideRng(options_.seed ^ 0x6775696465ULL);
+                guides_ = std::make_unique<Guides>(instance_, options_.guideRounds, guideRng, stop);
+                if (guides_->stopped())
+                {
+                    result.outcome = JointSearchResult::Stopped;
+                    return result;
+                }
+                pibt_.setGuides(guides_.get());
+            }
             const std::size_t n = instance_.agentCount();
             std::vector<int> next = instance_.starts;
             bool known = false;

@@ -12,6 +12,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "planners/lacam/Guide.h"
 #include "planners/lacam/Pibt.h"
 #include "planners/mapf/JointPlanner.h"
 #include "planners/mapf/MapfInstance.h"
@@ -58,6 +59,7 @@ namespace fleet
                 bool swap{true};                 ///< PIBT's swap technique
                 bool dodge{true};                ///< pushed agents prefer cells off the pusher's shortest path
                 double restartProbability{0.0};  ///< after the first plan: chance per step to resume at the start
+                int guideRounds{0};              ///< rounds of Guides before the search (0: PIBT unguided)
                 std::uint64_t seed{0};
                 std::chrono::steady_clock::time_point clockStart{std::chrono::steady_clock::now()};
             };
@@ -107,6 +109,7 @@ namespace fleet
             Options options_;
             LacamCounters counters_;
             Pibt pibt_;
+            std::unique_ptr<Guides> guides_;
             SplitMix64 rng_;
             std::vector<int> agentRank_;  ///< tie-break among equal priorities: larger start distance first
             std::vector<int> rankAgent_;

@@ -6,6 +6,8 @@
 #include <array>
 #include <utility>
 
+#include "planners/lacam/Guide.h"
+
 namespace fleet
 {
     namespace planners
@@ -74,14 +76,17 @@ namespace fleet
                 pusher != -1 && dodge_ ? &instance_.distanceToGoal[static_cast<std::size_t>(pusher)] : nullptr;
             const int pusherLeft =
                 pusherDist ? (*pusherDist)[static_cast<std::size_t>(from[static_cast<std::size_t>(pusher)])] : 0;
-            // Order: when dodging, cells off the pusher's way first; then distance to the goal, then cells no agent
-            // holds now, then random.
+            // Order: when dodging, cells off the pusher's way first; then distance to the goal, then the guide
+            // path's next cell, then cells no agent holds now, then random.
+            const int guided = guides_ != nullptr ? guides_->next(agent, here) : -1;
             const auto key = [&](int c)
             {
                 const std::size_t ci = static_cast<std::size_t>(c);
                 const std::uint64_t inWay = pusherDist && (*pusherDist)[ci] < pusherLeft ? 1 : 0;
+                const std::uint64_t offGuide = c != guided ? 1 : 0;
                 const std::uint64_t held = c != here && occupiedNow_[ci] != -1 ? 1 : 0;
-                return (inWay << 62) | (static_cast<std::uint64_t>(dist[ci]) << 32) | (held << 31) | (rng() >> 33);
+                return (inWay << 62) | (static_cast<std::uint64_t>(dist[ci]) << 32) | (offGuide << 31) | (held << 30) |
+                       (rng() >> 34);
             };
             int count = 0;
             candidates[static_cast<std::size_t>(count++)] = {key(here), here};

@@ -31,6 +31,8 @@ namespace fleet
             std::uint64_t state_;
         };
 
+        class Guides;
+
         /** \brief One agent fixed to one cell in the next configuration (a LaCAM low-level constraint). */
         struct CellConstraint
         {
@@ -65,6 +67,12 @@ namespace fleet
                 \e fixed: constraints applied first. False when no valid configuration came out. */
             bool next(const std::vector<int> &from, const std::vector<int> &order,
                       const std::vector<CellConstraint> &fixed, SplitMix64 &rng, std::vector<int> &to);
+            /** \brief Guide paths (next(agent, cell): the preferred cell among those equally near the goal, -1: none);
+                nullptr: none. The object must outlive the calls. */
+            void setGuides(const Guides *guides)
+            {
+                guides_ = guides;
+            }
 
         private:
             bool move(int agent, int pusher, SplitMix64 &rng);
@@ -80,6 +88,7 @@ namespace fleet
             const MapfInstance &instance_;
             bool swap_;
             bool dodge_;
+            const Guides *guides_{nullptr};
             const std::vector<int> *from_{nullptr};
             std::vector<int> *to_{nullptr};
             std::vector<int> occupiedNow_;              ///< cell -> agent there in \e from, -1
