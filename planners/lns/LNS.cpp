@@ -98,7 +98,8 @@ namespace fleet
                 RandomWalk = 0,
                 Intersection = 1,
                 Region = 2,
-                HeuristicCount = 3
+                GoalCrossing = 3,
+                HeuristicCount = 4
             };
 
             class Neighbourhoods
@@ -122,10 +123,16 @@ namespace fleet
                         }
                 }
 
-                std::vector<int> pick(Heuristic h)
+                /** The agents to replan, in the order to replan them when \e ordered is set (else any order). */
+                std::vector<int> pick(Heuristic h, bool &ordered)
                 {
                     std::vector<int> out;
-                    if (h == RandomWalk)
+                    ordered = false;
+                    if (h == GoalCrossing)
+                        ordered = goalCrossing(out);
+                    if (!out.empty())
+                        return out;
+                    if (h == RandomWalk || h == GoalCrossing)
                         randomWalk(out);
                     else if (h == Intersection && !junctions_.empty())
                         byCells(out, junctionsNear(junctions_[draw(junctions_.size())]));
@@ -148,6 +155,40 @@ namespace fleet
                 {
                     if (agent >= 0 && std::find(out.begin(), out.end(), agent) == out.end())
                         out.push_back(agent);
+                }
+
+                /** The goal-crossing neighbourhood (target reasoning as in MAPF-LNS2's analysis of late arrivals):
+                    the most delayed agent, not picked lately, whose goal other agents occupy after its shortest
+                    arrival, first, then those agents (latest first). Its arrival cannot come before they leave the
+                    goal, so it is replanned first, and they around its goal. True when filled. */
+                bool goalCrossing(std::vector<int> &out)
+                {
+                    std::vector<int> byDelay;
+                    for (std::size_t i = 0; i < paths_.size(); ++i)
+                        if (delay(i) > 0 && crossingTabu_.count(static_cast<int>(i)) == 0)
+                            byDelay.push_back(static_cast<int>(i));
+                    std::sort(byDelay.begin(), byDelay.end(),
+                              [this](int x, int y)
+                              {
+                                  const long dx = delay(static_cast<std::size_t>(x));
+                                  const long dy = delay(static_cast<std::size_t>(y));
+                                  return dx != dy ? dx > dy : x < y;
+                              });
+                    for (int a : byDelay)
+                    {
+                        crossingTabu_.insert(a);
+                        const auto ua = static_cast<std::size_t>(a);
+                        const int goal = inst_.goals[ua];
+                        out = {a};
+                        for (int t = static_cast<int>(costOf(paths_[ua])) - 1;
+                             t >= inst_.distance(ua, inst_.starts[ua]) && out.size() < size_; --t)
+                            addUnique(out, occ_.agentAt(goal, t));
+                        if (out.size() >= 2)
+                            return true;
+                    }
+                    out.clear();
+                    crossingTabu_.clear();  // every delayed agent was tried: start again
+                    return false;
                 }
 
                 void randomWalk(std::vector<int> &out)
@@ -247,6 +288,7 @@ namespace fleet
                 std::vector<int> freeCells_;
                 std::vector<int> junctions_;
                 std::unordered_set<int> tabu_;
+                std::unordered_set<int> crossingTabu_;
             };
         }  // namespace
 
@@ -254,6 +296,7 @@ namespace fleet
         {
             specs_.optimizingPaths = true;
             declareParam<int>("init", this, &LNS::setInit, &LNS::getInit, "0:1:2");
+            declareParam<int>("guide", this, &LNS::setGuide, &LNS::getGuide, "0:1:10");
             declareParam<double>("initw", this, &LNS::setInitW, &LNS::getInitW, "1.:0.1:10.");
             declareParam<int>("repairs", this, &LNS::setRepairs, &LNS::getRepairs, "0:1:100000000");
             declareParam<int>("neighbourhood", this, &LNS::setNeighbourhood, &LNS::getNeighbourhood, "2:1:128");
@@ -276,6 +319,13 @@ namespace fleet
                 throw ompl::Exception(getName(),
                                       "init must be 0 (LaCAM), 1 (PrioritizedPlanning) or 2 (collision repair)");
             init_ = v;
+        }
+
+        void LNS::setGuide(int rounds)
+        {
+            if (rounds < 0 || rounds > 10)
+                throw ompl::Exception(getName(), "guide must be in 0 .. 10");
+            guide_ = rounds;
         }
 
         void LNS::setInitW(double w)
@@ -355,6 +405,7 @@ namespace fleet
                 LacamSearch::Options options;
                 options.anytime = false;
                 options.seed = seed_;
+                options.guideRounds = guide_;
                 options.clockStart = solveStart_;
                 std::atomic<long> nodes{0}, calls{0}, soc{-1};
                 std::atomic<double> first{-1.0}, best{-1.0};
@@ -404,18 +455,20 @@ namespace fleet
             std::mt19937_64 rng(mix64(seed_ ^ 0x4c4e53ULL));
             Neighbourhoods neighbourhoods(instance, paths, occupancy, rng, static_cast<std::size_t>(neighbourhood_),
                                           walks_);
-            double weights[HeuristicCount] = {1.0, 1.0, 1.0};
+            double weights[HeuristicCount] = {1.0, 1.0, 1.0, 1.0};
+            SippWorkspace workspace;
             for (long it = 0; anytime_ ? !stop() : it < iterations_; ++it)
             {
                 if (!anytime_ && stop())
                     break;  // the best plan so far is still a plan
                 // Roulette over the adaptive weights.
-                const double total = weights[0] + weights[1] + weights[2];
+                const double total = std::accumulate(std::begin(weights), std::end(weights), 0.0);
                 double r = uniform(rng, 0.0, total);
                 int h = 0;
                 while (h < HeuristicCount - 1 && r >= weights[h])
                     r -= weights[h++];
-                const std::vector<int> group = neighbourhoods.pick(static_cast<Heuristic>(h));
+                bool ordered = false;
+                const std::vector<int> group = neighbourhoods.pick(static_cast<Heuristic>(h), ordered);
                 ++highLevelExpanded_;
                 iterationsDone_ = it + 1;
                 if (group.size() < 2)
@@ -428,7 +481,8 @@ namespace fleet
                     table.release(paths[ua]);
                 }
                 std::vector<int> order = group;
-                shuffle(order, rng);
+                if (!ordered)
+                    shuffle(order, rng);
                 std::vector<CellPath> fresh;
                 long newCost = 0;
                 long lowerRest = 0;  // BFS distances of the agents not replanned yet
@@ -441,6 +495,7 @@ namespace fleet
                     const auto ua = static_cast<std::size_t>(a);
                     lowerRest -= instance.distance(ua, instance.starts[ua]);
                     SippQuery q{instance.starts[ua], instance.goals[ua], &instance.distanceToGoal[ua], &table};
+                    q.workspace = &workspace;
                     // Only a path that can still make the neighbourhood cheaper is of use.
                     q.costLimit = static_cast<int>(
                         std::min<long>(oldCost - 1 - newCost - lowerRest, std::numeric_limits<int>::max()));

@@ -23,7 +23,7 @@ namespace fleet
            prioritized planning by SIPP (`init=1`), or from the collision repair of MAPF-LNS2 (`init=2`, Li et al.,
            AAAI 2022; see collisionRepair(): prioritized planning that never fails, its collisions then repaired by
            LNS; `initw` is the cost limit of its first SIPP attempt per agent, as a multiple of the shortest path). Each
-           iteration picks a neighbourhood of `neighbourhood` agents by one of three heuristics, chosen by roulette over
+           iteration picks a neighbourhood of `neighbourhood` agents by one of four heuristics, chosen by roulette over
            adaptive weights (ALNS: a heuristic's weight moves toward the cost it saved, with reaction factor
            `reaction`):
            - random walk (agent-based): the agent with the largest delay (cost minus BFS distance) not picked
@@ -32,17 +32,21 @@ namespace fleet
            - intersection (map-based): agents visiting the junction cells (degree >= 3) found by a breadth-first
              search from a random junction;
            - map region: agents visiting a square region around a random free cell, grown until it holds enough.
+           - goal crossing (target reasoning): the most delayed agent, not picked lately, whose goal other agents
+             occupy after its shortest arrival, and those agents (latest first); it is replanned first, so that it
+             takes its goal early and they go around it (its arrival cannot come before they leave its goal).
            The neighbourhood's paths are removed, and its agents are replanned in a random order by SIPP against the
            rest (a SafeIntervalTable); the new paths are kept when their sum of costs is lower, else the old ones
-           are restored. With `anytime` on (the default) it iterates until the termination condition fires and
-           returns the best plan; with it off it runs exactly `iterations` iterations (so the result does not depend
-           on the machine's speed). Progress properties: "best sum of costs INTEGER", "first solution time REAL",
-           "best solution time REAL" (seconds since solve() began; -1 before), "iterations INTEGER", and with
-           `init=2` "initial collisions INTEGER" and "collision repairs INTEGER".
-           "high level expanded" counts iterations, "low level expanded" SIPP expansions.
+           are restored (the other heuristics replan in a random order). With `init=0` LaCAM's PIBT follows `guide`
+           rounds of guide paths (see Guides). With `anytime` on (the default) it iterates until the termination
+           condition fires and returns the best plan; with it off it runs exactly `iterations` iterations (so the result
+           does not depend on the machine's speed). Progress properties: "best sum of costs INTEGER", "first solution
+           time REAL", "best solution time REAL" (seconds since solve() began; -1 before), "iterations INTEGER", and
+           with `init=2` "initial collisions INTEGER" and "collision repairs INTEGER". "high level expanded" counts
+           iterations, "low level expanded" SIPP expansions.
            @par Parameters
-           `init` (0 LaCAM, 1 PrioritizedPlanning, 2 collision repair; 0), `initw` (1 .. 10, 2), `repairs` (collision
-           repairs before init=2 gives up, 0 = until the termination condition; 0), `neighbourhood`
+           `init` (0 LaCAM, 1 PrioritizedPlanning, 2 collision repair; 0), `guide` (0 .. 10, 2), `initw` (1 .. 10, 2),
+           `repairs` (collision repairs before init=2 gives up, 0 = until the termination condition; 0), `neighbourhood`
            (2 .. 128, 8; also the collision-repair neighbourhood), `reaction` (0 .. 1, 0.01),
            `walks` (1 .. 1000, 10),
            `anytime` (0/1, 1), `iterations` (used with anytime off, 100), `seed`.
@@ -62,6 +66,12 @@ namespace fleet
             int getInit() const
             {
                 return init_;
+            }
+            /** \brief Rounds of guide paths for the LaCAM initial plan (init=0; 0: PIBT unguided). */
+            void setGuide(int rounds);
+            int getGuide() const
+            {
+                return guide_;
             }
             /** \brief Cost limit of the first SIPP attempt per agent in the collision-repair initial plan (init=2), as
                a multiple of the agent's shortest path. */
@@ -120,6 +130,7 @@ namespace fleet
         private:
             void resetRecords();
             int init_{0};
+            int guide_{2};
             double initW_{2.0};
             int repairs_{0};
             int neighbourhood_{8};

@@ -65,9 +65,9 @@ TEST(LNS, AgreesWithBruteForceOnRandomTinyInstances)
 TEST(LNS, ImprovesOnItsInitialPlanAndNeverWorsensIt)
 {
     const MapfProblem p = test::movingAiProblem("random-32-32-10", "random-32-32-10-random-1", 150);
-    const MapfResult lacam = test::solveChecked("LaCAM", p, {{"anytime", "0"}}, 30.0);
+    const MapfResult lacam = test::solveChecked("LaCAM", p, {{"anytime", "0"}, {"guide", "2"}}, 30.0);
     ASSERT_TRUE(lacam.solved()) << lacam.message;
-    const MapfResult none = test::solveChecked("LNS", p, {{"anytime", "0"}, {"iterations", "0"}}, 30.0);
+    const MapfResult none = test::solveChecked("LNS", p, {{"anytime", "0"}, {"iterations", "0"}, {"guide", "2"}}, 30.0);
     ASSERT_TRUE(none.solved()) << none.message;
     EXPECT_EQ(none.paths, lacam.paths) << "without iterations LNS returns LaCAM's first plan";
     long previous = none.sumOfCosts;
