@@ -14,11 +14,14 @@ namespace fleet
             , occupied_(static_cast<std::size_t>(cellCount))
             , heldFrom_(static_cast<std::size_t>(cellCount), SafeInterval::kForever)
             , forbidden_(static_cast<std::size_t>(cellCount))
+            , cache_(static_cast<std::size_t>(cellCount))
+            , cached_(static_cast<std::size_t>(cellCount), 0)
         {
         }
 
         void SafeIntervalTable::occupy(int cell, int t, int delta)
         {
+            cached_[static_cast<std::size_t>(cell)] = 0;
             auto &v = occupied_[static_cast<std::size_t>(cell)];
             auto it = std::lower_bound(v.begin(), v.end(), std::make_pair(t, 0),
                                        [](const std::pair<int, int> &a, const std::pair<int, int> &b)
@@ -95,6 +98,7 @@ namespace fleet
                 [this](int c, int t)
                 {
                     int &h = heldFrom_[static_cast<std::size_t>(c)];
+                    cached_[static_cast<std::size_t>(c)] = 0;
                     if (h != SafeInterval::kForever)
                         throw std::logic_error("SafeIntervalTable: two paths hold one goal");
                     h = t;
@@ -110,6 +114,7 @@ namespace fleet
                 [this](int c, int t)
                 {
                     int &h = heldFrom_[static_cast<std::size_t>(c)];
+                    cached_[static_cast<std::size_t>(c)] = 0;
                     if (h != t)
                         throw std::logic_error("SafeIntervalTable: released a goal that was not held");
                     h = SafeInterval::kForever;
@@ -119,6 +124,16 @@ namespace fleet
 
         void SafeIntervalTable::intervals(int cell, std::vector<SafeInterval> &out) const
         {
+            out = intervals(cell);
+        }
+
+        const std::vector<SafeInterval> &SafeIntervalTable::intervals(int cell) const
+        {
+            const auto uc = static_cast<std::size_t>(cell);
+            std::vector<SafeInterval> &out = cache_[uc];
+            if (cached_[uc] != 0)
+                return out;
+            cached_[uc] = 1;
             out.clear();
             const int held = heldFrom_[static_cast<std::size_t>(cell)];
             int lo = 0;
@@ -132,6 +147,7 @@ namespace fleet
             }
             if (lo < held)
                 out.push_back({lo, held == SafeInterval::kForever ? SafeInterval::kForever : held - 1});
+            return out;
         }
 
         bool SafeIntervalTable::moveForbidden(int from, int to, int t) const

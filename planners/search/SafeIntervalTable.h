@@ -44,6 +44,9 @@ namespace fleet
 
             /** \brief The safe intervals of \e cell, in increasing order, into \e out. */
             void intervals(int cell, std::vector<SafeInterval> &out) const;
+            /** \brief The same, kept per cell until a reservation or release changes the cell: valid until then
+                (not safe to call from several threads at once). */
+            const std::vector<SafeInterval> &intervals(int cell) const;
             /** \brief Whether a reserved path moves \e to -> \e from between \e t and t + 1 (so from -> to at t
                 would swap with it). */
             bool moveForbidden(int from, int to, int t) const;
@@ -73,6 +76,8 @@ namespace fleet
                 int count;
             };
             std::vector<std::vector<Forbidden>> forbidden_;
+            mutable std::vector<std::vector<SafeInterval>> cache_;  ///< per cell, valid when cached_
+            mutable std::vector<char> cached_;
             std::size_t size_{0};
         };
     }  // namespace planners

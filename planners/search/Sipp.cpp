@@ -69,15 +69,15 @@ namespace fleet
                             ws_.records.emplace_back();
                         ws_.record[uc] = static_cast<int>(ws_.used);
                         SippWorkspace::CellRecord &r = ws_.records[ws_.used++];
-                        q_.reservations->intervals(cell, r.intervals);
+                        r.intervals = &q_.reservations->intervals(cell);
                         r.firstState = static_cast<int>(ws_.best.size());
-                        ws_.best.resize(ws_.best.size() + r.intervals.size(), -1);
+                        ws_.best.resize(ws_.best.size() + r.intervals->size(), -1);
                     }
                     return ws_.records[static_cast<std::size_t>(ws_.record[uc])];
                 }
                 const std::vector<SafeInterval> &intervalsOf(int cell)
                 {
-                    return recordOf(cell).intervals;
+                    return *recordOf(cell).intervals;
                 }
                 int h(int cell) const
                 {
@@ -177,7 +177,9 @@ namespace fleet
                             const long latest = std::min<long>(here.hi, there.hi == SafeInterval::kForever
                                                                             ? SafeInterval::kForever
                                                                             : static_cast<long>(there.hi) - 1);
-                            while (d <= latest && q_.reservations->moveForbidden(n.cell, v, d))
+                            // A reserved move v -> n.cell between d and d + 1 puts a path on n.cell at d + 1, so only
+                            // the departure at the interval's last step can swap with one.
+                            if (d == here.hi && d <= latest && q_.reservations->moveForbidden(n.cell, v, d))
                                 ++d;
                             if (d > latest)
                                 continue;

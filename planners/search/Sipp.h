@@ -17,15 +17,15 @@ namespace fleet
 {
     namespace planners
     {
-        /** \brief Scratch memory a caller can keep between many sipp() calls on one graph: the safe intervals read
-            so far and the best node per state, indexed by cell and reset in O(1) by a generation stamp, so repeated
+        /** \brief Scratch memory a caller can keep between many sipp() calls on one graph: the cells read so far
+            and the best node per state, indexed by cell and reset in O(1) by a generation stamp, so repeated
             searches allocate nothing once the buffers have grown. */
         struct SippWorkspace
         {
             struct CellRecord
             {
-                std::vector<SafeInterval> intervals;
-                int firstState;  // index of the cell's first interval in best
+                const std::vector<SafeInterval> *intervals;  // the table's, unchanged during a search
+                int firstState;                              // index of the cell's first interval in best
             };
             std::vector<std::uint32_t> stamp;  // per cell: generation that read its intervals
             std::vector<int> record;           // per cell: index into records
