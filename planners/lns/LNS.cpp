@@ -123,6 +123,12 @@ namespace fleet
                         }
                 }
 
+                /** The neighbourhood size from the next pick on. */
+                void setSize(std::size_t size)
+                {
+                    size_ = std::min(size, inst_.agentCount());
+                }
+
                 /** The agents to replan, in the order to replan them when \e ordered is set (else any order). */
                 std::vector<int> pick(Heuristic h, bool &ordered)
                 {
@@ -302,6 +308,7 @@ namespace fleet
             declareParam<int>("neighbourhood", this, &LNS::setNeighbourhood, &LNS::getNeighbourhood, "2:1:128");
             declareParam<double>("reaction", this, &LNS::setReaction, &LNS::getReaction, "0.:0.01:1.");
             declareParam<int>("walks", this, &LNS::setWalks, &LNS::getWalks, "1:1:1000");
+            declareParam<bool>("adaptive", this, &LNS::setAdaptive, &LNS::getAdaptive, "0,1");
             declareParam<bool>("anytime", this, &LNS::setAnytime, &LNS::getAnytime, "0,1");
             declareParam<int>("iterations", this, &LNS::setIterations, &LNS::getIterations, "0:1:100000000");
             declareParam<unsigned int>("seed", this, &LNS::setSeed, &LNS::getSeed, "0:1:4294967295");
@@ -456,6 +463,14 @@ namespace fleet
             Neighbourhoods neighbourhoods(instance, paths, occupancy, rng, static_cast<std::size_t>(neighbourhood_),
                                           walks_);
             double weights[HeuristicCount] = {1.0, 1.0, 1.0, 1.0};
+            // Neighbourhood sizes: `neighbourhood` alone, or with `adaptive` 2, 4, 8, ... up to it, by roulette over
+            // weights that follow the cost saved per agent replanned.
+            std::vector<std::size_t> sizes;
+            if (adaptive_)
+                for (std::size_t n = 2; n < static_cast<std::size_t>(neighbourhood_); n *= 2)
+                    sizes.push_back(n);
+            sizes.push_back(static_cast<std::size_t>(neighbourhood_));
+            std::vector<double> sizeWeights(sizes.size(), 1.0);
             SippWorkspace workspace;
             for (long it = 0; anytime_ ? !stop() : it < iterations_; ++it)
             {
@@ -467,6 +482,14 @@ namespace fleet
                 int h = 0;
                 while (h < HeuristicCount - 1 && r >= weights[h])
                     r -= weights[h++];
+                std::size_t z = 0;
+                if (sizes.size() > 1)
+                {
+                    double rz = uniform(rng, 0.0, std::accumulate(sizeWeights.begin(), sizeWeights.end(), 0.0));
+                    while (z + 1 < sizes.size() && rz >= sizeWeights[z])
+                        rz -= sizeWeights[z++];
+                }
+                neighbourhoods.setSize(sizes[z]);
                 bool ordered = false;
                 const std::vector<int> group = neighbourhoods.pick(static_cast<Heuristic>(h), ordered);
                 ++highLevelExpanded_;
@@ -531,6 +554,9 @@ namespace fleet
                 weights[h] =
                     reaction_ * static_cast<double>(better ? oldCost - newCost : 0) + (1.0 - reaction_) * weights[h];
                 weights[h] = std::max(weights[h], 1e-3);  // every heuristic keeps a chance
+                const double perAgent =
+                    better ? static_cast<double>(oldCost - newCost) / static_cast<double>(group.size()) : 0.0;
+                sizeWeights[z] = std::max(reaction_ * perAgent + (1.0 - reaction_) * sizeWeights[z], 1e-3);
                 if (better)
                 {
                     soc -= oldCost - newCost;

@@ -47,7 +47,9 @@ namespace fleet
            @par Parameters
            `init` (0 LaCAM, 1 PrioritizedPlanning, 2 collision repair; 0), `guide` (0 .. 10, 2), `initw` (1 .. 10, 2),
            `repairs` (collision repairs before init=2 gives up, 0 = until the termination condition; 0), `neighbourhood`
-           (2 .. 128, 8; also the collision-repair neighbourhood), `reaction` (0 .. 1, 0.01),
+           (2 .. 128, 8; also the collision-repair neighbourhood), `adaptive` (0/1, 1: sizes 2, 4, 8, ... up to
+           `neighbourhood` by a roulette over weights that follow the cost saved per agent replanned, with the same
+           reaction factor), `reaction` (0 .. 1, 0.01),
            `walks` (1 .. 1000, 10),
            `anytime` (0/1, 1), `iterations` (used with anytime off, 100), `seed`.
            @par External documentation
@@ -102,6 +104,16 @@ namespace fleet
             {
                 return walks_;
             }
+            /** \brief Neighbourhood sizes 2, 4, 8, ... up to `neighbourhood` by adaptive roulette (else always
+                `neighbourhood`). */
+            void setAdaptive(bool v)
+            {
+                adaptive_ = v;
+            }
+            bool getAdaptive() const
+            {
+                return adaptive_;
+            }
             void setAnytime(bool v)
             {
                 anytime_ = v;
@@ -136,6 +148,7 @@ namespace fleet
             int neighbourhood_{8};
             double reaction_{0.01};
             int walks_{10};
+            bool adaptive_{true};
             bool anytime_{true};
             int iterations_{100};
             unsigned int seed_{0};

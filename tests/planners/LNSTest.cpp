@@ -46,8 +46,13 @@ TEST(LNS, AgreesWithBruteForceOnRandomTinyInstances)
     {
         const MapfProblem p = tinyInstance(rng, trial);
         const auto oracle = tinyOracle(p);
-        const MapfResult r = test::solveChecked(
-            "LNS", p, {{"anytime", "0"}, {"iterations", "50"}, {"seed", std::to_string(trial)}}, 30.0);
+        // Odd trials with one fixed neighbourhood size, even ones with adaptive sizes (the default).
+        const MapfResult r = test::solveChecked("LNS", p,
+                                                {{"anytime", "0"},
+                                                 {"iterations", "50"},
+                                                 {"adaptive", trial % 2 == 0 ? "1" : "0"},
+                                                 {"seed", std::to_string(trial)}},
+                                                30.0);
         if (!oracle)
         {
             EXPECT_EQ(r.status, MapfStatus::Infeasible) << "trial " << trial << ": " << r.message;
