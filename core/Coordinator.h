@@ -113,6 +113,16 @@ namespace fleet
             (void)snapshot;
             return true;
         }
+        /** \brief Does execution keep the robots' beliefs apart (the separation guard, separationAllows() in
+            core/Unicycle.h: a translation that would bring a robot's belief within delta_min plus a few standard
+            deviations of a neighbour's is held until the beliefs have narrowed)? Policies whose gates keep every
+            cell held by one robot answer true: their robots are then at least one cell apart as planned, so the
+            guard only waits for uncertainty to shrink. Policies without such gates (robots may meet head on)
+            answer false, and their contacts are counted as they are. */
+        virtual bool guardsSeparation() const
+        {
+            return false;
+        }
         /** \brief Execution feedback: \e robot has reached waypoint \e index of its current plan (its belief came
             within the waypoint tolerance of it). Called once per waypoint reached, the last one included. */
         virtual void reached(int robot, std::size_t index)

@@ -111,6 +111,7 @@ namespace fleet
                     r.localizer =
                         options.localizer ? options.localizer(i, r.truth) : std::make_unique<TruthLocalizer>(r.truth);
                     r.view.belief = r.localizer->belief();
+                    spread_.push_back(positionSpread(r.view.belief));
                 }
                 tasks_.assign(world.tasks.size(), sc_.revealAtRelease ? TaskStatus::Hidden : TaskStatus::Open);
                 holder_.assign(world.tasks.size(), -1);
@@ -129,6 +130,7 @@ namespace fleet
             {
                 const auto begin = std::chrono::steady_clock::now();
                 coordinator_.reset(world_);
+                guards_ = coordinator_.guardsSeparation();
                 requestReplan(ReplanReason::Start);
                 int step = 0;
                 // A task stream runs for its whole horizon: more tasks may arrive after all known ones are resolved.
@@ -498,7 +500,7 @@ namespace fleet
             void advanceRobot(int i, int step, double t)
             {
                 RobotState &r = robots_[static_cast<std::size_t>(i)];
-                const Control command = decide(i, step, t);
+                const Control command = guardSeparation(i, decide(i, step, t));
                 Control executed = command;
                 // Common random numbers: every robot draws its noise at every step, moving or not, so robot i's
                 // noise at step k is the same draw for every policy on the seed (robots advance in id order);
@@ -539,6 +541,7 @@ namespace fleet
                 if (!r.view.belief.mean.allFinite() || !r.view.belief.covariance.allFinite())
                     throw RuntimeFailure("robot " + std::to_string(i) + ": belief became non-finite at step " +
                                          std::to_string(step));
+                spread_[static_cast<std::size_t>(i)] = positionSpread(r.view.belief);
                 accumulateEstimationError(r);
                 if (options_.record)
                     result_.trajectories[static_cast<std::size_t>(i)].push_back(r.truth);
@@ -550,6 +553,47 @@ namespace fleet
                         row.scan = r.localizer->lastScanEndpoints();
                     options_.trace(row);
                 }
+            }
+
+            /** sqrt(trace) of the belief's position covariance: at least its standard deviation along any line. */
+            static double positionSpread(const Belief &b)
+            {
+                return std::sqrt(std::max(0.0, b.covariance(0, 0) + b.covariance(1, 1)));
+            }
+
+            /** The separation guard on the belief means (separationAllows against every robot near enough to
+                matter): a translation that would bring robot i's mean within delta_min plus kSeparationSigmas
+                standard deviations of a neighbour's is held (the rotation is kept), and the robot waits until the
+                beliefs have narrowed or the neighbour has moved on. Counted in separation_holds. Only for a coordinator
+                that guardsSeparation(). */
+            Control guardSeparation(int i, const Control &u)
+            {
+                if (u.v == 0.0 || !guards_)
+                    return u;
+                const auto iu = static_cast<std::size_t>(i);
+                const Belief &mine = robots_[iu].view.belief;
+                const double theta = mine.mean.z();
+                const Vec2 next{mine.mean.x() + u.v * std::cos(theta) * sc_.dt,
+                                mine.mean.y() + u.v * std::sin(theta) * sc_.dt};
+                for (std::size_t j = 0; j < robots_.size(); ++j)
+                {
+                    if (j == iu)
+                        continue;
+                    const Belief &other = robots_[j].view.belief;
+                    // Beyond this reach along either axis the guard passes: the projected deviation is at most the
+                    // spread of either belief, and the mean moves less than |v| dt in one step.
+                    const double reach =
+                        sc_.limits.deltaMin + std::abs(u.v) * sc_.dt + kSeparationSigmas * (spread_[iu] + spread_[j]);
+                    if (std::abs(mine.mean.x() - other.mean.x()) >= reach ||
+                        std::abs(mine.mean.y() - other.mean.y()) >= reach)
+                        continue;
+                    if (!separationAllows(mine, next, other, sc_.limits.deltaMin, kSeparationSigmas))
+                    {
+                        ++result_.metrics.separationHolds;
+                        return {0.0, u.omega};
+                    }
+                }
+                return u;
             }
 
             /** Squared position and heading errors and the NEES of the belief against the truth. */
@@ -647,6 +691,8 @@ namespace fleet
             std::size_t nextReveal_{0};  // the next task the pool rule reveals
             int revealedOpen_{0};        // revealed, unresolved tasks under the pool rule
             std::vector<bool> inContact_;
+            std::vector<double> spread_;  // positionSpread() of every robot's current belief
+            bool guards_{false};          // the coordinator's guardsSeparation()
             double squaredPosition_{0.0}, squaredHeading_{0.0}, neesSum_{0.0};
             long errorSamples_{0};
             bool neesValid_{true};

@@ -91,6 +91,8 @@ namespace fleet
                 Row(&M::obstacleHits, "obstacle_contacts", "steps", "obstacle contacts (steps)")
                     .table("Obstacle contacts (reverted steps)", 2)
                     .formerly("obstacle_hits"),
+                Row(&M::separationHolds, "separation_holds", "robot-steps", "separation guard holds (robot-steps)")
+                    .absent(kNotInOlderLogs),
                 Row(&M::replans, "replans", "events", "replanning events"),
                 Row(&M::plannerFallbacks, "planner_fallbacks", "events", "planner fallbacks")
                     .table("Planner fallbacks (events)", 2),

@@ -34,4 +34,21 @@ namespace fleet
         const double largest = 0.5 * (a + d) + std::sqrt(0.25 * (a - d) * (a - d) + b * b);
         return std::sqrt(std::max(0.0, largest));
     }
+
+    bool separationAllows(const Belief &mover, const Vec2 &next, const Belief &other, double deltaMin, double sigmas)
+    {
+        const double ox = other.mean.x(), oy = other.mean.y();
+        const double dx = next.x - ox, dy = next.y - oy;
+        const double d = std::hypot(dx, dy);
+        const double now = std::hypot(mover.mean.x() - ox, mover.mean.y() - oy);
+        if (d >= now)
+            return true;
+        if (d <= 0.0)
+            return false;
+        const Eigen::Vector2d u(dx / d, dy / d);
+        const Eigen::Matrix2d relative =
+            mover.covariance.topLeftCorner<2, 2>() + other.covariance.topLeftCorner<2, 2>();
+        const double sigma = std::sqrt(std::max(0.0, u.dot(relative * u)));
+        return d - sigmas * sigma >= deltaMin;
+    }
 }  // namespace fleet

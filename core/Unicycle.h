@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include "core/Grid.h"
+#include "core/Localizer.h"
 #include "core/Pose.h"
 #include "core/Scenario.h"
 
@@ -39,6 +40,18 @@ namespace fleet
     /** \brief Standard deviation (cells) of the belief's position along its most uncertain direction: the square
         root of the largest eigenvalue of the covariance's position block. */
     double positionStd(const Eigen::Matrix3d &covariance);
+
+    /** \brief Standard deviations of the two beliefs' relative position by which the separation guard keeps two
+        robots' means apart beyond delta_min. */
+    constexpr double kSeparationSigmas = 3.0;
+
+    /** \brief The separation guard: may a robot whose belief is \e mover translate its mean to \e next beside a
+        neighbour whose belief is \e other? Yes when, along the line between the two means after the move, their
+        distance less \e sigmas standard deviations of the relative position (the sum of both position covariances
+        projected on that line) is at least \e deltaMin, or when the move does not bring the means closer (a robot
+        may always back away). The bodies then keep delta_min apart unless the two beliefs' errors toward each other
+        add up to more than \e sigmas standard deviations, whatever the robots' offsets from their cell centres. */
+    bool separationAllows(const Belief &mover, const Vec2 &next, const Belief &other, double deltaMin, double sigmas);
 }  // namespace fleet
 
 #endif

@@ -83,6 +83,12 @@ namespace fleet
         bool mayProceed(int robot, std::size_t index, const Snapshot &snapshot) override;
         /** \brief Completes the move into waypoint \e index in the action dependency graph. */
         void reached(int robot, std::size_t index) override;
+        /** \brief True: the action dependency graph holds every cell for one robot, so the separation guard only
+            waits for the beliefs to narrow. */
+        bool guardsSeparation() const override
+        {
+            return true;
+        }
 
         /** \brief The action dependency graph of the current plan (routes start with each robot's committed
             cell, or the cell it is leaving). */

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/Episode.h"
+#include "core/Unicycle.h"
 
 namespace
 {
@@ -145,4 +146,123 @@ TEST(Execution, RobotPressedIntoAnObstacleCornerBacksOffAndArrives)
     EXPECT_EQ(r.metrics.tasksCompleted, 1);
     EXPECT_GT(r.metrics.obstacleHits, 0);  // it did bump into the corner ...
     EXPECT_LE(r.metrics.obstacleHits, 6);  // ... and backed off after 3 reverted steps
+}
+
+namespace
+{
+    /** Robot 1 drives along row 1 from (1.5, 1.5) to (7.5, 1.5); robot 0 has no plan. */
+    class PassParked : public fleet::Coordinator
+    {
+    public:
+        std::string name() const override
+        {
+            return "pass-parked";
+        }
+        void reset(const fleet::World &) override
+        {
+        }
+        std::vector<std::optional<fleet::RobotPlan>> plan(const fleet::Snapshot &s) override
+        {
+            std::vector<std::optional<fleet::RobotPlan>> out(s.robots.size());
+            if (s.reason == fleet::ReplanReason::Start)
+            {
+                fleet::RobotPlan p;
+                p.task = 0;
+                for (int x = 2; x <= 7; ++x)
+                    p.waypoints.push_back({x + 0.5, 1.5});
+                out[1] = p;
+            }
+            return out;
+        }
+        bool mayProceed(int, std::size_t, const fleet::Snapshot &) override
+        {
+            return true;
+        }
+        bool guardsSeparation() const override
+        {
+            return true;
+        }
+    };
+
+    /** A belief 2.5 standard deviations off the truth across the corridor, towards -y: its standard deviation
+        grows by 0.002 per step of motion up to 0.12 and shrinks by 5 % per step at rest (fixes narrowing it), and
+        the error shrinks with it, as an honest filter's would. */
+    class BiasedLocalizer : public fleet::Localizer
+    {
+    public:
+        explicit BiasedLocalizer(const fleet::Pose &start) : truth_(start)
+        {
+        }
+        void step(int, const fleet::Pose &truePose, const fleet::Control &commanded, double, std::mt19937_64 &) override
+        {
+            truth_ = truePose;
+            sigma_ = commanded.v != 0.0 ? std::min(0.12, sigma_ + 0.002) : 0.95 * sigma_;
+        }
+        fleet::Belief belief() const override
+        {
+            fleet::Belief b;
+            b.mean = {truth_.x, truth_.y - 2.5 * sigma_, truth_.theta};
+            b.covariance = Eigen::Vector3d(sigma_ * sigma_, sigma_ * sigma_, 1e-6).asDiagonal();
+            return b;
+        }
+
+    private:
+        fleet::Pose truth_;
+        double sigma_{0.12};
+    };
+
+    /** Robot 1 in row 1 of a 12 x 4 room with free rows 1 and 2, robot 0 in cell (4, 2) (\e parked) or (10, 2). */
+    fleet::World passingWorld(bool parked)
+    {
+        fleet::OccupancyGrid g(12, 4);
+        for (int x = 0; x < 12; ++x)
+        {
+            g.setBlocked(x, 0, true);
+            g.setBlocked(x, 3, true);
+        }
+        for (int y = 0; y < 4; ++y)
+        {
+            g.setBlocked(0, y, true);
+            g.setBlocked(11, y, true);
+        }
+        fleet::World w = world(g, {1.5, 1.5, 0.0}, {7, 1});
+        // Without a neighbour on the way, robot 0 waits in the far corner instead, out of reach.
+        w.starts = {parked ? fleet::Pose{4.5, 2.5, 0.0} : fleet::Pose{10.5, 2.5, 0.0}, {1.5, 1.5, 0.0}};
+        return w;
+    }
+}  // namespace
+
+TEST(Execution, RobotPassingAParkedNeighbourWithABiasedBeliefKeepsDeltaMin)
+{
+    fleet::EpisodeOptions options;
+    options.localizer = [](int robot, const fleet::Pose &start) -> std::unique_ptr<fleet::Localizer>
+    {
+        if (robot == 1)
+            return std::make_unique<BiasedLocalizer>(start);
+        return std::make_unique<fleet::TruthLocalizer>(start);
+    };
+    const auto closestTo = [](const std::vector<fleet::Pose> &path, fleet::Vec2 p)
+    {
+        double best = 1e9;
+        for (const fleet::Pose &q : path)
+            best = std::min(best, std::hypot(q.x - p.x, q.y - p.y));
+        return best;
+    };
+    options.record = true;
+    // The hazard: alone, the robot steers its belief along y = 1.5, so its body runs 2.5 x 0.12 = 0.3 to the
+    // +y side and passes (4.5, 2.5) at about 0.7 < delta_min = 0.8.
+    PassParked alone;
+    const auto free = fleet::runEpisode(passingWorld(false), alone, options);
+    ASSERT_EQ(free.metrics.tasksCompleted, 1);
+    EXPECT_LT(closestTo(free.trajectories[1], {4.5, 2.5}), 0.75);
+    // With robot 0 parked there, the separation guard holds robot 1 until its belief has narrowed enough, and it
+    // passes without a contact and still arrives.
+    PassParked beside;
+    const auto r = fleet::runEpisode(passingWorld(true), beside, options);
+    EXPECT_EQ(r.metrics.collisionEvents, 0);
+    EXPECT_EQ(r.metrics.collisionSteps, 0);
+    EXPECT_GE(closestTo(r.trajectories[1], {4.5, 2.5}), 0.8);
+    EXPECT_GT(r.metrics.separationHolds, 0);
+    EXPECT_EQ(r.metrics.tasksCompleted, 1);
+    EXPECT_EQ(r.metrics.obstacleHits, 0);
 }

@@ -68,3 +68,53 @@ TEST(Controller, ReachesAWaypointBehindIt)
         EXPECT_GE(steps * 0.05, (std::hypot(4.0, 1.5) - 0.05) / lim.vMax);
     }
 }
+
+namespace
+{
+    fleet::Belief belief(double x, double y, double varX, double varY)
+    {
+        fleet::Belief b;
+        b.mean = {x, y, 0.0};
+        b.covariance = Eigen::Vector3d(varX, varY, 0.0).asDiagonal();
+        return b;
+    }
+}  // namespace
+
+TEST(SeparationGuard, CertainBeliefsMayCloseToDeltaMin)
+{
+    // Exact beliefs: the guard is the plain distance test d(next) >= delta_min.
+    const fleet::Belief other = belief(1.0, 0.0, 0.0, 0.0);
+    EXPECT_TRUE(fleet::separationAllows(belief(0.0, 0.0, 0, 0), {0.15, 0.0}, other, 0.8, 3.0));   // 0.85 left
+    EXPECT_FALSE(fleet::separationAllows(belief(0.1, 0.0, 0, 0), {0.25, 0.0}, other, 0.8, 3.0));  // 0.75 left
+}
+
+TEST(SeparationGuard, UncertaintyAlongTheLineBetweenTheMeansWidensTheDistance)
+{
+    // Variance 0.005 in x for each: the relative position has variance 0.01 along x, sigma 0.1, so 3 sigma = 0.3
+    // on top of delta_min 0.8: a move to distance 1.05 is held, one to 1.15 passes.
+    const fleet::Belief other = belief(2.0, 0.0, 0.005, 0.0);
+    EXPECT_FALSE(fleet::separationAllows(belief(0.9, 0.0, 0.005, 0.0), {0.95, 0.0}, other, 0.8, 3.0));
+    EXPECT_TRUE(fleet::separationAllows(belief(0.8, 0.0, 0.005, 0.0), {0.85, 0.0}, other, 0.8, 3.0));
+    // The same variances across that line (in y) do not count: the distance 1.05 passes.
+    const fleet::Belief across = belief(2.0, 0.0, 0.0, 0.005);
+    EXPECT_TRUE(fleet::separationAllows(belief(0.9, 0.0, 0.0, 0.005), {0.95, 0.0}, across, 0.8, 3.0));
+}
+
+TEST(SeparationGuard, PassingBesideANeighbourCountsTheLateralUncertainty)
+{
+    // Passing a neighbour one cell to the side (the closest approach is straight across, distance 1): with lateral
+    // variance 0.002 each (relative sigma 0.063, 3 sigma 0.19) there is room; with 0.003 each (3 sigma 0.23), not.
+    EXPECT_TRUE(
+        fleet::separationAllows(belief(-0.05, 0.0, 0, 0.002), {0.0, 0.0}, belief(0.0, 1.0, 0, 0.002), 0.8, 3.0));
+    EXPECT_FALSE(
+        fleet::separationAllows(belief(-0.05, 0.0, 0, 0.003), {0.0, 0.0}, belief(0.0, 1.0, 0, 0.003), 0.8, 3.0));
+}
+
+TEST(SeparationGuard, BackingAwayIsAlwaysAllowed)
+{
+    // Means 0.5 apart with wide beliefs: moving apart (or round at the same distance) passes, closing in does not.
+    const fleet::Belief other = belief(0.5, 0.0, 0.04, 0.04);
+    const fleet::Belief mine = belief(0.0, 0.0, 0.04, 0.04);
+    EXPECT_TRUE(fleet::separationAllows(mine, {-0.1, 0.0}, other, 0.8, 3.0));
+    EXPECT_FALSE(fleet::separationAllows(mine, {0.05, 0.0}, other, 0.8, 3.0));
+}
