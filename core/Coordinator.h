@@ -83,6 +83,8 @@ namespace fleet
     {
         std::string planner;
         std::string fallback;
+        /** True when the wall clock stopped this event's planning: its outcome depends on the machine's speed. */
+        bool wallClockStop{false};
     };
 
     /** \brief A policy: decides at replanning events which robot does what and how it gets there. The episode

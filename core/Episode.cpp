@@ -250,6 +250,8 @@ namespace fleet
                 ++result_.metrics.replans;
                 if (!source.fallback.empty())
                     ++result_.metrics.plannerFallbacks;
+                if (source.wallClockStop)
+                    ++result_.metrics.budgetWallOverruns;
                 if (plans.size() != robots_.size())
                     throw std::logic_error(coordinator_.name() + ": plan() must return one entry per robot");
                 for (std::size_t i = 0; i < plans.size(); ++i)

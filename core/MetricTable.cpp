@@ -91,11 +91,13 @@ namespace fleet
                 Row(&M::obstacleHits, "obstacle_contacts", "steps", "obstacle contacts (steps)")
                     .table("Obstacle contacts (reverted steps)", 2)
                     .formerly("obstacle_hits"),
-                Row(&M::separationHolds, "separation_holds", "robot-steps", "separation guard holds (robot-steps)")
+                Row(&M::separationHolds, "separation_holds", "robot-steps", "separation holds (robot-steps)")
                     .absent(kNotInOlderLogs),
                 Row(&M::replans, "replans", "events", "replanning events"),
                 Row(&M::plannerFallbacks, "planner_fallbacks", "events", "planner fallbacks")
                     .table("Planner fallbacks (events)", 2),
+                Row(&M::budgetWallOverruns, "budget_wall_overruns", "events", "wall-clock budget cuts")
+                    .absent(kNotInOlderLogs),
                 Row(&M::positionRmse, "position_rmse", "cells", "position RMSE (cells)", 4),
                 Row(&M::headingRmse, "heading_rmse", "rad", "heading RMSE (rad)", 4),
                 Row(&M::meanNees, "mean_nees", "", "mean NEES (3-D)", 3).absent("- (estimation off)"),

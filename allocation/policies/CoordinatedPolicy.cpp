@@ -29,9 +29,47 @@ namespace fleet
 {
     namespace
     {
-        constexpr int kParkSteps = 100000;          // a parked robot holds its cell until the next plan
-        constexpr double kPlanningTimeLimit = 1.0;  ///< each independent path of the fallback
-        constexpr double kPlanningBudget = 0.5;     ///< policy.planning_budget's default (s)
+        constexpr int kParkSteps = 100000;            // a parked robot holds its cell until the next plan
+        constexpr double kPlanningTimeLimit = 1.0;    ///< each independent path of the fallback
+        constexpr double kPlanningBudget = 0.5;       ///< policy.planning_budget's default (s)
+        constexpr int kMaxPlanningWork = 1000000000;  ///< policy.planning_work's upper bound
+
+        /** One event's planning budget. With a work budget (policy.planning_work > 0) it runs out after that many
+            termination checks of the joint planner or of SIPP, which check at fixed points of their searches, so
+            the outcome is the same on every machine; the wall-clock budget (policy.planning_budget) stays as a
+            hard cap, and when it is what stops planning the event records it (PlanSource::wallClockStop). Without
+            a work budget the wall clock alone bounds the event. */
+        class EventBudget
+        {
+        public:
+            using Clock = std::chrono::steady_clock;
+            EventBudget(double seconds, long work)
+                : deadline_(Clock::now() +
+                            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds)))
+                , work_(work)
+            {
+            }
+            /** One termination check: true once the budget has run out (and from then on). */
+            bool exhausted()
+            {
+                if (work_ > 0 && ++checks_ > work_)
+                    return true;
+                if (!wall_ && Clock::now() > deadline_)
+                    wall_ = true;
+                return wall_;
+            }
+            bool wallClockStopped() const
+            {
+                return wall_;
+            }
+
+        private:
+            Clock::time_point deadline_;
+            long work_;
+            long checks_{0};
+            bool wall_{false};
+        };
+
         /** The planner of the independent-path fallback. */
         const char *const kIndependentPlanner = "GridAStar";
 
@@ -172,6 +210,7 @@ namespace fleet
     {
         scope_ = ReplanScope::All;
         budget_ = kPlanningBudget;
+        work_ = 0;
         window_ = -1;
         candidates_ = 0;
         const YAML::Node &section = world.scenario.policy;
@@ -182,6 +221,7 @@ namespace fleet
             scope_ = fields.choice<ReplanScope>(n, "policy.replan",
                                                 {{"all", ReplanScope::All}, {"changed", ReplanScope::Changed}});
         budget_ = fields.number(section, "planning_budget", "policy.planning_budget", kPlanningBudget, 0.001, 60.0);
+        work_ = fields.integer(section, "planning_work", "policy.planning_work", 0, 0, kMaxPlanningWork);
         window_ = fields.integer(section, "window", "policy.window", 0, 0, 1000000);
         candidates_ = fields.integer(section, "candidates", "policy.candidates", 0, 0, 1000000);
         if (window_ == 0)
@@ -427,12 +467,18 @@ namespace fleet
         }
         planner->setProblemDefinition(ompl.pdef);
         planner->setup();
-        const ompl::base::PlannerStatus status = planner->solve(ompl::base::timedPlannerTerminationCondition(budget_));
+        EventBudget budget(budget_, work_);
+        const ompl::base::PlannerStatus status =
+            planner->solve(ompl::base::PlannerTerminationCondition([&budget] { return budget.exhausted(); }));
+        source_.wallClockStop = budget.wallClockStopped();
         if (status == ompl::base::PlannerStatus::TIMEOUT)
         {
             ++budgetOverruns_;
             std::ostringstream text;
-            text << "planner timeout (" << std::fixed << std::setprecision(1) << budget_ << " s)";
+            if (work_ > 0 && !source_.wallClockStop)
+                text << "planner work budget (" << work_ << " checks)";
+            else
+                text << "planner timeout (" << std::fixed << std::setprecision(1) << budget_ << " s)";
             source_.fallback = text.str();
             return false;
         }
@@ -591,10 +637,8 @@ namespace fleet
 
     std::vector<std::optional<RobotPlan>> CoordinatedPolicy::planChanged(const Snapshot &snap)
     {
-        using Clock = std::chrono::steady_clock;
-        const auto deadline =
-            Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget_));
-        const std::function<bool()> stop = [&] { return Clock::now() > deadline; };
+        EventBudget budget(budget_, work_);
+        const std::function<bool()> stop = [&budget] { return budget.exhausted(); };
         const std::size_t n = snap.robots.size();
         const double v = world_->scenario.limits.nominalSpeed;
         const int base = static_cast<int>(std::floor(snap.time * v + 1e-9));
@@ -770,12 +814,16 @@ namespace fleet
             out[i] = std::move(p);
         }
         unplanned_ += noPath;
+        source_.wallClockStop = budget.wallClockStopped();
         if (notPlanned > 0)
         {
             ++budgetOverruns_;
             std::ostringstream text;
-            text << "planning budget (" << std::fixed << std::setprecision(2) << budget_ << " s): " << notPlanned
-                 << " robots kept their plans or waited";
+            if (work_ > 0 && !budget.wallClockStopped())
+                text << "planning work budget (" << work_ << " checks): ";
+            else
+                text << "planning budget (" << std::fixed << std::setprecision(2) << budget_ << " s): ";
+            text << notPlanned << " robots kept their plans or waited";
             source_.fallback = text.str();
         }
         if (noPath > 0)

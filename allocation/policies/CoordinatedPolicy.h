@@ -161,6 +161,12 @@ namespace fleet
         {
             return budget_;
         }
+        /** \brief Termination checks one event's planning may make (`policy.planning_work`; 0: none, the wall-clock
+            budget alone). */
+        long planningWork() const
+        {
+            return work_;
+        }
         /** \brief Events at which the planning budget ran out before every changed robot was planned. */
         int budgetOverruns() const
         {
@@ -225,6 +231,7 @@ namespace fleet
         int cellRepairs_{0};
         ReplanScope scope_{ReplanScope::All};
         double budget_{0.5};
+        long work_{0};  ///< policy.planning_work: termination checks per event (0: the wall clock alone)
         int window_{-1};
         int candidates_{0};  ///< policy.candidates: robots per open task in the allocation (0: every robot)
         int budgetOverruns_{0};

@@ -10,12 +10,13 @@
 
 namespace
 {
-    /** Gives robot 0 one fixed route to task 0 at the start; its first gate opens at \e gateOpensAt. */
+    /** Gives \e robot one fixed route to task 0 at the start; its first gate opens at \e gateOpensAt; \e guards:
+        the separation guard is on. */
     class OneRoute : public fleet::Coordinator
     {
     public:
-        OneRoute(std::vector<fleet::Vec2> waypoints, double gateOpensAt = 0.0)
-            : waypoints_(std::move(waypoints)), gateOpensAt_(gateOpensAt)
+        OneRoute(std::vector<fleet::Vec2> waypoints, double gateOpensAt = 0.0, int robot = 0, bool guards = false)
+            : waypoints_(std::move(waypoints)), gateOpensAt_(gateOpensAt), robot_(robot), guards_(guards)
         {
         }
         std::string name() const override
@@ -33,7 +34,7 @@ namespace
                 fleet::RobotPlan p;
                 p.task = 0;
                 p.waypoints = waypoints_;
-                out[0] = p;
+                out[static_cast<std::size_t>(robot_)] = p;
             }
             return out;
         }
@@ -41,10 +42,16 @@ namespace
         {
             return index > 0 || s.time >= gateOpensAt_;
         }
+        bool guardsSeparation() const override
+        {
+            return guards_;
+        }
 
     private:
         std::vector<fleet::Vec2> waypoints_;
         double gateOpensAt_;
+        int robot_;
+        bool guards_;
     };
 
     /** A world on \e grid with one robot at \e start and one task on \e taskCell; no noise, the default
@@ -150,39 +157,14 @@ TEST(Execution, RobotPressedIntoAnObstacleCornerBacksOffAndArrives)
 
 namespace
 {
-    /** Robot 1 drives along row 1 from (1.5, 1.5) to (7.5, 1.5); robot 0 has no plan. */
-    class PassParked : public fleet::Coordinator
+    /** Robot 1 drives along row 1 from (1.5, 1.5) to (7.5, 1.5) with the separation guard; robot 0 has no plan. */
+    OneRoute passParked()
     {
-    public:
-        std::string name() const override
-        {
-            return "pass-parked";
-        }
-        void reset(const fleet::World &) override
-        {
-        }
-        std::vector<std::optional<fleet::RobotPlan>> plan(const fleet::Snapshot &s) override
-        {
-            std::vector<std::optional<fleet::RobotPlan>> out(s.robots.size());
-            if (s.reason == fleet::ReplanReason::Start)
-            {
-                fleet::RobotPlan p;
-                p.task = 0;
-                for (int x = 2; x <= 7; ++x)
-                    p.waypoints.push_back({x + 0.5, 1.5});
-                out[1] = p;
-            }
-            return out;
-        }
-        bool mayProceed(int, std::size_t, const fleet::Snapshot &) override
-        {
-            return true;
-        }
-        bool guardsSeparation() const override
-        {
-            return true;
-        }
-    };
+        std::vector<fleet::Vec2> route;
+        for (int x = 2; x <= 7; ++x)
+            route.push_back({x + 0.5, 1.5});
+        return OneRoute(route, 0.0, 1, true);
+    }
 
     /** A belief 2.5 standard deviations off the truth across the corridor, towards -y: its standard deviation
         grows by 0.002 per step of motion up to 0.12 and shrinks by 5 % per step at rest (fixes narrowing it), and
@@ -251,13 +233,13 @@ TEST(Execution, RobotPassingAParkedNeighbourWithABiasedBeliefKeepsDeltaMin)
     options.record = true;
     // The hazard: alone, the robot steers its belief along y = 1.5, so its body runs 2.5 x 0.12 = 0.3 to the
     // +y side and passes (4.5, 2.5) at about 0.7 < delta_min = 0.8.
-    PassParked alone;
+    OneRoute alone = passParked();
     const auto free = fleet::runEpisode(passingWorld(false), alone, options);
     ASSERT_EQ(free.metrics.tasksCompleted, 1);
     EXPECT_LT(closestTo(free.trajectories[1], {4.5, 2.5}), 0.75);
     // With robot 0 parked there, the separation guard holds robot 1 until its belief has narrowed enough, and it
     // passes without a contact and still arrives.
-    PassParked beside;
+    OneRoute beside = passParked();
     const auto r = fleet::runEpisode(passingWorld(true), beside, options);
     EXPECT_EQ(r.metrics.collisionEvents, 0);
     EXPECT_EQ(r.metrics.collisionSteps, 0);

@@ -310,3 +310,61 @@ TEST(PartialReplan, PolicyOptionsAreCheckedWithFileLineAndField)
     w.scenario.policy = YAML::Load("{candidates: 1.5}");
     fleet::test::expectInputError([&] { policy.reset(w); }, {"policy.candidates"});
 }
+
+namespace
+{
+    /** Runs scoba-cbs on \e w (noise on, steering by the truth), recording trajectories. */
+    fleet::EpisodeResult runRecorded(const fleet::World &w)
+    {
+        fleet::CoordinatedPolicy policy("scoba-cbs", {"scoba", {}}, {"PMCBS", {}});
+        fleet::EpisodeOptions options;
+        options.record = true;
+        return fleet::runEpisode(w, policy, options);
+    }
+}  // namespace
+
+TEST(PartialReplan, AWorkBudgetThatFiresGivesTheSameEpisodeTwice)
+{
+    // A work budget small enough to cut planning short at some events, and a wall-clock cap far above what the
+    // planning takes: every cut is made by the count of termination checks, so two runs are identical.
+    for (const char *yaml : {"{replan: changed, planning_budget: 30, planning_work: 4}",
+                             "{replan: all, planning_budget: 30, planning_work: 40}"})
+    {
+        const fleet::World w = smallWarehouse(3, yaml);
+        const fleet::EpisodeResult a = runRecorded(w);
+        const fleet::EpisodeResult b = runRecorded(w);
+        int cut = 0;
+        for (const fleet::ReplanEvent &e : a.replanEvents)
+            cut += e.fallback.find("work budget") != std::string::npos ? 1 : 0;
+        EXPECT_GT(cut, 0) << yaml;  // the work budget did fire
+        EXPECT_EQ(a.metrics.budgetWallOverruns, 0) << yaml;
+        ASSERT_EQ(a.replanEvents.size(), b.replanEvents.size()) << yaml;
+        for (std::size_t k = 0; k < a.replanEvents.size(); ++k)
+        {
+            EXPECT_EQ(a.replanEvents[k].step, b.replanEvents[k].step) << yaml << " event " << k;
+            EXPECT_EQ(a.replanEvents[k].fallback, b.replanEvents[k].fallback) << yaml << " event " << k;
+            EXPECT_EQ(a.replanEvents[k].planner, b.replanEvents[k].planner) << yaml << " event " << k;
+        }
+        EXPECT_EQ(a.metrics.tasksCompleted, b.metrics.tasksCompleted) << yaml;
+        EXPECT_EQ(a.metrics.totalUtility, b.metrics.totalUtility) << yaml;
+        EXPECT_EQ(a.metrics.distance, b.metrics.distance) << yaml;
+        EXPECT_EQ(a.metrics.steps, b.metrics.steps) << yaml;
+        ASSERT_EQ(a.trajectories.size(), b.trajectories.size());
+        for (std::size_t i = 0; i < a.trajectories.size(); ++i)
+        {
+            ASSERT_EQ(a.trajectories[i].size(), b.trajectories[i].size()) << yaml << " robot " << i;
+            for (std::size_t k = 0; k < a.trajectories[i].size(); ++k)
+            {
+                EXPECT_EQ(a.trajectories[i][k].x, b.trajectories[i][k].x) << yaml << " robot " << i << " step " << k;
+                EXPECT_EQ(a.trajectories[i][k].y, b.trajectories[i][k].y) << yaml << " robot " << i << " step " << k;
+            }
+        }
+    }
+}
+
+TEST(PartialReplan, PlanningWorkOutOfRangeIsAnError)
+{
+    fleet::World w = smallWarehouse(1, "{planning_work: -1}");
+    fleet::CoordinatedPolicy policy("scoba-cbs", {"scoba", {}}, {"PMCBS", {}});
+    fleet::test::expectInputError([&] { policy.reset(w); }, {"policy.planning_work"});
+}
