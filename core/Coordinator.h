@@ -87,6 +87,8 @@ namespace fleet
         /** \brief Some robots that needed a new plan did not get one (a planning budget ran out): the episode asks
             again at the next step, so a robot left waiting without a plan is never forgotten. */
         bool unfinished{false};
+        /** True when the wall clock stopped this event's planning: its outcome depends on the machine's speed. */
+        bool wallClockStop{false};
     };
 
     /** \brief A policy: decides at replanning events which robot does what and how it gets there. The episode
@@ -116,6 +118,16 @@ namespace fleet
             (void)index;
             (void)snapshot;
             return true;
+        }
+        /** \brief Does execution keep the robots' beliefs apart (the separation guard, separationAllows() in
+            core/Unicycle.h: a translation that would bring a robot's belief within delta_min plus a few standard
+            deviations of a neighbour's is held until the beliefs have narrowed)? Policies whose gates keep every
+            cell held by one robot answer true: their robots are then at least one cell apart as planned, so the
+            guard only waits for uncertainty to shrink. Policies without such gates (robots may meet head on)
+            answer false, and their contacts are counted as they are. */
+        virtual bool guardsSeparation() const
+        {
+            return false;
         }
         /** \brief Execution feedback: \e robot has reached waypoint \e index of its current plan (its belief came
             within the waypoint tolerance of it). Called once per waypoint reached, the last one included. */
