@@ -73,6 +73,7 @@ namespace fleet
             q.constraints = &constraints;
             q.avoid = &table_;
             q.workspace = workspace_;
+            q.boundByEarliestFinish = true;
             SpaceTimeResult r = spaceTimeAStar(*instance_.graph, q, stop);
             lowLevelExpanded_ += r.expanded;
             if (r.stopped)

@@ -13,19 +13,25 @@ namespace fleet
 
         ConflictTable::ConflictTable(const GridGraph &graph)
             : graph_(graph)
+            , entries_(static_cast<std::size_t>(graph.cellCount()))
             , holdFrom_(static_cast<std::size_t>(graph.cellCount()), kNoHold)
-            , visits_(static_cast<std::size_t>(graph.cellCount()), 0)
         {
         }
 
-        void ConflictTable::ensureLayers(int count)
+        void ConflictTable::bump(int cell, int t, int what, int delta)
         {
-            const auto cells = static_cast<std::size_t>(graph_.cellCount());
-            while (layers() < count)
+            std::vector<Entry> &list = entries_[static_cast<std::size_t>(cell)];
+            auto it = list.begin();
+            while (it != list.end() && (it->t < t || (it->t == t && it->what < what)))
+                ++it;
+            if (it != list.end() && it->t == t && it->what == what)
             {
-                occupancy_.emplace_back(cells, 0);
-                moves_.emplace_back(4 * cells, 0);
+                it->count += delta;
+                if (it->count == 0)
+                    list.erase(it);
+                return;
             }
+            list.insert(it, Entry{t, what, delta});
         }
 
         void ConflictTable::update(const CellPath &path, int delta)
@@ -33,20 +39,13 @@ namespace fleet
             if (path.empty())
                 return;
             const int last = static_cast<int>(path.size()) - 1;  // arrival step: held from here on
-            ensureLayers(last + 1);
             for (int t = 0; t < last; ++t)
             {
-                const auto c = static_cast<std::size_t>(path[static_cast<std::size_t>(t)]);
-                auto &o = occupancy_[static_cast<std::size_t>(t)][c];
-                o = static_cast<std::uint8_t>(o + delta);
-                visits_[c] += delta;
-                const int next = path[static_cast<std::size_t>(t) + 1];
-                const int d = graph_.direction(static_cast<int>(c), next);
+                const int c = path[static_cast<std::size_t>(t)];
+                bump(c, t, kStand, delta);
+                const int d = graph_.direction(c, path[static_cast<std::size_t>(t) + 1]);
                 if (d >= 0)
-                {
-                    auto &m = moves_[static_cast<std::size_t>(t)][4 * c + static_cast<std::size_t>(d)];
-                    m = static_cast<std::uint8_t>(m + delta);
-                }
+                    bump(c, t, d, delta);
             }
             holdFrom_[static_cast<std::size_t>(path.back())] = delta > 0 ? last : kNoHold;
             if (static_cast<int>(lengthCount_.size()) <= last)
@@ -66,11 +65,10 @@ namespace fleet
 
         int ConflictTable::visitsAfter(int cell, int t) const
         {
-            if (visits_[static_cast<std::size_t>(cell)] == 0)
-                return 0;
             int n = 0;
-            for (int k = t + 1; k < layers(); ++k)
-                n += occupancy_[static_cast<std::size_t>(k)][static_cast<std::size_t>(cell)];
+            for (const Entry &e : entries_[static_cast<std::size_t>(cell)])
+                if (e.t > t && e.what == kStand)
+                    n += e.count;
             return n;
         }
 

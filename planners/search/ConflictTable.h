@@ -15,9 +15,10 @@ namespace fleet
     {
         /** \brief Where the other agents' current paths are, so a low-level search can count the conflicts a
             candidate path would have with them: the conflict avoidance table of ICBS (Boyarski et al. 2015) and
-            the focal heuristic of ECBS (Barer et al. 2014). Dense per time step (one byte per cell for occupancy
-            and one per cell and direction for moves); an agent on its goal after arrival is held there forever.
-            Goals are assumed pairwise distinct (the instance pre-check guarantees it). */
+            the focal heuristic of ECBS (Barer et al. 2014). Sparse: per cell, the sorted list of the steps at
+            which paths stand on it or leave it (with the direction), so memory and set-up follow the paths' length,
+            not cells x horizon; an agent on its goal after arrival is held there forever. Goals are assumed
+            pairwise distinct (the instance pre-check guarantees it). */
         class ConflictTable
         {
         public:
@@ -29,16 +30,13 @@ namespace fleet
             /** \brief Other agents on \e cell at step \e t (counting one holding its goal). */
             int vertex(int cell, int t) const
             {
-                int n = t < layers() ? occupancy_[static_cast<std::size_t>(t)][static_cast<std::size_t>(cell)] : 0;
-                return n + (t >= holdFrom_[static_cast<std::size_t>(cell)] ? 1 : 0);
+                return count(cell, t, kStand) + (t >= holdFrom_[static_cast<std::size_t>(cell)] ? 1 : 0);
             }
             /** \brief Other agents moving to -> from between \e t and t + 1 (a swap with from -> to). */
             int swap(int from, int to, int t) const
             {
-                if (t >= layers() - 1)
-                    return 0;
                 const int d = graph_.direction(to, from);
-                return d < 0 ? 0 : moves_[static_cast<std::size_t>(t)][static_cast<std::size_t>(4 * to + d)];
+                return d < 0 ? 0 : count(to, t, d);
             }
             /** \brief Conflicts of moving from -> to, arriving at step t + 1. */
             int moveConflicts(int from, int to, int t) const
@@ -52,18 +50,30 @@ namespace fleet
             int horizon() const;
 
         private:
-            int layers() const
+            static constexpr int kStand = -1;  ///< Entry::what of a path standing on the cell
+            struct Entry
             {
-                return static_cast<int>(occupancy_.size());
+                int t;
+                int what;  ///< kStand, or the direction (GridGraph::direction) of the move leaving the cell at t
+                int count;
+            };
+            int count(int cell, int t, int what) const
+            {
+                for (const Entry &e : entries_[static_cast<std::size_t>(cell)])
+                {
+                    if (e.t > t)
+                        break;
+                    if (e.t == t && e.what == what)
+                        return e.count;
+                }
+                return 0;
             }
-            void ensureLayers(int count);
+            void bump(int cell, int t, int what, int delta);
             void update(const CellPath &path, int delta);
 
             const GridGraph &graph_;
-            std::vector<std::vector<std::uint8_t>> occupancy_;
-            std::vector<std::vector<std::uint8_t>> moves_;
+            std::vector<std::vector<Entry>> entries_;  ///< per cell, sorted by (t, what)
             std::vector<int> holdFrom_;
-            std::vector<int> visits_;  // per cell: entries in occupancy_ (so visitsAfter can skip unvisited cells)
             std::vector<int> lengthCount_;
         };
     }  // namespace planners

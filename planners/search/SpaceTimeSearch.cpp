@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <queue>
-#include <unordered_map>
 
 namespace fleet
 {
@@ -21,15 +21,17 @@ namespace fleet
                 bool closed;
             };
 
-            /** Largest dense table of visited states (one 8-byte slot per state, in layers of cells per step). */
-            constexpr std::size_t kMaxDenseStates = std::size_t(1) << 25;
+            constexpr int kNoLatest = std::numeric_limits<int>::max() / 2;
+
+            /** Slots of the visited-state table at the start of every search (64 KB: stays in the cache). */
+            constexpr std::size_t kInitialSlots = 4096;
 
             /** The parts the A* and the focal search share: node pool, merged states, successors. */
             class SearchCore
             {
             public:
                 SearchCore(const GridGraph &graph, const SpaceTimeQuery &q)
-                    : graph_(graph), q_(q), nodes_(q.workspace ? q.workspace->nodes : ownNodes_)
+                    : graph_(graph), q_(q), ws_(q.workspace ? *q.workspace : ownWorkspace_), nodes_(ws_.nodes)
                 {
                     nodes_.clear();
                     earliestFinish_ = q.constraints ? q.constraints->earliestFinish(q.goal) : 0;
@@ -38,23 +40,13 @@ namespace fleet
                     const int avoidEnd = q.avoid ? q.avoid->horizon() : 0;
                     cap_ = std::max({constraintEnd, avoidEnd, earliestFinish()}) + 1;
                     nodes_.reserve(1024);
-                    const std::size_t dense =
-                        static_cast<std::size_t>(cap_ + 1) * static_cast<std::size_t>(graph.cellCount());
-                    if (q.workspace != nullptr && dense <= kMaxDenseStates)
+                    ws_.used = 0;
+                    if (ws_.slots.size() != kInitialSlots || ++ws_.generation == 0)
                     {
-                        ws_ = q.workspace;
-                        if (ws_->layers.size() < static_cast<std::size_t>(cap_) + 1)
-                            ws_->layers.resize(static_cast<std::size_t>(cap_) + 1);
-                        if (++ws_->generation == 0)
-                        {
-                            for (auto &layer : ws_->layers)
-                                for (auto &slot : layer)
-                                    slot.stamp = 0;
-                            ws_->generation = 1;
-                        }
+                        // A table grown by a large search is dropped: random probes into it would miss the cache.
+                        ws_.slots.assign(kInitialSlots, SpaceTimeWorkspace::StateSlot{0, 0, 0});
+                        ws_.generation = 1;
                     }
-                    else
-                        states_.reserve(2048);
                 }
 
                 int earliestFinish() const
@@ -118,41 +110,63 @@ namespace fleet
                     countLive(n.f, -1);
                 }
 
+                /** The slot of \e key: its own, or the empty one where it would go. */
+                SpaceTimeWorkspace::StateSlot &slotOf(std::uint64_t key)
+                {
+                    const std::size_t mask = ws_.slots.size() - 1;
+                    std::uint64_t x = key * 0x9E3779B97F4A7C15ULL;
+                    std::size_t i = static_cast<std::size_t>(x ^ (x >> 32)) & mask;
+                    while (true)
+                    {
+                        SpaceTimeWorkspace::StateSlot &slot = ws_.slots[i];
+                        if (slot.stamp != ws_.generation || slot.key == key)
+                            return slot;
+                        i = (i + 1) & mask;
+                    }
+                }
+
                 StateInfo *lookup(int cell, int t)
                 {
-                    if (ws_ != nullptr)
-                    {
-                        const auto &layer = ws_->layers[static_cast<std::size_t>(std::min(t, cap_))];
-                        if (layer.empty())
-                            return nullptr;
-                        const auto &slot = layer[static_cast<std::size_t>(cell)];
-                        if (slot.stamp != ws_->generation)
-                            return nullptr;
-                        scratch_ = {slot.node >= 0 ? slot.node : -slot.node - 2, slot.node < 0};
-                        return &scratch_;
-                    }
-                    auto it = states_.find(key(cell, t));
-                    return it == states_.end() ? nullptr : &it->second;
+                    const SpaceTimeWorkspace::StateSlot &slot = slotOf(key(cell, t));
+                    if (slot.stamp != ws_.generation)
+                        return nullptr;
+                    scratch_ = {slot.node >= 0 ? slot.node : -slot.node - 2, slot.node < 0};
+                    return &scratch_;
                 }
 
                 void store(int cell, int t, const StateInfo &info)
                 {
-                    if (ws_ != nullptr)
+                    const std::uint64_t k = key(cell, t);
+                    SpaceTimeWorkspace::StateSlot *slot = &slotOf(k);
+                    if (slot->stamp != ws_.generation)
                     {
-                        auto &layer = ws_->layers[static_cast<std::size_t>(std::min(t, cap_))];
-                        if (layer.empty())
+                        if (2 * (ws_.used + 1) > ws_.slots.size())
                         {
-                            // First use of this time step: one layer of cells, all unvisited (stamp 0 is never
-                            // a current generation).
-                            layer.assign(static_cast<std::size_t>(graph_.cellCount()),
-                                         SpaceTimeWorkspace::StateSlot{0, 0});
+                            grow();
+                            slot = &slotOf(k);
                         }
-                        auto &slot = layer[static_cast<std::size_t>(cell)];
-                        slot.stamp = ws_->generation;
-                        slot.node = info.closed ? -info.node - 2 : info.node;
-                        return;
+                        ++ws_.used;
+                        slot->key = k;
+                        slot->stamp = ws_.generation;
                     }
-                    states_[key(cell, t)] = info;
+                    slot->node = info.closed ? -info.node - 2 : info.node;
+                }
+
+                /** Doubles the table, keeping the current generation's states. */
+                void grow()
+                {
+                    std::vector<SpaceTimeWorkspace::StateSlot> old(2 * ws_.slots.size(),
+                                                                   SpaceTimeWorkspace::StateSlot{0, 0, 0});
+                    old.swap(ws_.slots);
+                    const std::uint32_t current = ws_.generation;
+                    ws_.generation = 1;
+                    for (const auto &slot : old)
+                        if (slot.stamp == current)
+                        {
+                            SpaceTimeWorkspace::StateSlot &moved = slotOf(slot.key);
+                            moved = slot;
+                            moved.stamp = 1;
+                        }
                 }
 
                 /** Marks the node's state closed; false when the node is stale. */
@@ -174,7 +188,8 @@ namespace fleet
                     if (n.cell != q_.goal || n.t < earliestFinish() ||
                         (q_.constraints && n.t > q_.constraints->latestFinish()))
                         return -1;
-                    const int extra = q_.avoid ? q_.avoid->visitsAfter(q_.goal, n.t) : 0;
+                    const int extra =
+                        q_.avoid && q_.countGoalVisitsAfterArrival ? q_.avoid->visitsAfter(q_.goal, n.t) : 0;
                     nodes_.push_back({n.cell, n.t, n.t, n.conflicts + extra, n.moves, idx, true, false});
                     countLive(n.t, +1);
                     return static_cast<int>(nodes_.size()) - 1;
@@ -186,15 +201,16 @@ namespace fleet
                 {
                     const Node n = nodes_[static_cast<std::size_t>(idx)];
                     const int nt = n.t + 1;
-                    if (q_.constraints && nt > q_.constraints->latestFinish())
+                    const int latest = q_.constraints ? q_.constraints->latestFinish() : kNoLatest;
+                    if (nt > latest)
                         return;  // past the latest finish: no successor can still finish in time
                     const int deg = graph_.degree(n.cell);
                     const int *nb = graph_.neighbours(n.cell);
                     for (int k = -1; k < deg; ++k)
                     {
                         const int v = k < 0 ? n.cell : nb[k];
-                        if (h(v) < 0)
-                            continue;
+                        if (h(v) < 0 || nt + h(v) > latest)
+                            continue;  // unreachable, or the goal no longer reachable by the latest finish
                         if (q_.constraints &&
                             (q_.constraints->vertexForbidden(v, nt) || q_.constraints->edgeForbidden(n.cell, v, n.t)))
                             continue;
@@ -230,11 +246,10 @@ namespace fleet
                 int cap_;
                 int earliestFinish_{0};
                 int fFloor_{0};  // lower bound on every f: the earliest finish when the query asks for it
-                std::vector<Node> ownNodes_;
-                std::vector<int> live_;  // live (open) nodes per f value
+                SpaceTimeWorkspace ownWorkspace_;
+                SpaceTimeWorkspace &ws_;
                 std::vector<Node> &nodes_;
-                std::unordered_map<std::uint64_t, StateInfo> states_;
-                SpaceTimeWorkspace *ws_{nullptr};
+                std::vector<int> live_;  // live (open) nodes per f value
                 StateInfo scratch_{0, false};
             };
 

@@ -15,10 +15,10 @@ namespace fleet
 {
     namespace planners
     {
-        /** \brief Scratch memory a caller can keep between many low-level searches on one graph (a dense table of
-            visited space-time states, reset in O(1) by a generation stamp). The table is one layer of cells per time
-            step, allocated when a search first reaches that step, so a search never stops for a set-up longer
-            than one layer and memory follows the depth the searches reach. */
+        /** \brief Scratch memory a caller can keep between many low-level searches on one graph: the node pool
+            and an open-addressing hash table of the visited space-time states, reset in O(1) by a generation stamp
+            and grown (doubled) when half full, so its size follows the states a search visits, not cells x
+            horizon, and a search never stops for a set-up. */
         struct SpaceTimeWorkspace
         {
             struct NodeRecord
@@ -34,11 +34,13 @@ namespace fleet
             };
             struct StateSlot
             {
-                std::uint32_t stamp;  // generation that last wrote it
+                std::uint64_t key;    // (step << 32) | cell
+                std::uint32_t stamp;  // generation that last wrote it (0: never)
                 int node;             // node index, or -(index + 2) once closed
             };
             std::vector<NodeRecord> nodes;
-            std::vector<std::vector<StateSlot>> layers;  // [t][cell]; a layer is empty until first used
+            std::vector<StateSlot> slots;  // size a power of two (or empty)
+            std::size_t used{0};           // slots of the current generation
             std::uint32_t generation{0};
         };
 
@@ -64,6 +66,11 @@ namespace fleet
             /** \brief Among states of equal f, conflicts and depth, prefer (in the A* order and when two nodes reach
                 one state) the one reached with fewer moves, i.e. waits before moves. Off for CBS and ECBS. */
             bool preferFewerMoves{false};
+            /** \brief Count, in a path's conflicts, the avoided paths' visits of the goal after the arrival (the agent
+                then stands in their way). Off for the ECBS low level: with it, the focal search keeps looking for a
+                later, conflict-free arrival within the bound, which costs many expansions and lengthens the path,
+                while the high level resolves such a conflict with one split. */
+            bool countGoalVisitsAfterArrival{true};
         };
 
         struct SpaceTimeResult
