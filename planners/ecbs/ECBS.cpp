@@ -14,6 +14,7 @@ namespace fleet
             declareParam<double>("w", this, &ECBS::setW, &ECBS::getW, "1.:0.01:5.");
             declareParam<bool>("bypass", this, &ECBS::setBypass, &ECBS::getBypass, "0,1");
             declareParam<int>("window", this, &ECBS::setWindow, &ECBS::getWindow, "0:1:1000000");
+            declareParam<std::string>("high_level", this, &ECBS::setHighLevel, &ECBS::getHighLevel, "eecbs,focal");
             addPlannerProgressProperty("sum of costs lower bound INTEGER",
                                        [this] { return std::to_string(lowerBound_.load()); });
         }
@@ -23,6 +24,16 @@ namespace fleet
             if (!(w >= 1.0))
                 throw ompl::Exception(getName(), "w must be >= 1");
             w_ = w;
+        }
+
+        void ECBS::setHighLevel(const std::string &h)
+        {
+            if (h == "focal")
+                highLevel_ = EcbsHighLevel::Focal;
+            else if (h == "eecbs")
+                highLevel_ = EcbsHighLevel::ExplicitEstimation;
+            else
+                throw ompl::Exception(getName(), "high_level must be eecbs or focal");
         }
 
         void ECBS::setWindow(int w)
@@ -36,6 +47,7 @@ namespace fleet
         {
             EcbsSearch search(instance, w_, bypass_, highLevelExpanded_, lowLevelExpanded_);
             search.setWindow(window_ > 0 ? window_ : -1);
+            search.setHighLevel(highLevel_);
             JointSearchResult r = search.run(stop);
             lowerBound_ = search.lowerBound();
             return r;

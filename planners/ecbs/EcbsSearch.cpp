@@ -3,7 +3,10 @@
 #include "planners/ecbs/EcbsSearch.h"
 
 #include <algorithm>
+#include <climits>
 #include <queue>
+#include <set>
+#include <tuple>
 
 #include "planners/search/SpaceTimeSearch.h"
 
@@ -44,6 +47,8 @@ namespace fleet
             q.constraints = &constraints;
             q.avoid = &table_;
             q.workspace = &workspace_;
+            q.boundByEarliestFinish = true;
+            q.countGoalVisitsAfterArrival = false;
             SpaceTimeResult r = spaceTimeFocal(*instance_.graph, q, w_, stop);
             lowLevelExpanded_ += r.expanded;
             if (r.stopped)
@@ -111,6 +116,188 @@ namespace fleet
             using Heap = std::priority_queue<ByKey, std::vector<ByKey>, std::greater<ByKey>>;
         }  // namespace
 
+        /** The high level's lists of open nodes: select() returns (and removes) the next node to expand, or
+            nullptr when none is left; lowerBound() is the min LB over open nodes seen by the last select(). */
+        class EcbsSearch::Lists
+        {
+        public:
+            virtual ~Lists() = default;
+            virtual void push(Node *n) = 0;
+            virtual Node *select() = 0;
+            /** Called after \e parent was expanded into \e children (nullptr: pruned), before they are pushed. */
+            virtual void expanded(const Node &parent, Node *const children[2]) = 0;
+            long lowerBound() const
+            {
+                return lbMin_;
+            }
+
+        protected:
+            long lbMin_{-1};
+        };
+
+        /** Focal search: OPEN by LB, FOCAL (cost <= w * min LB) by conflicts; lazy deletion by Node::closed. */
+        class EcbsSearch::FocalLists : public EcbsSearch::Lists
+        {
+        public:
+            explicit FocalLists(double w) : w_(w)
+            {
+            }
+            void push(Node *n) override
+            {
+                open_.push({n->lb, n->cost, n->id, n});
+                if (n->cost <= bound_)
+                    focal_.push({n->distance(), n->cost, -n->id, n});  // newest first among ties
+                else
+                    waiting_.push({n->cost, n->distance(), n->id, n});
+            }
+            Node *select() override
+            {
+                while (!open_.empty() && node(open_.top())->closed)
+                    open_.pop();
+                if (open_.empty())
+                    return nullptr;
+                if (open_.top().key > lbMin_)
+                {
+                    lbMin_ = open_.top().key;
+                    bound_ = w_ * static_cast<double>(lbMin_) + 1e-9;
+                    while (!waiting_.empty() && waiting_.top().key <= bound_)
+                    {
+                        Node *n = node(waiting_.top());
+                        waiting_.pop();
+                        if (!n->closed)
+                            focal_.push({n->distance(), n->cost, -n->id, n});
+                    }
+                }
+                while (!focal_.empty() && node(focal_.top())->closed)
+                    focal_.pop();
+                if (focal_.empty())
+                    return nullptr;  // cannot happen: the min-LB node has cost <= w * LB
+                Node *n = node(focal_.top());
+                focal_.pop();
+                n->closed = true;
+                return n;
+            }
+            void expanded(const Node &, Node *const[2]) override
+            {
+            }
+
+        private:
+            static Node *node(const ByKey &e)
+            {
+                return static_cast<Node *>(e.node);
+            }
+            double w_;
+            double bound_{-1.0};
+            Heap open_;     // by LB: min LB is the bound's base
+            Heap waiting_;  // by cost: nodes not (yet) within the focal bound
+            Heap focal_;    // by number of conflicts, then cost
+        };
+
+        /** Explicit estimation search as in EECBS: CLEANUP by LB, OPEN by f^, FOCAL (f^ <= w * min f^) by the
+            distance to go d (conflicts). A node is in all three lists (FOCAL when within its bound) from push to
+            select, so the lists are ordered sets with exact removal. */
+        class EcbsSearch::ExplicitEstimationLists : public EcbsSearch::Lists
+        {
+        public:
+            explicit ExplicitEstimationLists(double w) : w_(w)
+            {
+            }
+            void push(Node *n) override
+            {
+                n->costToGo = estimateCostToGo(*n);
+                open_.insert(openKey(n));
+                cleanup_.insert({n->lb, n->id, n});
+                if (n->fHat() <= threshold_)
+                    focal_.insert(focalKey(n));
+            }
+            Node *select() override
+            {
+                if (open_.empty())
+                    return nullptr;
+                updateFocal();
+                lbMin_ = std::max(lbMin_, std::get<0>(*cleanup_.begin()));
+                const double bound = w_ * static_cast<double>(lbMin_) + 1e-9;
+                Node *n = std::get<3>(*focal_.begin());  // never empty: holds the OPEN top
+                if (static_cast<double>(n->cost) > bound)
+                {
+                    n = std::get<3>(*open_.begin());
+                    if (static_cast<double>(n->cost) > bound)
+                        n = std::get<2>(*cleanup_.begin());
+                }
+                open_.erase(openKey(n));
+                focal_.erase(focalKey(n));
+                cleanup_.erase({n->lb, n->id, n});
+                n->closed = true;
+                return n;
+            }
+            void expanded(const Node &parent, Node *const children[2]) override
+            {
+                // One-step errors (Thayer and Ruml 2011) from the best child (least LB, then fewest conflicts):
+                // the LB gained and the conflicts not removed by one expansion.
+                const Node *best = nullptr;
+                for (int i = 0; i < 2; ++i)
+                    if (children[i] != nullptr &&
+                        (best == nullptr || children[i]->lb < best->lb ||
+                         (children[i]->lb == best->lb && children[i]->distance() < best->distance())))
+                        best = children[i];
+                if (best == nullptr)
+                    return;
+                sumCostError_ += static_cast<double>(best->lb - parent.lb);
+                sumDistanceError_ += static_cast<double>(1 + best->distance() - parent.distance());
+                ++errors_;
+            }
+
+        private:
+            using OpenKey = std::tuple<long, long, long, Node *>;  // f^, d, id
+            static OpenKey openKey(Node *n)
+            {
+                return {n->fHat(), n->distance(), n->id, n};
+            }
+            static OpenKey focalKey(Node *n)
+            {
+                return {n->distance(), n->fHat(), n->id, n};
+            }
+            /** c * d with c = mean cost error / (1 - mean distance error), the denominator kept >= 0.1 (each
+                expansion is then taken to remove at least a tenth of a conflict); before any error is known, f^ =
+                max(cost, LB). */
+            long estimateCostToGo(const Node &n) const
+            {
+                if (errors_ == 0)
+                    return std::max(0L, n.lb - n.cost);
+                const double meanCost = sumCostError_ / static_cast<double>(errors_);
+                const double meanDistance = sumDistanceError_ / static_cast<double>(errors_);
+                const double c = meanCost / std::max(0.1, 1.0 - meanDistance);
+                return static_cast<long>(c * static_cast<double>(n.distance()));
+            }
+            /** FOCAL holds the OPEN nodes with f^ <= threshold_; moves the threshold to w * min f^. */
+            void updateFocal()
+            {
+                const long next = static_cast<long>(w_ * static_cast<double>(std::get<0>(*open_.begin())) + 1e-9);
+                if (next > threshold_)
+                {
+                    for (auto it = open_.upper_bound({threshold_, LONG_MAX, LONG_MAX, nullptr});
+                         it != open_.end() && std::get<0>(*it) <= next; ++it)
+                        focal_.insert(focalKey(std::get<3>(*it)));
+                }
+                else if (next < threshold_)
+                {
+                    for (auto it = open_.upper_bound({next, LONG_MAX, LONG_MAX, nullptr});
+                         it != open_.end() && std::get<0>(*it) <= threshold_; ++it)
+                        focal_.erase(focalKey(std::get<3>(*it)));
+                }
+                threshold_ = next;
+            }
+
+            double w_;
+            long threshold_{-1};
+            std::set<OpenKey> open_;
+            std::set<OpenKey> focal_;
+            std::set<std::tuple<long, long, Node *>> cleanup_;  // LB, id
+            double sumCostError_{0.0};
+            double sumDistanceError_{0.0};
+            long errors_{0};
+        };
+
         JointSearchResult EcbsSearch::run(const std::function<bool()> &stop)
         {
             JointSearchResult result;
@@ -149,22 +336,12 @@ namespace fleet
             }
             nodes_.push_back(std::move(root));
 
-            Heap open;     // by LB: min LB is the bound's base
-            Heap waiting;  // by cost: nodes not (yet) within the focal bound
-            Heap focal;    // by number of conflicts, then cost
-            double bound = -1.0;
-            auto push = [&](Node *n)
-            {
-                open.push({n->lb, n->cost, n->id, n});
-                if (n->cost <= bound)
-                    focal.push(
-                        {static_cast<long>(n->conflicts.size()), n->cost, -n->id, n});  // newest first among ties
-                else
-                    waiting.push({n->cost, static_cast<long>(n->conflicts.size()), n->id, n});
-            };
-            auto node = [](const ByKey &e) { return static_cast<Node *>(e.node); };
-            push(nodes_.front().get());
-            long lbMin = -1;
+            std::unique_ptr<Lists> lists;
+            if (highLevel_ == EcbsHighLevel::Focal)
+                lists = std::make_unique<FocalLists>(w_);
+            else
+                lists = std::make_unique<ExplicitEstimationLists>(w_);
+            lists->push(nodes_.front().get());
             while (true)
             {
                 if (stop && stop())
@@ -172,31 +349,11 @@ namespace fleet
                     result.outcome = JointSearchResult::Stopped;
                     return result;
                 }
-                while (!open.empty() && node(open.top())->closed)
-                    open.pop();
-                if (open.empty())
+                Node *selected = lists->select();
+                lowerBound_ = std::max(lowerBound_, lists->lowerBound());
+                if (selected == nullptr)
                     break;
-                if (open.top().key > lbMin)
-                {
-                    lbMin = open.top().key;
-                    lowerBound_ = lbMin;
-                    bound = w_ * static_cast<double>(lbMin) + 1e-9;
-                    while (!waiting.empty() && waiting.top().key <= bound)
-                    {
-                        Node *n = node(waiting.top());
-                        waiting.pop();
-                        if (!n->closed)
-                            focal.push({static_cast<long>(n->conflicts.size()), n->cost, -n->id,
-                                        n});  // newest first among ties
-                    }
-                }
-                while (!focal.empty() && node(focal.top())->closed)
-                    focal.pop();
-                if (focal.empty())
-                    break;  // cannot happen: the min-LB node has cost <= w * LB
-                Node &n = *node(focal.top());
-                focal.pop();
-                n.closed = true;
+                Node &n = *selected;
                 if (n.conflicts.empty())
                 {
                     for (const Path *p : n.paths)
@@ -244,12 +401,13 @@ namespace fleet
                 if (bypassed)
                 {
                     n.closed = false;
-                    push(&n);
+                    lists->push(&n);
                     continue;
                 }
+                lists->expanded(n, children);
                 for (Node *child : children)
                     if (child != nullptr)
-                        push(child);
+                        lists->push(child);
             }
             result.outcome = JointSearchResult::Exhausted;
             return result;

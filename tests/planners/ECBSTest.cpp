@@ -1,6 +1,6 @@
-// ECBS: every plan valid (independent validator), sum of costs within w times the brute-force optimum on random
-// tiny instances and within w times CBS's optimum on MovingAI instances, the worked examples, statuses, parameters
-// (determinism: PlannerBatteryTest).
+// ECBS (both high levels: explicit estimation and focal): every plan valid (independent validator), sum of costs
+// within w times the brute-force optimum on random tiny instances and within w times CBS's optimum on MovingAI
+// instances, the worked examples, statuses, parameters (determinism: PlannerBatteryTest).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -82,20 +82,22 @@ TEST(ECBS, WithinBoundOfBruteForce)
         }
         const auto optimum = test::bruteForceSoc(p.grid, p.starts, p.goals, 4);
         for (const double w : {1.0, 1.3, 2.0})
-        {
-            const MapfResult r = solveValid(p, {{"w", std::to_string(w)}}, optimum ? 10.0 : 0.3);
-            if (!optimum)
+            for (const char *highLevel : {"eecbs", "focal"})
             {
-                EXPECT_FALSE(r.solved());
-                continue;
+                const MapfResult r =
+                    solveValid(p, {{"w", std::to_string(w)}, {"high_level", highLevel}}, optimum ? 10.0 : 0.3);
+                if (!optimum)
+                {
+                    EXPECT_FALSE(r.solved());
+                    continue;
+                }
+                ASSERT_TRUE(r.solved()) << r.message;
+                EXPECT_GE(r.sumOfCosts, *optimum);
+                EXPECT_LE(static_cast<double>(r.sumOfCosts), w * static_cast<double>(*optimum) + 1e-9);
+                ++compared;
             }
-            ASSERT_TRUE(r.solved()) << r.message;
-            EXPECT_GE(r.sumOfCosts, *optimum);
-            EXPECT_LE(static_cast<double>(r.sumOfCosts), w * static_cast<double>(*optimum) + 1e-9);
-            ++compared;
-        }
     }
-    EXPECT_GT(compared, 60);
+    EXPECT_GT(compared, 120);
 }
 
 TEST(ECBS, WithinBoundOfCbsOnMovingAi)
@@ -108,12 +110,13 @@ TEST(ECBS, WithinBoundOfCbsOnMovingAi)
         const MapfResult opt = solveMapf("CBS", p, {}, 20.0);
         ASSERT_TRUE(opt.solved()) << opt.message;
         for (const double w : {1.05, 1.2, 1.5})
-        {
-            const MapfResult r = solveValid(p, {{"w", std::to_string(w)}});
-            ASSERT_TRUE(r.solved()) << r.message;
-            EXPECT_GE(r.sumOfCosts, opt.sumOfCosts);
-            EXPECT_LE(static_cast<double>(r.sumOfCosts), w * static_cast<double>(opt.sumOfCosts) + 1e-9);
-        }
+            for (const char *highLevel : {"eecbs", "focal"})
+            {
+                const MapfResult r = solveValid(p, {{"w", std::to_string(w)}, {"high_level", highLevel}});
+                ASSERT_TRUE(r.solved()) << r.message;
+                EXPECT_GE(r.sumOfCosts, opt.sumOfCosts);
+                EXPECT_LE(static_cast<double>(r.sumOfCosts), w * static_cast<double>(opt.sumOfCosts) + 1e-9);
+            }
     }
 }
 
@@ -121,5 +124,7 @@ TEST(ECBS, Params)
 {
     const MapfProblem p = movingAi("warehouse-10-20-10-2-1", "warehouse-10-20-10-2-1-random-1", 30);
     EXPECT_THROW(solveMapf("ECBS", p, {{"w", "0.9"}}, 1.0), InputError);
+    EXPECT_THROW(solveMapf("ECBS", p, {{"high_level", "ees"}}, 1.0), InputError);
     EXPECT_TRUE(solveValid(p, {{"w", "1.2"}, {"bypass", "0"}}).solved());
+    EXPECT_TRUE(solveValid(p, {{"w", "1.2"}, {"bypass", "0"}, {"high_level", "focal"}}).solved());
 }
