@@ -482,18 +482,16 @@ namespace fleet
             return {c.a, c.b};
         }
 
-        void CbsSearch::addToTable(const Node &node, int except)
+        void CbsSearch::syncTable(const Node &node)
         {
             for (std::size_t i = 0; i < node.paths.size(); ++i)
-                if (static_cast<int>(i) != except)
+                if (inTable_[i] != node.paths[i])
+                {
+                    if (inTable_[i] != nullptr)
+                        table_.remove(inTable_[i]->cells);
                     table_.add(node.paths[i]->cells);
-        }
-
-        void CbsSearch::removeFromTable(const Node &node, int except)
-        {
-            for (std::size_t i = 0; i < node.paths.size(); ++i)
-                if (static_cast<int>(i) != except)
-                    table_.remove(node.paths[i]->cells);
+                    inTable_[i] = node.paths[i];
+                }
         }
 
         CbsSearch::Node *CbsSearch::makeChild(Node &parent, std::vector<Constraint> added, int replan,
@@ -567,7 +565,7 @@ namespace fleet
                 root->g += p->cost();
                 table_.add(p->cells);
             }
-            removeFromTable(*root, -1);
+            inTable_.assign(root->paths.begin(), root->paths.end());  // the table keeps the root's paths
             for (int i = 0; i < k; ++i)
             {
                 if (stop && stop())
@@ -630,11 +628,10 @@ namespace fleet
                 const bool cardinal = !node.cardinality.empty() && node.cardinality[ci] == Cardinal;
                 std::vector<Constraint> left, right;
                 const std::pair<int, int> replan = split(node, c, left, right);
-                addToTable(node, -1);
+                syncTable(node);
                 Node *children[2] = {makeChild(node, left, replan.first, stop, stopped), nullptr};
                 if (!stopped)
                     children[1] = makeChild(node, right, replan.second, stop, stopped);
-                removeFromTable(node, -1);
                 if (stopped)
                 {
                     result.outcome = JointSearchResult::Stopped;

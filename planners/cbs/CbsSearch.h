@@ -153,14 +153,16 @@ namespace fleet
                                 std::vector<Constraint> &right) const;
             /** \brief The agent of \e c that is holding its goal (a target conflict), or -1. */
             int finishedAgent(const Node &node, const PathConflict &c) const;
-            void addToTable(const Node &node, int except);
-            void removeFromTable(const Node &node, int except);
+            /** \brief Makes the conflict table hold exactly \e node's paths, changing only the agents whose path
+                differs from the one it holds (consecutive expansions share most paths). */
+            void syncTable(const Node &node);
 
             const MapfInstance &instance_;
             CbsOptions options_;
             std::atomic<long> &highLevelExpanded_;
             std::atomic<long> &lowLevelExpanded_;
             ConflictTable table_;
+            std::vector<const Path *> inTable_;  ///< per agent, the path table_ holds (nullptr: none)
             SpaceTimeWorkspace ownWorkspace_;
             SpaceTimeWorkspace *workspace_{&ownWorkspace_};  ///< a two-agent search borrows its parent's
             std::vector<Constraint> rootConstraints_;        ///< constraints every node inherits (two-agent searches)

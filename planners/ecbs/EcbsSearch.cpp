@@ -61,6 +61,18 @@ namespace fleet
             return paths_.back().get();
         }
 
+        void EcbsSearch::syncTable(const Node &node)
+        {
+            for (std::size_t i = 0; i < node.paths.size(); ++i)
+                if (inTable_[i] != node.paths[i])
+                {
+                    if (inTable_[i] != nullptr)
+                        table_.remove(inTable_[i]->cells);
+                    table_.add(node.paths[i]->cells);
+                    inTable_[i] = node.paths[i];
+                }
+        }
+
         EcbsSearch::Node *EcbsSearch::makeChild(Node &parent, const Constraint &c, const std::function<bool()> &stop,
                                                 bool &stopped)
         {
@@ -321,8 +333,7 @@ namespace fleet
                 root->lb += p->lowerBound;
                 table_.add(p->cells);
             }
-            for (int i = 0; i < k; ++i)
-                table_.remove(root->paths[static_cast<std::size_t>(i)]->cells);
+            inTable_ = root->paths;  // the table keeps the root's paths
             for (int i = 0; i < k; ++i)
             {
                 if (stop && stop())
@@ -367,13 +378,10 @@ namespace fleet
                                                          { return std::tie(x.t, x.a, x.b) < std::tie(y.t, y.a, y.b); });
                 const Constraint first{c.a, c.type, c.cell, c.cell2, c.t};
                 const Constraint second{c.b, c.type, c.type == PathConflict::Vertex ? c.cell : c.cell2, c.cell, c.t};
-                for (const Path *p : n.paths)
-                    table_.add(p->cells);
+                syncTable(n);
                 Node *children[2] = {makeChild(n, first, stop, stopped), nullptr};
                 if (!stopped)
                     children[1] = makeChild(n, second, stop, stopped);
-                for (const Path *p : n.paths)
-                    table_.remove(p->cells);
                 if (stopped)
                 {
                     result.outcome = JointSearchResult::Stopped;

@@ -108,6 +108,9 @@ namespace fleet
 
             const Path *plan(const Node &node, int agent, const std::function<bool()> &stop, bool &stopped);
             Node *makeChild(Node &parent, const Constraint &c, const std::function<bool()> &stop, bool &stopped);
+            /** \brief Makes the conflict table hold exactly \e node's paths, changing only the agents whose path
+                differs from the one it holds. */
+            void syncTable(const Node &node);
 
             const MapfInstance &instance_;
             double w_;
@@ -117,6 +120,7 @@ namespace fleet
             std::atomic<long> &highLevelExpanded_;
             std::atomic<long> &lowLevelExpanded_;
             ConflictTable table_;
+            std::vector<const Path *> inTable_;  ///< per agent, the path table_ holds (nullptr: none)
             SpaceTimeWorkspace workspace_;
             std::deque<std::unique_ptr<Node>> nodes_;
             std::deque<std::unique_ptr<Path>> paths_;
