@@ -2,6 +2,8 @@
 
 #include "planners/search/ConflictTable.h"
 
+#include <algorithm>
+
 namespace fleet
 {
     namespace planners
@@ -21,9 +23,8 @@ namespace fleet
         void ConflictTable::bump(int cell, int t, int what, int delta)
         {
             std::vector<Entry> &list = entries_[static_cast<std::size_t>(cell)];
-            auto it = list.begin();
-            while (it != list.end() && (it->t < t || (it->t == t && it->what < what)))
-                ++it;
+            auto it = std::lower_bound(list.begin(), list.end(), t,
+                                       [what](const Entry &e, int step) { return before(e, step, what); });
             if (it != list.end() && it->t == t && it->what == what)
             {
                 it->count += delta;
@@ -65,10 +66,13 @@ namespace fleet
 
         int ConflictTable::visitsAfter(int cell, int t) const
         {
+            const std::vector<Entry> &list = entries_[static_cast<std::size_t>(cell)];
+            auto it =
+                std::upper_bound(list.begin(), list.end(), t, [](int step, const Entry &e) { return step < e.t; });
             int n = 0;
-            for (const Entry &e : entries_[static_cast<std::size_t>(cell)])
-                if (e.t > t && e.what == kStand)
-                    n += e.count;
+            for (; it != list.end(); ++it)
+                if (it->what == kStand)
+                    n += it->count;
             return n;
         }
 

@@ -57,16 +57,26 @@ namespace fleet
                 int what;  ///< kStand, or the direction (GridGraph::direction) of the move leaving the cell at t
                 int count;
             };
+            static bool before(const Entry &e, int t, int what)
+            {
+                return e.t < t || (e.t == t && e.what < what);
+            }
             int count(int cell, int t, int what) const
             {
-                for (const Entry &e : entries_[static_cast<std::size_t>(cell)])
+                const std::vector<Entry> &list = entries_[static_cast<std::size_t>(cell)];
+                if (list.empty() || list.back().t < t)
+                    return 0;
+                // Binary search: cells on busy aisles hold hundreds of entries.
+                std::size_t lo = 0, hi = list.size();
+                while (lo < hi)
                 {
-                    if (e.t > t)
-                        break;
-                    if (e.t == t && e.what == what)
-                        return e.count;
+                    const std::size_t mid = (lo + hi) / 2;
+                    if (before(list[mid], t, what))
+                        lo = mid + 1;
+                    else
+                        hi = mid;
                 }
-                return 0;
+                return lo < list.size() && list[lo].t == t && list[lo].what == what ? list[lo].count : 0;
             }
             void bump(int cell, int t, int what, int delta);
             void update(const CellPath &path, int delta);
