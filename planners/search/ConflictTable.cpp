@@ -15,24 +15,27 @@ namespace fleet
 
         ConflictTable::ConflictTable(const GridGraph &graph)
             : graph_(graph)
-            , entries_(static_cast<std::size_t>(graph.cellCount()))
             , holdFrom_(static_cast<std::size_t>(graph.cellCount()), kNoHold)
+            , visits_(static_cast<std::size_t>(graph.cellCount()), 0)
         {
         }
 
-        void ConflictTable::bump(int cell, int t, int what, int delta)
+        ConflictTable::Block &ConflictTable::blockFor(int cell, int t)
         {
-            std::vector<Entry> &list = entries_[static_cast<std::size_t>(cell)];
-            auto it = std::lower_bound(list.begin(), list.end(), t,
-                                       [what](const Entry &e, int step) { return before(e, step, what); });
-            if (it != list.end() && it->t == t && it->what == what)
+            const auto row = static_cast<std::size_t>(t);
+            if (row >= rows_.size())
+                rows_.resize(row + 1);
+            if (rows_[row].empty())
+                rows_[row].assign((static_cast<std::size_t>(graph_.cellCount()) >> kBlockBits) + 1, -1);
+            int &b = rows_[row][static_cast<std::size_t>(cell) >> kBlockBits];
+            if (b < 0)
             {
-                it->count += delta;
-                if (it->count == 0)
-                    list.erase(it);
-                return;
+                b = static_cast<int>(blocks_.size());
+                blocks_.emplace_back();
+                std::fill(std::begin(blocks_.back().stand), std::end(blocks_.back().stand), std::uint16_t(0));
+                std::fill(std::begin(blocks_.back().move), std::end(blocks_.back().move), std::uint16_t(0));
             }
-            list.insert(it, Entry{t, what, delta});
+            return blocks_[static_cast<std::size_t>(b)];
         }
 
         void ConflictTable::update(const CellPath &path, int delta)
@@ -43,10 +46,16 @@ namespace fleet
             for (int t = 0; t < last; ++t)
             {
                 const int c = path[static_cast<std::size_t>(t)];
-                bump(c, t, kStand, delta);
+                Block &b = blockFor(c, t);
+                const std::size_t i = static_cast<std::size_t>(c) & kMask;
+                b.stand[i] = static_cast<std::uint16_t>(b.stand[i] + delta);
+                visits_[static_cast<std::size_t>(c)] += delta;
                 const int d = graph_.direction(c, path[static_cast<std::size_t>(t) + 1]);
                 if (d >= 0)
-                    bump(c, t, d, delta);
+                {
+                    std::uint16_t &m = b.move[4 * i + static_cast<std::size_t>(d)];
+                    m = static_cast<std::uint16_t>(m + delta);
+                }
             }
             holdFrom_[static_cast<std::size_t>(path.back())] = delta > 0 ? last : kNoHold;
             if (static_cast<int>(lengthCount_.size()) <= last)
@@ -66,13 +75,15 @@ namespace fleet
 
         int ConflictTable::visitsAfter(int cell, int t) const
         {
-            const std::vector<Entry> &list = entries_[static_cast<std::size_t>(cell)];
-            auto it =
-                std::upper_bound(list.begin(), list.end(), t, [](int step, const Entry &e) { return step < e.t; });
+            if (visits_[static_cast<std::size_t>(cell)] == 0)
+                return 0;
             int n = 0;
-            for (; it != list.end(); ++it)
-                if (it->what == kStand)
-                    n += it->count;
+            for (int k = t + 1; k < static_cast<int>(rows_.size()); ++k)
+            {
+                const Block *b = blockAt(cell, k);
+                if (b != nullptr)
+                    n += b->stand[static_cast<std::size_t>(cell) & kMask];
+            }
             return n;
         }
 

@@ -15,10 +15,11 @@ namespace fleet
     {
         /** \brief Where the other agents' current paths are, so a low-level search can count the conflicts a
             candidate path would have with them: the conflict avoidance table of ICBS (Boyarski et al. 2015) and
-            the focal heuristic of ECBS (Barer et al. 2014). Sparse: per cell, the sorted list of the steps at
-            which paths stand on it or leave it (with the direction), so memory and set-up follow the paths' length,
-            not cells x horizon; an agent on its goal after arrival is held there forever. Goals are assumed
-            pairwise distinct (the instance pre-check guarantees it). */
+            the focal heuristic of ECBS (Barer et al. 2014). Per time step a row of blocks of 64 consecutive cells
+            (for each cell the paths standing on it and the paths leaving it in each direction), a block allocated
+            when a path first passes one of its cells at that step: O(1) queries, and memory and set-up follow the
+            paths, not cells x horizon. An agent on its goal after arrival is held there forever. Goals are
+            assumed pairwise distinct (the instance pre-check guarantees it). */
         class ConflictTable
         {
         public:
@@ -30,13 +31,19 @@ namespace fleet
             /** \brief Other agents on \e cell at step \e t (counting one holding its goal). */
             int vertex(int cell, int t) const
             {
-                return count(cell, t, kStand) + (t >= holdFrom_[static_cast<std::size_t>(cell)] ? 1 : 0);
+                const Block *b = blockAt(cell, t);
+                const int n = b != nullptr ? b->stand[static_cast<std::size_t>(cell) & kMask] : 0;
+                return n + (t >= holdFrom_[static_cast<std::size_t>(cell)] ? 1 : 0);
             }
             /** \brief Other agents moving to -> from between \e t and t + 1 (a swap with from -> to). */
             int swap(int from, int to, int t) const
             {
                 const int d = graph_.direction(to, from);
-                return d < 0 ? 0 : count(to, t, d);
+                if (d < 0)
+                    return 0;
+                const Block *b = blockAt(to, t);
+                return b != nullptr ? b->move[4 * (static_cast<std::size_t>(to) & kMask) + static_cast<std::size_t>(d)]
+                                    : 0;
             }
             /** \brief Conflicts of moving from -> to, arriving at step t + 1. */
             int moveConflicts(int from, int to, int t) const
@@ -50,40 +57,31 @@ namespace fleet
             int horizon() const;
 
         private:
-            static constexpr int kStand = -1;  ///< Entry::what of a path standing on the cell
-            struct Entry
+            static constexpr int kBlockBits = 6;
+            static constexpr std::size_t kMask = (std::size_t(1) << kBlockBits) - 1;
+            struct Block
             {
-                int t;
-                int what;  ///< kStand, or the direction (GridGraph::direction) of the move leaving the cell at t
-                int count;
+                std::uint16_t stand[kMask + 1];       ///< paths on the cell at the step
+                std::uint16_t move[4 * (kMask + 1)];  ///< paths leaving the cell in direction d at the step
             };
-            static bool before(const Entry &e, int t, int what)
+            const Block *blockAt(int cell, int t) const
             {
-                return e.t < t || (e.t == t && e.what < what);
+                if (t < 0 || t >= static_cast<int>(rows_.size()))
+                    return nullptr;
+                const std::vector<int> &row = rows_[static_cast<std::size_t>(t)];
+                if (row.empty())
+                    return nullptr;
+                const int b = row[static_cast<std::size_t>(cell) >> kBlockBits];
+                return b < 0 ? nullptr : &blocks_[static_cast<std::size_t>(b)];
             }
-            int count(int cell, int t, int what) const
-            {
-                const std::vector<Entry> &list = entries_[static_cast<std::size_t>(cell)];
-                if (list.empty() || list.back().t < t)
-                    return 0;
-                // Binary search: cells on busy aisles hold hundreds of entries.
-                std::size_t lo = 0, hi = list.size();
-                while (lo < hi)
-                {
-                    const std::size_t mid = (lo + hi) / 2;
-                    if (before(list[mid], t, what))
-                        lo = mid + 1;
-                    else
-                        hi = mid;
-                }
-                return lo < list.size() && list[lo].t == t && list[lo].what == what ? list[lo].count : 0;
-            }
-            void bump(int cell, int t, int what, int delta);
+            Block &blockFor(int cell, int t);
             void update(const CellPath &path, int delta);
 
             const GridGraph &graph_;
-            std::vector<std::vector<Entry>> entries_;  ///< per cell, sorted by (t, what)
+            std::vector<std::vector<int>> rows_;  ///< [t][cell >> kBlockBits]: index into blocks_, -1 = none
+            std::vector<Block> blocks_;
             std::vector<int> holdFrom_;
+            std::vector<int> visits_;  ///< per cell: stand entries over all steps (visitsAfter skips unvisited cells)
             std::vector<int> lengthCount_;
         };
     }  // namespace planners
