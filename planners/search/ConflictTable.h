@@ -15,7 +15,7 @@ namespace fleet
     {
         /** \brief Where the other agents' current paths are, so a low-level search can count the conflicts a
             candidate path would have with them: the conflict avoidance table of ICBS (Boyarski et al. 2015) and
-            the focal heuristic of ECBS (Barer et al. 2014). Per time step a row of blocks of 64 consecutive cells
+            the focal heuristic of ECBS (Barer et al. 2014). Per time step a row of blocks of 8 consecutive cells
             (for each cell the paths standing on it and the paths leaving it in each direction), a block allocated
             when a path first passes one of its cells at that step: O(1) queries, and memory and set-up follow the
             paths, not cells x horizon. An agent on its goal after arrival is held there forever. Goals are
@@ -27,6 +27,21 @@ namespace fleet
 
             void add(const CellPath &path);
             void remove(const CellPath &path);
+            /** \brief Makes the table hold exactly the paths (->cells) of \e next, where \e held lists the ones it
+                holds now (nullptr: none; updated): only the entries that differ are removed and added, so a
+                search that moves between nodes sharing most paths pays only for the changed ones. */
+            template <typename Held, typename Next>
+            void hold(std::vector<Held> &held, const std::vector<Next> &next)
+            {
+                for (std::size_t i = 0; i < next.size(); ++i)
+                    if (held[i] != next[i])
+                    {
+                        if (held[i] != nullptr)
+                            remove(held[i]->cells);
+                        add(next[i]->cells);
+                        held[i] = next[i];
+                    }
+            }
 
             /** \brief Other agents on \e cell at step \e t (counting one holding its goal). */
             int vertex(int cell, int t) const
@@ -57,7 +72,7 @@ namespace fleet
             int horizon() const;
 
         private:
-            static constexpr int kBlockBits = 6;
+            static constexpr int kBlockBits = 3;
             static constexpr std::size_t kMask = (std::size_t(1) << kBlockBits) - 1;
             struct Block
             {

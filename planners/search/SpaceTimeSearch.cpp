@@ -23,6 +23,9 @@ namespace fleet
 
             constexpr int kNoLatest = std::numeric_limits<int>::max() / 2;
 
+            /** Slots of the visited-state table at the start of every search (64 KB: stays in the cache). */
+            constexpr std::size_t kInitialSlots = 4096;
+
             /** The parts the A* and the focal search share: node pool, merged states, successors. */
             class SearchCore
             {
@@ -37,10 +40,11 @@ namespace fleet
                     const int avoidEnd = q.avoid ? q.avoid->horizon() : 0;
                     cap_ = std::max({constraintEnd, avoidEnd, earliestFinish()}) + 1;
                     nodes_.reserve(1024);
-                    if (++ws_.generation == 0)
+                    ws_.used = 0;
+                    if (ws_.slots.size() != kInitialSlots || ++ws_.generation == 0)
                     {
-                        for (auto &slot : ws_.slots)
-                            slot.stamp = 0;
+                        // A table grown by a large search is dropped: random probes into it would miss the cache.
+                        ws_.slots.assign(kInitialSlots, SpaceTimeWorkspace::StateSlot{0, 0, 0});
                         ws_.generation = 1;
                     }
                 }
@@ -52,6 +56,10 @@ namespace fleet
                 int h(int cell) const
                 {
                     return (*q_.distances)[static_cast<std::size_t>(cell)];
+                }
+                std::uint64_t key(int cell, int t) const
+                {
+                    return (static_cast<std::uint64_t>(std::min(t, cap_)) << 32) | static_cast<std::uint32_t>(cell);
                 }
 
                 /** Adds a node for (cell, t) unless the state is closed or already has a node at least as good;
@@ -102,48 +110,63 @@ namespace fleet
                     countLive(n.f, -1);
                 }
 
-                /** The slot of (cell, t), or nullptr when its block was never allocated (\e create: allocate it). */
-                SpaceTimeWorkspace::StateSlot *slotOf(int cell, int t, bool create)
+                /** The slot of \e key: its own, or the empty one where it would go. */
+                SpaceTimeWorkspace::StateSlot &slotOf(std::uint64_t key)
                 {
-                    const auto row = static_cast<std::size_t>(std::min(t, cap_));
-                    const auto block = static_cast<std::size_t>(cell) >> SpaceTimeWorkspace::kBlockBits;
-                    if (row >= ws_.rows.size() || ws_.rows[row].empty())
+                    const std::size_t mask = ws_.slots.size() - 1;
+                    std::uint64_t x = key * 0x9E3779B97F4A7C15ULL;
+                    std::size_t i = static_cast<std::size_t>(x ^ (x >> 32)) & mask;
+                    while (true)
                     {
-                        if (!create)
-                            return nullptr;
-                        if (row >= ws_.rows.size())
-                            ws_.rows.resize(row + 1);
-                        const std::size_t blocks =
-                            (static_cast<std::size_t>(graph_.cellCount()) >> SpaceTimeWorkspace::kBlockBits) + 1;
-                        ws_.rows[row].assign(blocks, -1);
+                        SpaceTimeWorkspace::StateSlot &slot = ws_.slots[i];
+                        if (slot.stamp != ws_.generation || slot.key == key)
+                            return slot;
+                        i = (i + 1) & mask;
                     }
-                    int &first = ws_.rows[row][block];
-                    if (first < 0)
-                    {
-                        if (!create)
-                            return nullptr;
-                        first = static_cast<int>(ws_.slots.size());
-                        ws_.slots.resize(ws_.slots.size() + (std::size_t(1) << SpaceTimeWorkspace::kBlockBits),
-                                         SpaceTimeWorkspace::StateSlot{0, 0});
-                    }
-                    const std::size_t mask = (std::size_t(1) << SpaceTimeWorkspace::kBlockBits) - 1;
-                    return &ws_.slots[static_cast<std::size_t>(first) + (static_cast<std::size_t>(cell) & mask)];
                 }
 
                 StateInfo *lookup(int cell, int t)
                 {
-                    const SpaceTimeWorkspace::StateSlot *slot = slotOf(cell, t, false);
-                    if (slot == nullptr || slot->stamp != ws_.generation)
+                    const SpaceTimeWorkspace::StateSlot &slot = slotOf(key(cell, t));
+                    if (slot.stamp != ws_.generation)
                         return nullptr;
-                    scratch_ = {slot->node >= 0 ? slot->node : -slot->node - 2, slot->node < 0};
+                    scratch_ = {slot.node >= 0 ? slot.node : -slot.node - 2, slot.node < 0};
                     return &scratch_;
                 }
 
                 void store(int cell, int t, const StateInfo &info)
                 {
-                    SpaceTimeWorkspace::StateSlot *slot = slotOf(cell, t, true);
-                    slot->stamp = ws_.generation;
+                    const std::uint64_t k = key(cell, t);
+                    SpaceTimeWorkspace::StateSlot *slot = &slotOf(k);
+                    if (slot->stamp != ws_.generation)
+                    {
+                        if (2 * (ws_.used + 1) > ws_.slots.size())
+                        {
+                            grow();
+                            slot = &slotOf(k);
+                        }
+                        ++ws_.used;
+                        slot->key = k;
+                        slot->stamp = ws_.generation;
+                    }
                     slot->node = info.closed ? -info.node - 2 : info.node;
+                }
+
+                /** Doubles the table, keeping the current generation's states. */
+                void grow()
+                {
+                    std::vector<SpaceTimeWorkspace::StateSlot> old(2 * ws_.slots.size(),
+                                                                   SpaceTimeWorkspace::StateSlot{0, 0, 0});
+                    old.swap(ws_.slots);
+                    const std::uint32_t current = ws_.generation;
+                    ws_.generation = 1;
+                    for (const auto &slot : old)
+                        if (slot.stamp == current)
+                        {
+                            SpaceTimeWorkspace::StateSlot &moved = slotOf(slot.key);
+                            moved = slot;
+                            moved.stamp = 1;
+                        }
                 }
 
                 /** Marks the node's state closed; false when the node is stale. */

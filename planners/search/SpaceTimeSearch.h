@@ -16,13 +16,11 @@ namespace fleet
     namespace planners
     {
         /** \brief Scratch memory a caller can keep between many low-level searches on one graph: the node pool
-            and a table of the visited space-time states, reset in O(1) by a generation stamp. The table is one row
-            of blocks per time step, a block holding 64 consecutive cells, allocated when a search first reaches
-            one of its cells at that step: memory and set-up follow the states the searches visit (not cells x
-            horizon), neighbouring cells share a block, and a search never stops for a set-up. */
+            and an open-addressing hash table of the visited space-time states, reset in O(1) by a generation stamp
+            and grown (doubled) when half full, so its size follows the states a search visits, not cells x
+            horizon, and a search never stops for a set-up. */
         struct SpaceTimeWorkspace
         {
-            static constexpr int kBlockBits = 6;  ///< 64 cells per block
             struct NodeRecord
             {
                 int cell;
@@ -36,12 +34,13 @@ namespace fleet
             };
             struct StateSlot
             {
+                std::uint64_t key;    // (step << 32) | cell
                 std::uint32_t stamp;  // generation that last wrote it (0: never)
                 int node;             // node index, or -(index + 2) once closed
             };
             std::vector<NodeRecord> nodes;
-            std::vector<std::vector<int>> rows;  // [t][cell >> kBlockBits]: first slot of the block, -1 = none
-            std::vector<StateSlot> slots;        // the blocks, one after the other
+            std::vector<StateSlot> slots;  // size a power of two (or empty)
+            std::size_t used{0};           // slots of the current generation
             std::uint32_t generation{0};
         };
 
