@@ -482,18 +482,6 @@ namespace fleet
             return {c.a, c.b};
         }
 
-        void CbsSearch::syncTable(const Node &node)
-        {
-            for (std::size_t i = 0; i < node.paths.size(); ++i)
-                if (inTable_[i] != node.paths[i])
-                {
-                    if (inTable_[i] != nullptr)
-                        table_.remove(inTable_[i]->cells);
-                    table_.add(node.paths[i]->cells);
-                    inTable_[i] = node.paths[i];
-                }
-        }
-
         CbsSearch::Node *CbsSearch::makeChild(Node &parent, std::vector<Constraint> added, int replan,
                                               const std::function<bool()> &stop, bool &stopped)
         {
@@ -628,7 +616,7 @@ namespace fleet
                 const bool cardinal = !node.cardinality.empty() && node.cardinality[ci] == Cardinal;
                 std::vector<Constraint> left, right;
                 const std::pair<int, int> replan = split(node, c, left, right);
-                syncTable(node);
+                table_.hold(inTable_, node.paths);
                 Node *children[2] = {makeChild(node, left, replan.first, stop, stopped), nullptr};
                 if (!stopped)
                     children[1] = makeChild(node, right, replan.second, stop, stopped);

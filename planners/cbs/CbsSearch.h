@@ -153,9 +153,6 @@ namespace fleet
                                 std::vector<Constraint> &right) const;
             /** \brief The agent of \e c that is holding its goal (a target conflict), or -1. */
             int finishedAgent(const Node &node, const PathConflict &c) const;
-            /** \brief Makes the conflict table hold exactly \e node's paths, changing only the agents whose path
-                differs from the one it holds (consecutive expansions share most paths). */
-            void syncTable(const Node &node);
 
             const MapfInstance &instance_;
             CbsOptions options_;

@@ -61,18 +61,6 @@ namespace fleet
             return paths_.back().get();
         }
 
-        void EcbsSearch::syncTable(const Node &node)
-        {
-            for (std::size_t i = 0; i < node.paths.size(); ++i)
-                if (inTable_[i] != node.paths[i])
-                {
-                    if (inTable_[i] != nullptr)
-                        table_.remove(inTable_[i]->cells);
-                    table_.add(node.paths[i]->cells);
-                    inTable_[i] = node.paths[i];
-                }
-        }
-
         EcbsSearch::Node *EcbsSearch::makeChild(Node &parent, const Constraint &c, const std::function<bool()> &stop,
                                                 bool &stopped)
         {
@@ -378,7 +366,7 @@ namespace fleet
                                                          { return std::tie(x.t, x.a, x.b) < std::tie(y.t, y.a, y.b); });
                 const Constraint first{c.a, c.type, c.cell, c.cell2, c.t};
                 const Constraint second{c.b, c.type, c.type == PathConflict::Vertex ? c.cell : c.cell2, c.cell, c.t};
-                syncTable(n);
+                table_.hold(inTable_, n.paths);
                 Node *children[2] = {makeChild(n, first, stop, stopped), nullptr};
                 if (!stopped)
                     children[1] = makeChild(n, second, stop, stopped);

@@ -108,9 +108,6 @@ namespace fleet
 
             const Path *plan(const Node &node, int agent, const std::function<bool()> &stop, bool &stopped);
             Node *makeChild(Node &parent, const Constraint &c, const std::function<bool()> &stop, bool &stopped);
-            /** \brief Makes the conflict table hold exactly \e node's paths, changing only the agents whose path
-                differs from the one it holds. */
-            void syncTable(const Node &node);
 
             const MapfInstance &instance_;
             double w_;
