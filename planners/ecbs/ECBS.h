@@ -18,9 +18,9 @@ namespace fleet
            Enhanced Conflict-Based Search over a JointGridStateSpace: CBS with focal search at both levels and one
            suboptimality factor `w` (parameter, >= 1). The sum of costs is at most w times the optimum of
            docs/mapf-model.md §1; complete on solvable instances. The low level prefers, among paths within w of the
-           agent's optimum, those with the fewest conflicts with the other agents' paths; the high level prefers,
-           among nodes within w of the lowest lower bound, those with the fewest conflicts. `window` (0 = none;
-           W > 0: conflicts resolved only at steps 0 .. W, RHCR, Li et al. AAAI 2021; paths may conflict later).
+           agent's optimum, those with the fewest conflicts with the other agents' paths; the high level expands only
+           nodes whose cost is within w of the lowest lower bound, preferring those with few conflicts. `window` (0 =
+           none; W > 0: conflicts resolved only at steps 0 .. W, RHCR, Li et al. AAAI 2021; paths may conflict later).
            `high_level`: `eecbs` (default) selects the next constraint-tree node by explicit estimation search as in
            EECBS: CLEANUP ordered by the lower bound, OPEN by an estimated cost f^ = cost + c * conflicts, FOCAL
            (f^ within w of the least f^) by the number of conflicts; the FOCAL top is expanded when its cost is
