@@ -3,6 +3,7 @@
 #include "planners/ecbs/ECBS.h"
 
 #include "planners/ecbs/EcbsSearch.h"
+#include "planners/registry/ParamText.h"
 #include "planners/registry/PlannerRegistry.h"
 
 namespace fleet
@@ -33,7 +34,7 @@ namespace fleet
             else if (h == "eecbs")
                 highLevel_ = EcbsHighLevel::ExplicitEstimation;
             else
-                throw ompl::Exception(getName(), "high_level must be eecbs or focal");
+                throw ParamValueError("must be eecbs or focal");
         }
 
         void ECBS::setWindow(int w)

@@ -47,6 +47,9 @@ fleet_cli_case(mapf_removed_param 2 "--param: no longer exists; write planner pa
 fleet_cli_case(mapf_bad_planner_value 2 "--planner: ECBS: parameter 'w' needs a finite number, got 'abc'"
     mapf --map data/movingai/maps/empty-16-16.map --scen data/movingai/scen/empty-16-16-random-1.scen --agents 2
     --planner ECBS:w=abc)
+fleet_cli_case(mapf_bad_ecbs_high_level 2 "--planner: ECBS: parameter 'high_level' must be eecbs or focal, got 'ees'"
+    mapf --map data/movingai/maps/empty-16-16.map --scen data/movingai/scen/empty-16-16-random-1.scen --agents 2
+    --planner ECBS:high_level=ees)
 fleet_cli_case(mapf_bench_single_agent_planner 2 "--planner: GridAStar is a single-agent planner"
     mapf-bench --map data/movingai/maps/empty-16-16.map --scen data/movingai/scen/empty-16-16-random-1.scen
     --agents 2 --planner GridAStar)
