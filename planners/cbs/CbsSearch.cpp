@@ -73,6 +73,7 @@ namespace fleet
             q.constraints = &constraints;
             q.avoid = &table_;
             q.workspace = workspace_;
+            q.boundByEarliestFinish = true;
             SpaceTimeResult r = spaceTimeAStar(*instance_.graph, q, stop);
             lowLevelExpanded_ += r.expanded;
             if (r.stopped)
@@ -481,20 +482,6 @@ namespace fleet
             return {c.a, c.b};
         }
 
-        void CbsSearch::addToTable(const Node &node, int except)
-        {
-            for (std::size_t i = 0; i < node.paths.size(); ++i)
-                if (static_cast<int>(i) != except)
-                    table_.add(node.paths[i]->cells);
-        }
-
-        void CbsSearch::removeFromTable(const Node &node, int except)
-        {
-            for (std::size_t i = 0; i < node.paths.size(); ++i)
-                if (static_cast<int>(i) != except)
-                    table_.remove(node.paths[i]->cells);
-        }
-
         CbsSearch::Node *CbsSearch::makeChild(Node &parent, std::vector<Constraint> added, int replan,
                                               const std::function<bool()> &stop, bool &stopped)
         {
@@ -566,7 +553,7 @@ namespace fleet
                 root->g += p->cost();
                 table_.add(p->cells);
             }
-            removeFromTable(*root, -1);
+            inTable_.assign(root->paths.begin(), root->paths.end());  // the table keeps the root's paths
             for (int i = 0; i < k; ++i)
             {
                 if (stop && stop())
@@ -629,11 +616,10 @@ namespace fleet
                 const bool cardinal = !node.cardinality.empty() && node.cardinality[ci] == Cardinal;
                 std::vector<Constraint> left, right;
                 const std::pair<int, int> replan = split(node, c, left, right);
-                addToTable(node, -1);
+                table_.hold(inTable_, node.paths);
                 Node *children[2] = {makeChild(node, left, replan.first, stop, stopped), nullptr};
                 if (!stopped)
                     children[1] = makeChild(node, right, replan.second, stop, stopped);
-                removeFromTable(node, -1);
                 if (stopped)
                 {
                     result.outcome = JointSearchResult::Stopped;

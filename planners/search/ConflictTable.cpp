@@ -2,6 +2,8 @@
 
 #include "planners/search/ConflictTable.h"
 
+#include <algorithm>
+
 namespace fleet
 {
     namespace planners
@@ -18,14 +20,22 @@ namespace fleet
         {
         }
 
-        void ConflictTable::ensureLayers(int count)
+        ConflictTable::Block &ConflictTable::blockFor(int cell, int t)
         {
-            const auto cells = static_cast<std::size_t>(graph_.cellCount());
-            while (layers() < count)
+            const auto row = static_cast<std::size_t>(t);
+            if (row >= rows_.size())
+                rows_.resize(row + 1);
+            if (rows_[row].empty())
+                rows_[row].assign((static_cast<std::size_t>(graph_.cellCount()) >> kBlockBits) + 1, -1);
+            int &b = rows_[row][static_cast<std::size_t>(cell) >> kBlockBits];
+            if (b < 0)
             {
-                occupancy_.emplace_back(cells, 0);
-                moves_.emplace_back(4 * cells, 0);
+                b = static_cast<int>(blocks_.size());
+                blocks_.emplace_back();
+                std::fill(std::begin(blocks_.back().stand), std::end(blocks_.back().stand), std::uint16_t(0));
+                std::fill(std::begin(blocks_.back().move), std::end(blocks_.back().move), std::uint16_t(0));
             }
+            return blocks_[static_cast<std::size_t>(b)];
         }
 
         void ConflictTable::update(const CellPath &path, int delta)
@@ -33,19 +43,18 @@ namespace fleet
             if (path.empty())
                 return;
             const int last = static_cast<int>(path.size()) - 1;  // arrival step: held from here on
-            ensureLayers(last + 1);
             for (int t = 0; t < last; ++t)
             {
-                const auto c = static_cast<std::size_t>(path[static_cast<std::size_t>(t)]);
-                auto &o = occupancy_[static_cast<std::size_t>(t)][c];
-                o = static_cast<std::uint8_t>(o + delta);
-                visits_[c] += delta;
-                const int next = path[static_cast<std::size_t>(t) + 1];
-                const int d = graph_.direction(static_cast<int>(c), next);
+                const int c = path[static_cast<std::size_t>(t)];
+                Block &b = blockFor(c, t);
+                const std::size_t i = static_cast<std::size_t>(c) & kMask;
+                b.stand[i] = static_cast<std::uint16_t>(b.stand[i] + delta);
+                visits_[static_cast<std::size_t>(c)] += delta;
+                const int d = graph_.direction(c, path[static_cast<std::size_t>(t) + 1]);
                 if (d >= 0)
                 {
-                    auto &m = moves_[static_cast<std::size_t>(t)][4 * c + static_cast<std::size_t>(d)];
-                    m = static_cast<std::uint8_t>(m + delta);
+                    std::uint16_t &m = b.move[4 * i + static_cast<std::size_t>(d)];
+                    m = static_cast<std::uint16_t>(m + delta);
                 }
             }
             holdFrom_[static_cast<std::size_t>(path.back())] = delta > 0 ? last : kNoHold;
@@ -69,8 +78,12 @@ namespace fleet
             if (visits_[static_cast<std::size_t>(cell)] == 0)
                 return 0;
             int n = 0;
-            for (int k = t + 1; k < layers(); ++k)
-                n += occupancy_[static_cast<std::size_t>(k)][static_cast<std::size_t>(cell)];
+            for (int k = t + 1; k < static_cast<int>(rows_.size()); ++k)
+            {
+                const Block *b = blockAt(cell, k);
+                if (b != nullptr)
+                    n += b->stand[static_cast<std::size_t>(cell) & kMask];
+            }
             return n;
         }
 
