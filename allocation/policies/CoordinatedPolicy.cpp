@@ -742,7 +742,6 @@ namespace fleet
         };
         std::sort(queue.begin(), queue.end(), [&](std::size_t a, std::size_t b) { return rank(a) < rank(b); });
         int notPlanned = 0, noPath = 0;
-        bool firstWallStop = false;
         offset_.resize(n, 0);
         mustPlan_.assign(n, 0);
         for (const std::size_t i : queue)
@@ -750,13 +749,11 @@ namespace fleet
             const Goal &g = goals[i];
             const int r = static_cast<int>(i);
             planners::SpaceTimeResult found;
-            // The first robot of the queue is planned even when the allocation spent the budget (with a budget of
-            // its own), so every event makes progress; the rest wait for the next event when the budget is gone.
-            const bool firstOfEvent = &i == &queue.front();
-            std::optional<EventBudget> own;
-            if (firstOfEvent)
-                own.emplace(budget_, work_);
-            const std::function<bool()> firstStop = [&own] { return own->exhausted(); };
+            // The first robot of the queue is planned to the end of its search (SIPP on a finite graph of safe
+            // intervals), whatever the budget, so every event makes progress; the rest wait for the next event
+            // when the budget is gone.
+            const bool firstOfEvent = i == queue.front();
+            const std::function<bool()> never = [] { return false; };
             const bool inTime = firstOfEvent || !stop();
             if (inTime)
             {
@@ -766,8 +763,7 @@ namespace fleet
                 query.goal = gridGraph_->index(g.goal);
                 query.distances = &distances;
                 query.reservations = &table;
-                found = planners::sipp(*gridGraph_, query, firstOfEvent ? firstStop : stop);
-                firstWallStop = own && own->wallClockStopped();
+                found = planners::sipp(*gridGraph_, query, firstOfEvent ? never : stop);
             }
             const bool outOfBudget = !inTime || found.stopped;
             if (outOfBudget)
@@ -823,7 +819,7 @@ namespace fleet
             out[i] = std::move(p);
         }
         unplanned_ += noPath;
-        source_.wallClockStop = budget.wallClockStopped() || firstWallStop;
+        source_.wallClockStop = budget.wallClockStopped();
         if (notPlanned > 0)
         {
             ++budgetOverruns_;

@@ -1,7 +1,7 @@
 // A plan() call that leaves robots without the new plan they need (a planning budget ran out) marks its
 // PlanSource unfinished, and the episode asks again at the next step with the reason Unfinished, so a robot left
 // waiting is never forgotten until some other event happens to come. Checked with a coordinator that plans one
-// robot per call, and with the coordinated policy under a budget too small for one event.
+// robot per call, and with the coordinated policy under a work budget too small for one robot's search.
 #include <gtest/gtest.h>
 
 #include <yaml-cpp/yaml.h>
@@ -79,27 +79,50 @@ TEST(UnfinishedPlan, TheEpisodeAsksAgainAtTheNextStepUntilEveryRobotHasAPlan)
     EXPECT_STREQ(fleet::toString(fleet::ReplanReason::Unfinished), "unfinished");
 }
 
-TEST(UnfinishedPlan, ABudgetTooSmallForAnEventStillServesTasks)
+namespace
 {
-    // With a 1 ms budget the allocation alone can spend it: before robots left unplanned were asked for again, the
-    // start event planned nobody and the fleet stood still for the whole episode.
-    fleet::Scenario sc = fleet::defaultScenario();
-    sc.robotCount = 4;
-    sc.taskGenerator.count = 4;
-    sc.maxSteps = 400;
-    sc.noise.sigmaV = 0.0;
-    sc.noise.sigmaOmega = 0.0;
-    fleet::World w = fleet::buildWorld(sc, 3);
-    w.scenario.policy = YAML::Load("{replan: changed, planning_budget: 0.001}");
-    fleet::CoordinatedPolicy policy("scoba-cbs", {"scoba", {}}, {"PMCBS", {}});
-    const fleet::EpisodeResult r = fleet::runEpisode(w, policy);
-    EXPECT_GT(r.metrics.tasksCompleted, 0);
-    EXPECT_EQ(r.metrics.collisionEvents, 0);
-    // Every event whose budget ran out is followed by an Unfinished event at the next step.
-    for (std::size_t k = 0; k < r.replanEvents.size(); ++k)
-        if (r.replanEvents[k].fallback.find("planning budget") != std::string::npos)
-        {
-            ASSERT_LT(k + 1, r.replanEvents.size());
-            EXPECT_EQ(r.replanEvents[k + 1].step, r.replanEvents[k].step + 1);
-        }
+    /** Runs the coordinated policy on 4 robots and 4 tasks of the default scenario with \e policyYaml. */
+    fleet::EpisodeResult runWithBudget(const std::string &policyYaml)
+    {
+        fleet::Scenario sc = fleet::defaultScenario();
+        sc.robotCount = 4;
+        sc.taskGenerator.count = 4;
+        sc.maxSteps = 400;
+        sc.noise.sigmaV = 0.0;
+        sc.noise.sigmaOmega = 0.0;
+        fleet::World w = fleet::buildWorld(sc, 3);
+        w.scenario.policy = YAML::Load(policyYaml);
+        fleet::CoordinatedPolicy policy("scoba-cbs", {"scoba", {}}, {"PMCBS", {}});
+        return fleet::runEpisode(w, policy);
+    }
+
+    /** Tasks are served, nothing collides, and every event the budget cut is followed by one at the next step. */
+    void expectProgress(const fleet::EpisodeResult &r, const std::string &cut)
+    {
+        EXPECT_GT(r.metrics.tasksCompleted, 0);
+        EXPECT_EQ(r.metrics.collisionEvents, 0);
+        for (std::size_t k = 0; k < r.replanEvents.size(); ++k)
+            if (r.replanEvents[k].fallback.find(cut) != std::string::npos)
+            {
+                ASSERT_LT(k + 1, r.replanEvents.size());
+                EXPECT_EQ(r.replanEvents[k + 1].step, r.replanEvents[k].step + 1);
+                EXPECT_EQ(r.replanEvents[k + 1].reason, fleet::ReplanReason::Unfinished);
+            }
+    }
+}  // namespace
+
+TEST(UnfinishedPlan, AWorkBudgetTooSmallForAnEventStillServesTasks)
+{
+    // One termination check per event (the same on every machine): before robots left unplanned were asked for
+    // again, the start event planned one robot at most and the others stood still for the whole episode.
+    const fleet::EpisodeResult r = runWithBudget("{replan: changed, planning_work: 1}");
+    expectProgress(r, "planning work budget");
+    EXPECT_GT(r.metrics.replans, 4);  // the budget did fire: the robots were planned over several events
+}
+
+TEST(UnfinishedPlan, AWallClockBudgetTooSmallForOneRobotStillServesTasks)
+{
+    // 1 ms can run out inside the allocation or the first robot's search (on a slow or sanitized build it does):
+    // the first robot of an event is planned whatever the budget, so the fleet still moves.
+    expectProgress(runWithBudget("{replan: changed, planning_budget: 0.001}"), "planning budget");
 }
