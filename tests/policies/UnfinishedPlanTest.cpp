@@ -1,7 +1,7 @@
 // A plan() call that leaves robots without the new plan they need (a planning budget ran out) marks its
 // PlanSource unfinished, and the episode asks again at the next step with the reason Unfinished, so a robot left
 // waiting is never forgotten until some other event happens to come. Checked with a coordinator that plans one
-// robot per call, and with the coordinated policy under a work budget too small for one robot's search.
+// robot per call, and with the coordinated policy under a work budget of one check and a 1 ms wall-clock budget.
 #include <gtest/gtest.h>
 
 #include <yaml-cpp/yaml.h>
