@@ -753,7 +753,6 @@ namespace fleet
             // intervals), whatever the budget, so every event makes progress; the rest wait for the next event
             // when the budget is gone.
             const bool firstOfEvent = i == queue.front();
-            const std::function<bool()> never = [] { return false; };
             const bool inTime = firstOfEvent || !stop();
             if (inTime)
             {
@@ -763,7 +762,8 @@ namespace fleet
                 query.goal = gridGraph_->index(g.goal);
                 query.distances = &distances;
                 query.reservations = &table;
-                found = planners::sipp(*gridGraph_, query, firstOfEvent ? never : stop);
+                found = planners::sipp(*gridGraph_, query,
+                                       firstOfEvent ? std::function<bool()>() : stop);  // empty: no limit
             }
             const bool outOfBudget = !inTime || found.stopped;
             if (outOfBudget)
