@@ -16,12 +16,39 @@ namespace fleet
             , forbidden_(static_cast<std::size_t>(cellCount))
             , cache_(static_cast<std::size_t>(cellCount))
             , cached_(static_cast<std::size_t>(cellCount), 0)
+            , isTouched_(static_cast<std::size_t>(cellCount), 0)
         {
+        }
+
+        void SafeIntervalTable::touch(int cell)
+        {
+            const auto uc = static_cast<std::size_t>(cell);
+            cached_[uc] = 0;
+            if (isTouched_[uc] == 0)
+            {
+                isTouched_[uc] = 1;
+                touched_.push_back(cell);
+            }
+        }
+
+        void SafeIntervalTable::clear()
+        {
+            for (const int cell : touched_)
+            {
+                const auto uc = static_cast<std::size_t>(cell);
+                occupied_[uc].clear();
+                forbidden_[uc].clear();
+                heldFrom_[uc] = SafeInterval::kForever;
+                cached_[uc] = 0;
+                isTouched_[uc] = 0;
+            }
+            touched_.clear();
+            size_ = 0;
         }
 
         void SafeIntervalTable::occupy(int cell, int t, int delta)
         {
-            cached_[static_cast<std::size_t>(cell)] = 0;
+            touch(cell);
             auto &v = occupied_[static_cast<std::size_t>(cell)];
             auto it = std::lower_bound(v.begin(), v.end(), std::make_pair(t, 0),
                                        [](const std::pair<int, int> &a, const std::pair<int, int> &b)
@@ -44,6 +71,7 @@ namespace fleet
 
         void SafeIntervalTable::forbid(int from, int to, int t, int delta)
         {
+            touch(from);
             auto &v = forbidden_[static_cast<std::size_t>(from)];
             auto it = std::lower_bound(v.begin(), v.end(), Forbidden{t, to, 0},
                                        [](const Forbidden &a, const Forbidden &b)
@@ -97,8 +125,8 @@ namespace fleet
                 [this](int from, int to, int t) { forbid(from, to, t, +1); },
                 [this](int c, int t)
                 {
+                    touch(c);
                     int &h = heldFrom_[static_cast<std::size_t>(c)];
-                    cached_[static_cast<std::size_t>(c)] = 0;
                     if (h != SafeInterval::kForever)
                         throw std::logic_error("SafeIntervalTable: two paths hold one goal");
                     h = t;
@@ -113,8 +141,8 @@ namespace fleet
                 [this](int from, int to, int t) { forbid(from, to, t, -1); },
                 [this](int c, int t)
                 {
+                    touch(c);
                     int &h = heldFrom_[static_cast<std::size_t>(c)];
-                    cached_[static_cast<std::size_t>(c)] = 0;
                     if (h != t)
                         throw std::logic_error("SafeIntervalTable: released a goal that was not held");
                     h = SafeInterval::kForever;

@@ -36,6 +36,9 @@ namespace fleet
             /** \brief An empty table for \e cellCount cells; \e window < 0: no window. */
             explicit SafeIntervalTable(int cellCount, int window = -1);
 
+            /** \brief Empties the table, keeping its cell count and window: the cost is that of the cells reserved
+                since the last clear, not of the whole map, so one table can serve many rounds of planning. */
+            void clear();
             /** \brief Claims \e path (cell indices, one per step from t = 0; the last cell is held as above). */
             void reserve(const CellPath &path);
             /** \brief Releases a path reserved before (the same cells and steps); the table is then as if it had
@@ -63,6 +66,7 @@ namespace fleet
         private:
             void occupy(int cell, int t, int delta);
             void forbid(int from, int to, int t, int delta);
+            void touch(int cell);
             int window_;
             /** Per cell: reserved steps, sorted, with the number of paths reserving each. */
             std::vector<std::vector<std::pair<int, int>>> occupied_;
@@ -79,6 +83,8 @@ namespace fleet
             mutable std::vector<std::vector<SafeInterval>> cache_;  ///< per cell, valid when cached_
             mutable std::vector<char> cached_;
             std::size_t size_{0};
+            std::vector<int> touched_;  ///< cells reserved since the last clear
+            std::vector<char> isTouched_;
         };
     }  // namespace planners
 }  // namespace fleet

@@ -3,6 +3,7 @@
 // shared by the searches; the safe interval table's bookkeeping, with and without a window.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -167,4 +168,50 @@ TEST(SafeIntervalTable, AWindowReservesOnlyItsSteps)
     EXPECT_EQ(iv[0].hi, 1);
     EXPECT_FALSE(table.moveForbidden(3, 2, 2));  // the move 2 -> 3 ends at t = 3, past the window
     EXPECT_TRUE(table.moveForbidden(2, 1, 1));
+}
+
+TEST(SafeIntervalTable, ClearedTableIsAFreshOne)
+{
+    // Random walks on a 6-cell path graph 0-1-2-3-4-5, reserved in rounds into one table cleared between rounds
+    // and into a fresh table per round: every cell's intervals and every move's verdict must agree.
+    std::mt19937 rng(7);
+    SafeIntervalTable reused(6);
+    for (int round = 0; round < 20; ++round)
+    {
+        SafeIntervalTable fresh(6);
+        reused.clear();
+        EXPECT_EQ(reused.size(), 0u);
+        std::vector<int> goals{0, 1, 2, 3, 4, 5};
+        std::shuffle(goals.begin(), goals.end(), rng);
+        for (std::size_t p = 0; p < 3; ++p)  // three paths with distinct last cells (held goals)
+        {
+            CellPath path{static_cast<int>(rng() % 6)};
+            for (int t = 0; t < 4; ++t)
+                path.push_back(std::clamp(path.back() + static_cast<int>(rng() % 3) - 1, 0, 5));
+            while (path.back() != goals[p])
+                path.push_back(path.back() + (goals[p] > path.back() ? 1 : -1));
+            reused.reserve(path);
+            fresh.reserve(path);
+        }
+        EXPECT_EQ(reused.size(), fresh.size());
+        for (int c = 0; c < 6; ++c)
+        {
+            std::vector<SafeInterval> a, b;
+            reused.intervals(c, a);
+            fresh.intervals(c, b);
+            ASSERT_EQ(a.size(), b.size()) << "round " << round << " cell " << c;
+            for (std::size_t k = 0; k < a.size(); ++k)
+            {
+                EXPECT_EQ(a[k].lo, b[k].lo);
+                EXPECT_EQ(a[k].hi, b[k].hi);
+            }
+            for (int d = -1; d <= 1; d += 2)
+            {
+                if (c + d < 0 || c + d >= 6)
+                    continue;
+                for (int t = 0; t < 12; ++t)
+                    EXPECT_EQ(reused.moveForbidden(c, c + d, t), fresh.moveForbidden(c, c + d, t));
+            }
+        }
+    }
 }
