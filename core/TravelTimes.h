@@ -31,6 +31,11 @@ namespace fleet
         {
             return steps(c) != kUnreachable;
         }
+        /** \brief Moves from the source to every cell, row-major (index y * width + x), kUnreachable where none. */
+        const std::vector<int> &values() const
+        {
+            return dist_;
+        }
 
     private:
         bool inBounds(const Cell &c) const
