@@ -6,8 +6,9 @@
 #include <chrono>
 #include <functional>
 #include <limits>
-#include <tuple>
 #include <map>
+#include <tuple>
+#include <unordered_set>
 #include <sstream>
 
 #include "allocation/AllocationProblem.h"
@@ -200,10 +201,17 @@ namespace fleet
         unplanned_ = 0;
         absoluteSteps_.clear();
         planTask_.assign(world.starts.size(), -1);
+        settled_.assign(world.starts.size(), 0);
+        settledCell_.assign(world.starts.size(), Cell{});
+        openBefore_.clear();
         mustPlan_.assign(world.starts.size(), 1);
         gridGraph_.reset();
+        table_.reset();
         if (scope_ == ReplanScope::Changed)
+        {
             gridGraph_ = std::make_unique<planners::GridGraph>(world.planning);
+            table_ = std::make_unique<planners::SafeIntervalTable>(gridGraph_->cellCount(), window_);
+        }
     }
 
     void CoordinatedPolicy::readPolicyOptions(const World &world)
@@ -313,9 +321,19 @@ namespace fleet
 
     void CoordinatedPolicy::allocateOpenTasks(const Snapshot &snap, std::vector<Goal> &goals)
     {
+        // With `replan: changed` a kept plan ends holding its task's cell, so SIPP finds no path into the cell of
+        // a busy robot's task until that robot has left it: an open task there (tasks may share a cell) waits for
+        // the event that frees the cell instead of stranding a free robot without a path.
+        std::vector<Cell> held;
+        if (scope_ == ReplanScope::Changed)
+            for (const Goal &g : goals)
+                if (g.task >= 0)
+                    held.push_back(g.goal);
+        std::sort(held.begin(), held.end());
         std::vector<Task> open;
         for (std::size_t j = 0; j < snap.tasks.size(); ++j)
-            if (snap.tasks[j] == TaskStatus::Open)
+            if (snap.tasks[j] == TaskStatus::Open &&
+                !std::binary_search(held.begin(), held.end(), world_->tasks[j].cell))
                 open.push_back(world_->tasks[j]);
         if (open.empty())
             return;
@@ -335,63 +353,8 @@ namespace fleet
                 ready += (std::max(0, world_->travel->steps(g.goal, g.start)) + g.holdSteps) / v;
             robots.push_back({static_cast<int>(i), g.goal, ready});
         }
-        if (candidates_ > 0)
-        {
-            // Only what the allocation can commit: the free robots (a busy robot's later tasks are not committed),
-            // the candidates_ open tasks each of them reaches first, and for each of those tasks the candidates_
-            // robots that reach it first (nominal travel, ties by robot), so the problem's size stays bounded.
-            robots.erase(std::remove_if(robots.begin(), robots.end(),
-                                        [&](const allocation::RobotStart &r)
-                                        { return goals[static_cast<std::size_t>(r.id)].task >= 0; }),
-                         robots.end());
-            if (robots.empty())
-                return;
-            const auto k = static_cast<std::size_t>(candidates_);
-            const auto nearest =
-                [](std::vector<std::pair<double, std::size_t>> &ranked, std::size_t count, std::vector<char> &chosen)
-            {
-                const auto end = ranked.begin() + static_cast<std::ptrdiff_t>(std::min(count, ranked.size()));
-                std::partial_sort(ranked.begin(), end, ranked.end());
-                for (auto it = ranked.begin(); it != end; ++it)
-                    chosen[it->second] = 1;
-            };
-            std::vector<std::vector<double>> arrival(open.size(), std::vector<double>(robots.size()));
-            for (std::size_t j = 0; j < open.size(); ++j)
-            {
-                const DistanceField &field = world_->travel->from(open[j].cell);
-                for (std::size_t q = 0; q < robots.size(); ++q)
-                    arrival[j][q] = field.reachable(robots[q].cell) ? robots[q].ready + field.steps(robots[q].cell) / v
-                                                                    : std::numeric_limits<double>::infinity();
-            }
-            std::vector<char> taskChosen(open.size(), open.size() <= k * robots.size() ? 1 : 0);
-            if (!taskChosen.empty() && !taskChosen[0])
-                for (std::size_t q = 0; q < robots.size(); ++q)
-                {
-                    std::vector<std::pair<double, std::size_t>> ranked;
-                    for (std::size_t j = 0; j < open.size(); ++j)
-                        ranked.emplace_back(arrival[j][q], j);
-                    nearest(ranked, k, taskChosen);
-                }
-            std::vector<char> robotChosen(robots.size(), 0);
-            for (std::size_t j = 0; j < open.size(); ++j)
-                if (taskChosen[j])
-                {
-                    std::vector<std::pair<double, std::size_t>> ranked;
-                    for (std::size_t q = 0; q < robots.size(); ++q)
-                        ranked.emplace_back(arrival[j][q], q);
-                    nearest(ranked, k, robotChosen);
-                }
-            std::vector<allocation::RobotStart> robotSubset;
-            for (std::size_t q = 0; q < robots.size(); ++q)
-                if (robotChosen[q])
-                    robotSubset.push_back(robots[q]);
-            std::vector<Task> taskSubset;
-            for (std::size_t j = 0; j < open.size(); ++j)
-                if (taskChosen[j])
-                    taskSubset.push_back(open[j]);
-            robots = std::move(robotSubset);
-            open = std::move(taskSubset);
-        }
+        if (candidates_ > 0 && !boundProblem(goals, robots, open))
+            return;
         const auto problem =
             allocation::AllocationProblem::fromTravelTimes(robots, open, *world_->travel, travelModel_, snap.time);
         const auto result = allocator_->allocate(problem);
@@ -402,6 +365,11 @@ namespace fleet
                 continue;  // busy robots keep their committed task; the rest of a plan is not committed
             const int j = indexOfId.at(a.plan.front().task);
             const Task &t = world_->tasks[static_cast<std::size_t>(j)];
+            if (candidates_ > 0)
+            {
+                settled_[static_cast<std::size_t>(a.robot)] = 0;
+                openBefore_.erase(t.id);  // if it comes back, it is news again
+            }
             g.task = j;
             g.goal = t.cell;
             g.deadline = t.deadline;
@@ -410,6 +378,94 @@ namespace fleet
             g.holdSteps =
                 static_cast<int>(std::ceil((std::max(0.0, t.release - (snap.time + moves / v)) + t.duration) * v));
         }
+    }
+
+    bool CoordinatedPolicy::boundProblem(const std::vector<Goal> &goals, std::vector<allocation::RobotStart> &robots,
+                                         std::vector<Task> &open)
+    {
+        // A bounded problem: the robots without a task that something concerns (fresh below), the candidates_ open
+        // tasks each of them reaches first, and for each of those tasks the candidates_ robots that reach it first
+        // (nominal travel from where and when each is free, ties by robot). Busy robots take part at their tasks'
+        // cells and ready times: only a free robot's first task is committed, but a task that a busy robot reaches
+        // sooner stays with it, so free robots are not sent across the map to tasks the fleet serves better later.
+        // A free robot is fresh unless an earlier allocation left it without a task in the cell it still holds; a
+        // settled one takes part again when it is among the candidates_ free robots nearest to a task that was not
+        // open at the last allocation (newly revealed, given back, or no longer held by a busy robot's cell).
+        const double v = world_->scenario.limits.nominalSpeed;
+        const auto k = static_cast<std::size_t>(candidates_);
+        std::vector<std::size_t> free;
+        for (std::size_t q = 0; q < robots.size(); ++q)
+            if (goals[static_cast<std::size_t>(robots[q].id)].task < 0)
+                free.push_back(q);
+        const auto arrival = [&](const Task &t, const allocation::RobotStart &r)
+        {
+            const DistanceField &field = world_->travel->from(t.cell);
+            return field.reachable(r.cell) ? r.ready + field.steps(r.cell) / v
+                                           : std::numeric_limits<double>::infinity();
+        };
+        const auto nearest =
+            [](std::vector<std::pair<double, std::size_t>> &ranked, std::size_t count, std::vector<char> &chosen)
+        {
+            const auto end = ranked.begin() + static_cast<std::ptrdiff_t>(std::min(count, ranked.size()));
+            std::partial_sort(ranked.begin(), end, ranked.end());
+            for (auto it = ranked.begin(); it != end; ++it)
+                chosen[it->second] = 1;
+        };
+        std::vector<char> concerned(robots.size(), 0);
+        for (const std::size_t q : free)
+        {
+            const auto i = static_cast<std::size_t>(robots[q].id);
+            concerned[q] = !settled_[i] || settledCell_[i] != robots[q].cell;
+        }
+        for (const Task &t : open)
+            if (openBefore_.count(t.id) == 0)
+            {
+                std::vector<std::pair<double, std::size_t>> ranked;
+                for (const std::size_t q : free)
+                    ranked.emplace_back(arrival(t, robots[q]), q);
+                nearest(ranked, k, concerned);
+            }
+        for (const Task &t : open)
+            openBefore_.insert(t.id);
+        std::vector<std::size_t> asking;
+        for (const std::size_t q : free)
+            if (concerned[q])
+            {
+                asking.push_back(q);
+                const auto i = static_cast<std::size_t>(robots[q].id);
+                settled_[i] = 1;  // until the allocation gives it a task
+                settledCell_[i] = robots[q].cell;
+            }
+        if (asking.empty())
+            return false;
+        std::vector<char> taskChosen(open.size(), 0);
+        for (const std::size_t q : asking)
+        {
+            std::vector<std::pair<double, std::size_t>> ranked;
+            for (std::size_t j = 0; j < open.size(); ++j)
+                ranked.emplace_back(arrival(open[j], robots[q]), j);
+            nearest(ranked, k, taskChosen);
+        }
+        std::vector<char> robotChosen(robots.size(), 0);
+        for (std::size_t j = 0; j < open.size(); ++j)
+            if (taskChosen[j])
+            {
+                std::vector<std::pair<double, std::size_t>> ranked;
+                for (std::size_t q = 0; q < robots.size(); ++q)
+                    ranked.emplace_back(arrival(open[j], robots[q]), q);
+                nearest(ranked, k, robotChosen);
+            }
+        std::vector<allocation::RobotStart> robotSubset;
+        for (std::size_t q = 0; q < robots.size(); ++q)
+            if (robotChosen[q])
+                robotSubset.push_back(robots[q]);
+        std::vector<Task> taskSubset;
+        for (std::size_t j = 0; j < open.size(); ++j)
+            if (taskChosen[j])
+                taskSubset.push_back(open[j]);
+        robots = std::move(robotSubset);
+        open = std::move(taskSubset);
+        return true;
     }
 
     Cell CoordinatedPolicy::parkingCell(const Cell &from, const std::vector<Cell> &taken) const
@@ -665,7 +721,8 @@ namespace fleet
         // The new graph orders the visits of every cell by 4 x planned step: a cell already left before every
         // cell being left, before every cell held, before every visit still to come (so a robot's cell is
         // entered only after it leaves it, whatever the timing); SIPP sees the kept plans timed from now.
-        planners::SafeIntervalTable table(gridGraph_->cellCount(), window_);
+        planners::SafeIntervalTable &table = *table_;
+        table.clear();
         std::vector<std::vector<Cell>> routes(n);
         std::vector<std::vector<int>> order(n), absolute(n);
         std::vector<int> started(n, 0), completed(n, 0);
@@ -756,11 +813,12 @@ namespace fleet
             const bool inTime = firstOfEvent || !stop();
             if (inTime)
             {
-                const std::vector<int> distances = gridGraph_->distancesFrom(gridGraph_->index(g.goal));
                 planners::SippQuery query;
                 query.start = gridGraph_->index(g.start);
                 query.goal = gridGraph_->index(g.goal);
-                query.distances = &distances;
+                // The travel cache's field of the goal (BFS is symmetric on the 4-connected grid): the same
+                // row-major cell indices as the grid graph's, and -1 where unreachable.
+                query.distances = &world_->travel->from(g.goal).values();
                 query.reservations = &table;
                 found = planners::sipp(*gridGraph_, query,
                                        firstOfEvent ? std::function<bool()>() : stop);  // empty: no limit

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_set>
 
 #include "allocation/Allocator.h"
 #include "allocation/execution/ActionDependencyGraph.h"
@@ -12,6 +13,7 @@
 #include "core/Coordinator.h"
 #include "planners/mapf/GridGraph.h"
 #include "planners/regions/RegionGraph.h"
+#include "planners/search/SafeIntervalTable.h"
 
 namespace fleet
 {
@@ -206,6 +208,10 @@ namespace fleet
         /** \brief Per robot, the cell it is planned from; \e leaving[r] is set for a robot between two cells. */
         std::vector<Cell> committedStarts(const Snapshot &snapshot, std::vector<std::optional<Cell>> &leaving);
         void allocateOpenTasks(const Snapshot &snapshot, std::vector<Goal> &goals);
+        /** \brief policy.candidates: cuts the allocation down to what this event concerns; false when no robot
+            without a task is concerned (nothing to allocate). */
+        bool boundProblem(const std::vector<Goal> &goals, std::vector<allocation::RobotStart> &robots,
+                          std::vector<Task> &open);
         Cell parkingCell(const Cell &from, const std::vector<Cell> &taken) const;
         /** \brief Plans all robots with the named joint planner; false (source_.fallback says why) when a fallback
             rule applies. */
@@ -233,15 +239,21 @@ namespace fleet
         double budget_{0.5};
         long work_{0};  ///< policy.planning_work: termination checks per event (0: the wall clock alone)
         int window_{-1};
-        int candidates_{0};  ///< policy.candidates: robots per open task in the allocation (0: every robot)
+        int candidates_{0};  ///< policy.candidates: tasks per free robot and robots per task (0: all of them)
         int budgetOverruns_{0};
         int unplanned_{0};
-        std::unique_ptr<planners::GridGraph> gridGraph_;  ///< SIPP's graph of the planning grid
+        std::unique_ptr<planners::GridGraph> gridGraph_;      ///< SIPP's graph of the planning grid
+        std::unique_ptr<planners::SafeIntervalTable> table_;  ///< the kept plans, cleared at every event
         /** Per robot, of the graph's route: the absolute planned step (nominal-speed moves since t = 0) of each
             cell, the task of the plan (-1: parking or none) and whether it must be planned at the next event. */
         std::vector<std::vector<int>> absoluteSteps_;
         std::vector<int> planTask_;
         std::vector<char> mustPlan_;
+        /** policy.candidates: per robot, whether an allocation left it without a task in settledCell_ (it takes
+            part again when a task opens near it), and the ids of the tasks open at the last allocation. */
+        std::vector<char> settled_;
+        std::vector<Cell> settledCell_;
+        std::unordered_set<int> openBefore_;
         std::vector<std::vector<std::vector<int>>> regionPaths_;
     };
 }  // namespace fleet

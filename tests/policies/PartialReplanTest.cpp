@@ -47,6 +47,7 @@ namespace
         int keptPlans{0};    ///< (event, robot) pairs, robot not serving, that kept its plan
         int newPlans{0};     ///< plans issued
         std::string broken;  ///< an executor-side assumption that failed
+        int unplanned{0};    ///< robots SIPP found no path for (they waited without a task)
     };
 
     fleet::World smallWarehouse(std::uint64_t seed, const std::string &policyYaml)
@@ -247,6 +248,7 @@ namespace
             executed.steps.push_back(steps);
         }
         out.check = fleet::testing::checkExecution(executed, log, true, false);
+        out.unplanned = policy.unplannedRobots();
         return out;
     }
 }  // namespace
@@ -273,6 +275,24 @@ TEST(PartialReplan, WindowedReservationsKeepTheSameGuarantees)
         EXPECT_EQ(o.check, "") << "seed " << seed;
         EXPECT_EQ(o.broken, "") << "seed " << seed;
         EXPECT_EQ(o.served, static_cast<int>(w.tasks.size())) << "seed " << seed;
+    }
+}
+
+TEST(PartialReplan, ABoundedAllocationServesEveryTaskEvenWhereTasksShareACell)
+{
+    // policy.candidates: robots an allocation left without a task take part again only when a task opens near
+    // them; a task in the cell of a busy robot's task waits for that robot to leave. Every task must still be
+    // served, and no robot is ever sent into a cell a kept plan holds (SIPP would find no path).
+    for (std::uint64_t seed : {1u, 2u, 3u})
+    {
+        fleet::World w = smallWarehouse(seed, "{replan: changed, planning_budget: 30, candidates: 2}");
+        for (std::size_t j = 1; j < w.tasks.size(); j += 4)
+            w.tasks[j].cell = w.tasks[j - 1].cell;  // pairs of tasks in one cell
+        const Outcome o = execute(w, 10.0, seed);
+        EXPECT_EQ(o.check, "") << "seed " << seed;
+        EXPECT_EQ(o.broken, "") << "seed " << seed;
+        EXPECT_EQ(o.served, static_cast<int>(w.tasks.size())) << "seed " << seed;
+        EXPECT_EQ(o.unplanned, 0) << "seed " << seed;
     }
 }
 
