@@ -26,13 +26,28 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/report/replay/viewer.html FLEET_REPLAY_VIE
 configure_file(${PROJECT_SOURCE_DIR}/cmake/ReplayViewer.cpp.in ${PROJECT_BINARY_DIR}/generated/ReplayViewer.cpp @ONLY)
 target_sources(bench PRIVATE ${PROJECT_BINARY_DIR}/generated/ReplayViewer.cpp)
 
-# One .cpp per sub-command in commands/, each registering itself with the command table.
+# One .cpp per sub-command in commands/, each registering itself with the command table. `mapf` is compiled once
+# and linked into both `fleet` and `fleet-mapf`.
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+list(REMOVE_ITEM command_sources ${CMAKE_CURRENT_SOURCE_DIR}/commands/MapfCommand.cpp)
+add_library(fleet_mapf_command OBJECT commands/MapfCommand.cpp)
+target_compile_options(fleet_mapf_command PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(fleet_mapf_command PUBLIC bench)
 add_executable(fleet main.cpp ${command_sources})
 target_compile_options(fleet PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(fleet PRIVATE bench)
+target_link_libraries(fleet PRIVATE fleet_mapf_command bench)
 set_target_properties(fleet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
     ENABLE_EXPORTS ON)
+
+# `fleet-mapf`: `fleet mapf` alone. From the static libraries it takes only the object files the command uses, and
+# --as-needed leaves out the shared libraries nothing of those uses (FCL, cairo and theirs), so the dynamic loader
+# has a third of `fleet`'s libraries to map and relocate (docs/mapf.md). Exports its symbols like `fleet`, for
+# --plugin.
+add_executable(fleet-mapf MapfMain.cpp)
+target_compile_options(fleet-mapf PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(fleet-mapf PRIVATE fleet_mapf_command bench)
+target_link_options(fleet-mapf PRIVATE -Wl,--as-needed)
+set_target_properties(fleet-mapf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} ENABLE_EXPORTS ON)
 
 if(FLEET_BUILD_BENCHMARKS)
     file(GLOB micro_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro/*.cpp)

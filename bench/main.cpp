@@ -1,11 +1,7 @@
 // The `fleet` command: dispatches to the sub-commands registered in bench/commands/.
-#include <csignal>
-#include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
-
-#include <ompl/util/Console.h>
 
 #include "bench/cli/Command.h"
 #include "bench/cli/PngImage.h"
@@ -26,12 +22,7 @@ namespace
 
 int main(int argc, char **argv)
 {
-    // A write past the file-size limit then fails with EFBIG, which the checked writers report (exit 2), instead
-    // of killing the process half-way through a file.
-    std::signal(SIGXFSZ, SIG_IGN);
-    // OMPL prints its informational and debug messages on stdout, where they would mix with results (`--json -`):
-    // only warnings and errors, on stderr, unless a command asks for more (`fleet mapf --verbose`).
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    fleet::cli::prepareProcess();
     fleet::setPngDecoder(fleet::cli::decodePngWithCairo);  // ROS map images in PNG
     if (argc < 2)
     {
@@ -56,18 +47,5 @@ int main(int argc, char **argv)
         std::cerr << "fleet: unknown command '" << fleet::oneLine(name) << "' (fleet --help lists them)\n";
         return 2;
     }
-    try
-    {
-        return it->second.run(std::vector<std::string>(argv + 2, argv + argc));
-    }
-    catch (const fleet::InputError &e)
-    {
-        std::cerr << "fleet " << name << ": " << fleet::oneLine(e.what()) << '\n';
-        return 2;
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "fleet " << name << ": internal error: " << fleet::oneLine(e.what()) << '\n';
-        return 1;
-    }
+    return fleet::cli::runCommand("fleet " + name, it->second, std::vector<std::string>(argv + 2, argv + argc));
 }

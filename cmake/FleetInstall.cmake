@@ -8,8 +8,9 @@
 # needs (fleetConfig.cmake.in): `planners` needs core_base's and OMPL's, not yaml-cpp, FCL, cairo, CLI11 or
 # nlohmann_json.
 #
-# Install components: one per library (its file and targets file), `fleet` (the executable), `data` and
-# `development` (headers and the package config), so that a part of the project can be built and installed alone:
+# Install components: one per library (its file and targets file), `fleet` (the executables fleet and fleet-mapf),
+# `data` and `development` (headers and the package config), so that a part of the project can be built and
+# installed alone:
 #   cmake --build B --target planners && for c in core_base planners development; do
 #       cmake --install B --component $c; done
 include(GNUInstallDirs)
@@ -33,9 +34,10 @@ foreach(lib ${fleet_libraries})
 endforeach()
 if(TARGET fleet)
     # Shared libraries are found in lib/ of the prefix relative to the binary, so a moved prefix still runs.
+    # fleet-mapf (`fleet mapf` alone) goes beside fleet, in the same component.
     file(RELATIVE_PATH fleet_bindir_to_libdir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
-    set_target_properties(fleet PROPERTIES INSTALL_RPATH "$ORIGIN/${fleet_bindir_to_libdir}")
-    install(TARGETS fleet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT fleet)
+    set_target_properties(fleet fleet-mapf PROPERTIES INSTALL_RPATH "$ORIGIN/${fleet_bindir_to_libdir}")
+    install(TARGETS fleet fleet-mapf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT fleet)
 endif()
 # Headers keep their repository layout under include/fleet, matching the INSTALL_INTERFACE include directory.
 foreach(folder core estimation planners allocation bench)

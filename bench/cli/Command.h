@@ -26,6 +26,17 @@ namespace fleet
         /** \brief Every registered sub-command, by name. */
         const std::map<std::string, Command> &commands();
 
+        /** \brief What every entry point does before a command runs: a write past the file-size limit fails
+            with EFBIG, which the checked writers report (exit 2), instead of killing the process half-way through
+            a file; OMPL, which prints its informational messages on stdout where they would mix with results
+            (`--json -`), prints only warnings and errors, on stderr, unless a command asks for more. */
+        void prepareProcess();
+
+        /** \brief Runs \e command with \e args and returns its exit code: InputError is printed as
+            "PROGRAM: message" on stderr with exit code 2, any other exception as "PROGRAM: internal error: ..."
+            with exit code 1. */
+        int runCommand(const std::string &program, const Command &command, const std::vector<std::string> &args);
+
     }  // namespace cli
 }  // namespace fleet
 

@@ -7,24 +7,13 @@
 #include <vector>
 
 #include "allocation/policies/Policy.h"
+#include "bench/cli/PluginOptions.h"
 #include "core/ComponentSpec.h"
 
 namespace fleet
 {
     namespace cli
     {
-        /** \brief `--plugin LIB.so` (repeatable), shared by every command that takes a planner or an allocator:
-            the libraries are loaded, and register their components, before any name is looked up. */
-        struct PluginOptions
-        {
-            std::vector<std::string> paths;
-
-            void add(CLI::App &app);
-            /** \brief Loads every library; throws InputError("--plugin", ...) when one cannot be loaded or
-                registers nothing. */
-            void load() const;
-        };
-
         /** \brief `--allocator SPEC` and `--planner SPEC` of `fleet run` and `fleet bench`: the components of a
             coordinated policy, each `NAME` or `NAME:key=value,...`. */
         struct PolicyComponentOptions
@@ -45,10 +34,6 @@ namespace fleet
 
         /** \brief parseComponentSpec() of every item (an option given several times). */
         std::vector<ComponentSpec> parseComponentSpecs(const std::vector<std::string> &items, const std::string &field);
-
-        /** \brief Adds a hidden \e name option that fails with InputError(name, "...; " + instead) when used: for
-            options replaced by the NAME:key=value syntax. */
-        void addRemovedOption(CLI::App &app, const std::string &name, const std::string &instead);
     }  // namespace cli
 }  // namespace fleet
 

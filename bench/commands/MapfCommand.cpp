@@ -14,12 +14,13 @@
 #include <ompl/util/Console.h>
 
 #include "bench/cli/Command.h"
-#include "bench/cli/ComponentOptions.h"
 #include "bench/cli/Output.h"
 #include "bench/cli/Parse.h"
+#include "bench/cli/PluginOptions.h"
 #include "bench/cli/Progress.h"
+#include "bench/report/MapfReplay.h"
 #include "bench/report/PlanViz.h"
-#include "bench/report/Replay.h"
+#include "core/ComponentSpec.h"
 #include "core/Error.h"
 #include "core/TravelTimes.h"
 #include "core/io/LibMrpInstance.h"

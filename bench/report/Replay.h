@@ -9,7 +9,6 @@
 
 #include "core/Episode.h"
 #include "core/World.h"
-#include "planners/mapf/MapfProblem.h"
 
 namespace fleet
 {
@@ -68,11 +67,6 @@ namespace fleet
         int lastStep_{-1};
         int rowsInStep_{0};
     };
-
-    /** \brief Writes a replay of a solved MAPF plan: agents move cell to cell one step per time unit, goals are
-        marked in each agent's colour. Throws InputError naming \e path when it cannot be written. */
-    void writeMapfReplay(const std::string &path, const planners::MapfProblem &problem,
-                         const planners::MapfResult &result, const std::string &title);
 }  // namespace fleet
 
 #endif

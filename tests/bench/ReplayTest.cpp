@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "allocation/policies/Policy.h"
+#include "bench/report/MapfReplay.h"
 #include "bench/report/Replay.h"
 #include "tests/support/TestData.h"
 

@@ -201,3 +201,20 @@ function(fleet_log_case name edit text)
 endfunction()
 fleet_log_case(log_nan_metric nan "bad value in a run line")
 fleet_log_case(log_huge_count count "expected '<n> runs', got '99999999999999999999 runs'")
+
+# `fleet-mapf` is `fleet mapf` on its own: the same summary (but for the measured times) on one instance, whose
+# optimal sum of costs is the sum of its agents' shortest-path lengths (docs/planners.md), and the same refusal
+# of bad input (exit 2, one line naming the option).
+if(TARGET fleet-mapf)
+    add_test(NAME cli_fleet_mapf_same_summary
+        COMMAND ${CMAKE_COMMAND} -DFLEET_EXE=$<TARGET_FILE:fleet> -DFLEET_MAPF_EXE=$<TARGET_FILE:fleet-mapf>
+            "-DARGS=--map|${map8}|--scen|${scen8}|--agents|4|--planner|CBS" -DEXPECT_SOC=19
+            -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/LeanMapfCase.cmake
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    add_test(NAME cli_fleet_mapf_refusal
+        COMMAND ${CMAKE_COMMAND} -DFLEET_EXE=$<TARGET_FILE:fleet-mapf>
+            "-DARGS=--map|${map8}|--scen|${scen8}|--agents|4|--time-limit|nan" -DEXPECT_RC=2
+            "-DEXPECT_TEXT=fleet-mapf: --time-limit: must be a number of seconds" -P ${CMAKE_CURRENT_SOURCE_DIR}/CliCase.cmake
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(cli_fleet_mapf_same_summary cli_fleet_mapf_refusal PROPERTIES TIMEOUT 120)
+endif()
