@@ -22,7 +22,6 @@
 #include "bench/report/PlanViz.h"
 #include "core/ComponentSpec.h"
 #include "core/Error.h"
-#include "core/TravelTimes.h"
 #include "core/io/LibMrpInstance.h"
 #include "core/io/MapIO.h"
 #include "core/io/MovingAiScenario.h"
@@ -30,6 +29,7 @@
 #include "planners/mapf/SolveMapf.h"
 #include "planners/registry/PlannerRegistry.h"
 #include "planners/registry/PlannerSpec.h"
+#include "planners/search/GridSearch.h"
 
 namespace fleet
 {
@@ -182,10 +182,13 @@ namespace fleet
                 writeText(exportInstance, yaml.str());
             }
             planners::MapfProblem problem{instance.grid, instance.starts, instance.goals};
+            // Lower bounds: each agent's shortest path by A* with the Manhattan heuristic, which expands a part of
+            // the map where a BFS from the goal would cover all of it (the planner builds its own tables).
             long socLowerBound = 0, makespanLowerBound = 0;
             for (std::size_t i = 0; i < problem.agentCount(); ++i)
             {
-                const long d = DistanceField(problem.grid, problem.goals[i]).steps(problem.starts[i]);
+                const auto path = planners::gridAStar(problem.grid, problem.starts[i], problem.goals[i]);
+                const long d = path ? static_cast<long>(path->size()) - 1 : -1;
                 if (d < 0)
                     throw InputError(instancePath.empty() ? scenPath : instancePath,
                                      "agent " + std::to_string(i) + " cannot reach its goal");
