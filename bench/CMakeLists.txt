@@ -41,7 +41,7 @@ set_target_properties(fleet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY
 
 # `fleet-mapf`: `fleet mapf` alone. From the static libraries it takes only the object files the command uses, and
 # --as-needed leaves out the shared libraries nothing of those uses (FCL, cairo and theirs), so the dynamic loader
-# has a third of `fleet`'s libraries to map and relocate (docs/mapf.md). Exports its symbols like `fleet`, for
+# has a third of `fleet`'s libraries to map and relocate (docs/planners.md). Exports its symbols like `fleet`, for
 # --plugin.
 add_executable(fleet-mapf MapfMain.cpp)
 target_compile_options(fleet-mapf PRIVATE -Wall -Wextra -Wpedantic)
