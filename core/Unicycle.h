@@ -42,8 +42,9 @@ namespace fleet
     double positionStd(const Eigen::Matrix3d &covariance);
 
     /** \brief Standard deviations of the two beliefs' relative position by which the separation guard keeps two
-        robots' means apart beyond delta_min. */
-    constexpr double kSeparationSigmas = 3.0;
+        robots' means apart beyond delta_min: four, since the beliefs' tails are heavier than a Gaussian's
+        (docs/run.md, "Separation guard"). */
+    constexpr double kSeparationSigmas = 4.0;
 
     /** \brief The separation guard: may a robot whose belief is \e mover translate its mean to \e next beside a
         neighbour whose belief is \e other? Yes when, along the line between the two means after the move, their
