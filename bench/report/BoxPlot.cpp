@@ -16,9 +16,6 @@ namespace fleet
 {
     namespace
     {
-        constexpr double width = 760, height = 480;
-        constexpr double left = 86, right = 24, top = 56, bottom = 64;
-
         double quantile(const std::vector<double> &sorted, double p)
         {
             const double rank = p * static_cast<double>(sorted.size() - 1);
@@ -27,67 +24,7 @@ namespace fleet
             return sorted[below] + (rank - static_cast<double>(below)) * (sorted[above] - sorted[below]);
         }
 
-        struct Axis
-        {
-            double lo, hi;
-            double y(double v) const
-            {
-                return top + (height - top - bottom) * (hi - v) / (hi - lo);
-            }
-        };
-
-        Axis valueAxis(const std::vector<std::vector<double>> &samples)
-        {
-            double lo = INFINITY, hi = -INFINITY;
-            for (const auto &s : samples)
-                for (double v : s)
-                    if (std::isfinite(v))
-                        lo = std::min(lo, v), hi = std::max(hi, v);
-            if (!std::isfinite(lo))
-                return {0.0, 1.0};
-            if (hi - lo < 1e-12 * std::max(1.0, std::fabs(hi)))
-                return {lo - std::max(0.5, 0.1 * std::fabs(lo)), hi + std::max(0.5, 0.1 * std::fabs(hi))};
-            const double pad = 0.06 * (hi - lo);
-            return {lo - pad, hi + pad};
-        }
-
-        void drawFrame(cairo_t *cr, const Axis &axis, const std::string &title, const std::string &yLabel)
-        {
-            cairo_set_source_rgb(cr, 1, 1, 1);
-            cairo_paint(cr);
-            cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-            cairo_set_font_size(cr, 16);
-            cairo_set_source_rgb(cr, 0, 0, 0);
-            centredText(cr, width / 2, 30, title);
-            cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-            cairo_set_font_size(cr, 12);
-            const double step = tickStep(axis.hi - axis.lo);
-            cairo_set_line_width(cr, 1);
-            for (double v = std::ceil(axis.lo / step) * step; v <= axis.hi + 1e-9 * step; v += step)
-            {
-                cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
-                cairo_move_to(cr, left, std::round(axis.y(v)) + 0.5);
-                cairo_line_to(cr, width - right, std::round(axis.y(v)) + 0.5);
-                cairo_stroke(cr);
-                cairo_set_source_rgb(cr, 0, 0, 0);
-                const std::string label = tickLabel(v, step);
-                cairo_text_extents_t e;
-                cairo_text_extents(cr, label.c_str(), &e);
-                cairo_move_to(cr, left - 8 - e.width - e.x_bearing, axis.y(v) + 4);
-                cairo_show_text(cr, label.c_str());
-            }
-            cairo_set_source_rgb(cr, 0, 0, 0);
-            cairo_rectangle(cr, left + 0.5, top + 0.5, width - left - right - 1, height - top - bottom - 1);
-            cairo_stroke(cr);
-            cairo_save(cr);
-            cairo_translate(cr, 20, (top + height - bottom) / 2);
-            cairo_rotate(cr, -M_PI / 2);
-            centredText(cr, 0, 0, yLabel);
-            cairo_restore(cr);
-            centredText(cr, (left + width - right) / 2, height - 16, "policy");
-        }
-
-        void drawBox(cairo_t *cr, const Axis &axis, double x, double half, const BoxStats &b, int colour)
+        void drawBox(cairo_t *cr, const PlotAxis &axis, double x, double half, const BoxStats &b, int colour)
         {
             double r, g, bl;
             robotColour(colour, r, g, bl);
@@ -131,14 +68,6 @@ namespace fleet
             }
         }
 
-        std::string fileKey(const std::string &key)
-        {
-            std::string out = key;
-            for (char &c : out)
-                if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-')
-                    c = '_';
-            return out;
-        }
     }  // namespace
 
     BoxStats boxStats(std::vector<double> values)
@@ -175,42 +104,36 @@ namespace fleet
     void drawBoxPlot(const std::string &path, const std::string &title, const std::string &yLabel,
                      const std::vector<std::string> &policies, const std::vector<std::vector<double>> &samples)
     {
-        cairo_surface_t *surface =
-            cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width), static_cast<int>(height));
+        cairo_surface_t *surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(kPlotWidth),
+                                                              static_cast<int>(kPlotHeight));
         cairo_t *cr = cairo_create(surface);
-        const Axis axis = valueAxis(samples);
-        drawFrame(cr, axis, title, yLabel);
-        const double slot = (width - left - right) / std::max<std::size_t>(1, policies.size());
+        const PlotAxis axis = valueAxis(samples);
+        drawPlotFrame(cr, axis, title, yLabel, "policy");
+        const double slot = (kPlotWidth - kPlotLeft - kPlotRight) / std::max<std::size_t>(1, policies.size());
         for (std::size_t p = 0; p < policies.size(); ++p)
         {
-            const double x = left + slot * (static_cast<double>(p) + 0.5);
+            const double x = kPlotLeft + slot * (static_cast<double>(p) + 0.5);
             const BoxStats b = boxStats(p < samples.size() ? samples[p] : std::vector<double>{});
             cairo_set_font_size(cr, 12);
             cairo_set_source_rgb(cr, 0, 0, 0);
-            centredText(cr, x, height - bottom + 18, policies[p] + " (n=" + std::to_string(b.n) + ")");
+            centredText(cr, x, kPlotHeight - kPlotBottom + 18, policies[p] + " (n=" + std::to_string(b.n) + ")");
             if (b.n == 0)
-                centredText(cr, x, (top + height - bottom) / 2, "no completed runs");
+                centredText(cr, x, (kPlotTop + kPlotHeight - kPlotBottom) / 2, "no completed runs");
             else
                 drawBox(cr, axis, x, std::min(40.0, slot * 0.3), b, static_cast<int>(p));
         }
         cairo_destroy(cr);
-        const cairo_status_t status = cairo_surface_write_to_png(surface, path.c_str());
-        cairo_surface_destroy(surface);
-        if (status != CAIRO_STATUS_SUCCESS)
-            throw InputError(path, std::string("cannot write the PNG: ") + cairo_status_to_string(status));
+        writePlotPng(surface, path);
     }
 
     std::vector<std::string> writeBoxPlots(const std::string &directory, const std::vector<std::string> &policies,
                                            const std::vector<MetricSamples> &rows, const std::string &subtitle)
     {
-        std::error_code ec;
-        std::filesystem::create_directories(directory, ec);
-        if (ec)
-            throw InputError(directory, "cannot create the plot directory: " + ec.message());
+        createPlotDirectory(directory);
         std::vector<std::string> paths;
         for (const MetricSamples &row : rows)
         {
-            const std::string path = (std::filesystem::path(directory) / (fileKey(row.key) + ".png")).string();
+            const std::string path = (std::filesystem::path(directory) / (plotFileKey(row.key) + ".png")).string();
             const std::string title = subtitle.empty() ? row.label : row.label + " - " + subtitle;
             drawBoxPlot(path, title, row.unit.empty() ? row.label : row.label + " (" + row.unit + ")", policies,
                         row.perPolicy);
