@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "allocation/policies/CoordinatedPresets.h"
@@ -13,6 +14,7 @@
 #include "bench/cli/Parse.h"
 #include "bench/cli/ScenarioOptions.h"
 #include "bench/report/BoxPlot.h"
+#include "bench/report/ScalePlot.h"
 #include "bench/report/PolicyBenchmark.h"
 #include "bench/report/Table.h"
 #include "core/Error.h"
@@ -164,35 +166,57 @@ namespace fleet
             return timing ? all : reproducible;
         }
 
-        /** One row per (robot count, policy): the mean of each scale metric over the completed runs. */
-        void appendScaleRows(std::ostringstream &out, int robots, const std::vector<std::string> &policies,
-                             const std::vector<BenchmarkRun> &runs, bool timing)
+        /** Per policy, the completed and total runs and the mean of each scale metric over the completed runs
+            (NaN when none completed). */
+        struct ScaleMeans
         {
+            int completed{0}, total{0};
+            std::vector<double> means;
+        };
+
+        std::vector<ScaleMeans> scaleMeans(const std::vector<std::string> &policies,
+                                           const std::vector<BenchmarkRun> &runs, bool timing)
+        {
+            std::vector<ScaleMeans> out;
             for (const std::string &policy : policies)
             {
-                int completed = 0, total = 0;
-                std::vector<double> sums(scaleKeys(timing).size(), 0.0);
+                ScaleMeans m;
+                m.means.assign(scaleKeys(timing).size(), 0.0);
                 for (const BenchmarkRun &r : runs)
                 {
                     if (r.policy != policy)
                         continue;
-                    ++total;
+                    ++m.total;
                     if (r.status != RunStatus::Completed)
                         continue;
-                    ++completed;
-                    for (std::size_t k = 0; k < sums.size(); ++k)
-                        sums[k] += findMetric(scaleKeys(timing)[k])->value(r.metrics);
+                    ++m.completed;
+                    for (std::size_t k = 0; k < m.means.size(); ++k)
+                        m.means[k] += findMetric(scaleKeys(timing)[k])->value(r.metrics);
                 }
-                out << "| " << robots << " | " << policy << " | " << completed << "/" << total;
-                for (std::size_t k = 0; k < sums.size(); ++k)
+                for (double &v : m.means)
+                    v = m.completed > 0 ? v / m.completed : std::numeric_limits<double>::quiet_NaN();
+                out.push_back(std::move(m));
+            }
+            return out;
+        }
+
+        /** One row per (robot count, policy) of the scale table. */
+        void appendScaleRows(std::ostringstream &out, int robots, const std::vector<std::string> &policies,
+                             const std::vector<ScaleMeans> &means, bool timing)
+        {
+            for (std::size_t p = 0; p < policies.size(); ++p)
+            {
+                const ScaleMeans &m = means[p];
+                out << "| " << robots << " | " << policies[p] << " | " << m.completed << "/" << m.total;
+                for (std::size_t k = 0; k < m.means.size(); ++k)
                 {
                     const MetricDefinition &d = *findMetric(scaleKeys(timing)[k]);
                     out << " | ";
-                    if (completed == 0)
+                    if (m.completed == 0)
                         out << "-";
                     else
                         out << std::fixed << std::setprecision(d.type == MetricType::Integer ? 2 : d.tableDecimals)
-                            << sums[k] / completed;
+                            << m.means[k];
                 }
                 out << " |\n";
             }
@@ -330,26 +354,46 @@ namespace fleet
 
             const std::vector<int> robotCounts =
                 scenarioOptions.robotCounts.empty() ? std::vector<int>{0} : scenarioOptions.robotCounts;
-            if (robotCounts.size() > 1 && !plots.empty())
-                throw InputError("--plots", "draws the box plots of one campaign: give one --robots value");
 
             plugins.load();
             const PolicyOptions policyOptions = components.parse();
+            // With several counts, each campaign's box plots go to PLOTS/robots-N and the scale charts (one per scale
+            // metric, robots along x) to PLOTS.
+            const bool several = robotCounts.size() > 1;
             std::ostringstream tables, scale;
+            std::vector<std::string> names;
+            std::vector<ScaleSeries> series;
+            std::string scenarioName;
             for (const int robots : robotCounts)
             {
                 scenarioOptions.robots = robots;
                 const Scenario scenario = scenarioOptions.load();
+                scenarioName = scenario.name;
                 if (scale.tellp() == 0 && robots > 0)
                     scale << scaleHeader(scenario.name, timing);
-                options.logPath = campaignLog(log, robots, robotCounts.size() > 1);
+                options.logPath = campaignLog(log, robots, several);
                 std::vector<BenchmarkRun> runs;
-                std::vector<std::string> names;
+                const std::string boxPlots =
+                    plots.empty() || !several ? plots : plots + "/robots-" + std::to_string(robots);
                 tables << runCampaign(scenario, scenarioOptions, policyList, components, policyOptions, options, timing,
-                                      quiet, plots, runs, names);
-                if (robots > 0)
-                    appendScaleRows(scale, robots, names, runs, timing);
+                                      quiet, boxPlots, runs, names);
+                if (robots == 0)
+                    continue;
+                const std::vector<ScaleMeans> means = scaleMeans(names, runs, timing);
+                appendScaleRows(scale, robots, names, means, timing);
+                series.resize(scaleKeys(timing).size());
+                for (std::size_t k = 0; k < series.size(); ++k)
+                {
+                    const MetricDefinition &d = *findMetric(scaleKeys(timing)[k]);
+                    series[k].key = scaleKeys(timing)[k];
+                    series[k].label = d.tableLabel;
+                    series[k].perPolicy.resize(names.size());
+                    for (std::size_t p = 0; p < names.size(); ++p)
+                        series[k].perPolicy[p].push_back(means[p].means[k]);
+                }
             }
+            if (several && !plots.empty())
+                writeScalePlots(plots, robotCounts, names, series, scenarioName);
             if (scale.tellp() > 0)
             {
                 scale << "\nThroughput in tasks completed per simulated minute; contacts per episode";
