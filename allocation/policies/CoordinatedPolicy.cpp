@@ -202,6 +202,7 @@ namespace fleet
         absoluteSteps_.clear();
         planTask_.assign(world.starts.size(), -1);
         settled_.assign(world.starts.size(), 0);
+        reservedTask_.assign(world.starts.size(), -1);
         settledCell_.assign(world.starts.size(), Cell{});
         openBefore_.clear();
         mustPlan_.assign(world.starts.size(), 1);
@@ -293,6 +294,11 @@ namespace fleet
                 g.holdSteps = static_cast<int>(std::ceil((wait + t.duration) * v));
             }
         }
+        // A task allocated at an earlier event to a robot the planning budget left unplanned stays its goal.
+        for (std::size_t i = 0; i < goals.size() && i < reservedTask_.size(); ++i)
+            if (const int j = reservedTask_[i];
+                goals[i].task < 0 && j >= 0 && snap.tasks[static_cast<std::size_t>(j)] == TaskStatus::Open)
+                assignTask(goals[i], j, snap.time);
         allocateOpenTasks(snap, goals);
         std::vector<Cell> taken;
         for (const Goal &g : goals)
@@ -325,14 +331,18 @@ namespace fleet
         // a busy robot's task until that robot has left it: an open task there (tasks may share a cell) waits for
         // the event that frees the cell instead of stranding a free robot without a path.
         std::vector<Cell> held;
-        if (scope_ == ReplanScope::Changed)
-            for (const Goal &g : goals)
-                if (g.task >= 0)
+        std::vector<char> goalOfSome(snap.tasks.size(), 0);  // reserved for a robot (see chooseGoals)
+        for (const Goal &g : goals)
+            if (g.task >= 0)
+            {
+                goalOfSome[static_cast<std::size_t>(g.task)] = 1;
+                if (scope_ == ReplanScope::Changed)
                     held.push_back(g.goal);
+            }
         std::sort(held.begin(), held.end());
         std::vector<Task> open;
         for (std::size_t j = 0; j < snap.tasks.size(); ++j)
-            if (snap.tasks[j] == TaskStatus::Open &&
+            if (snap.tasks[j] == TaskStatus::Open && !goalOfSome[j] &&
                 !std::binary_search(held.begin(), held.end(), world_->tasks[j].cell))
                 open.push_back(world_->tasks[j]);
         if (open.empty())
@@ -370,14 +380,20 @@ namespace fleet
                 settled_[static_cast<std::size_t>(a.robot)] = 0;
                 openBefore_.erase(t.id);  // if it comes back, it is news again
             }
-            g.task = j;
-            g.goal = t.cell;
-            g.deadline = t.deadline;
-            g.utility = t.utility;
-            const int moves = std::max(0, world_->travel->steps(t.cell, g.start));
-            g.holdSteps =
-                static_cast<int>(std::ceil((std::max(0.0, t.release - (snap.time + moves / v)) + t.duration) * v));
+            assignTask(g, j, snap.time);
         }
+    }
+
+    void CoordinatedPolicy::assignTask(Goal &g, int j, double now) const
+    {
+        const double v = world_->scenario.limits.nominalSpeed;
+        const Task &t = world_->tasks[static_cast<std::size_t>(j)];
+        g.task = j;
+        g.goal = t.cell;
+        g.deadline = t.deadline;
+        g.utility = t.utility;
+        const int moves = std::max(0, world_->travel->steps(t.cell, g.start));
+        g.holdSteps = static_cast<int>(std::ceil((std::max(0.0, t.release - (now + moves / v)) + t.duration) * v));
     }
 
     bool CoordinatedPolicy::boundProblem(const std::vector<Goal> &goals, std::vector<allocation::RobotStart> &robots,
@@ -824,6 +840,7 @@ namespace fleet
                                        firstOfEvent ? std::function<bool()>() : stop);  // empty: no limit
             }
             const bool outOfBudget = !inTime || found.stopped;
+            reservedTask_[i] = outOfBudget && g.task >= 0 && g.task != snap.robots[i].task ? g.task : -1;
             if (outOfBudget)
             {
                 ++notPlanned;

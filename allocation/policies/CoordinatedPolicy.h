@@ -212,6 +212,8 @@ namespace fleet
             without a task is concerned (nothing to allocate). */
         bool boundProblem(const std::vector<Goal> &goals, std::vector<allocation::RobotStart> &robots,
                           std::vector<Task> &open);
+        /** \brief Makes task \e j (an index) the goal of \e g, its service held after the arrival. */
+        void assignTask(Goal &g, int j, double now) const;
         Cell parkingCell(const Cell &from, const std::vector<Cell> &taken) const;
         /** \brief Plans all robots with the named joint planner; false (source_.fallback says why) when a fallback
             rule applies. */
@@ -254,6 +256,9 @@ namespace fleet
         std::vector<char> settled_;
         std::vector<Cell> settledCell_;
         std::unordered_set<int> openBefore_;
+        /** Per robot, a task allocated to it at an event whose planning budget ran out before the robot was planned
+            (its goal at the next event, while the task is open), or -1. */
+        std::vector<int> reservedTask_;
         std::vector<std::vector<std::vector<int>>> regionPaths_;
     };
 }  // namespace fleet

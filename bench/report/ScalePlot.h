@@ -10,8 +10,8 @@ namespace fleet
         count (NaN where no run completed). */
     struct ScaleSeries
     {
-        std::string label;  ///< e.g. "Throughput (tasks/min)"
-        std::string key;    ///< the metric's key, the file name
+        std::string label;                           ///< e.g. "Throughput (tasks/min)"
+        std::string key;                             ///< the metric's key, the file name
         std::vector<std::vector<double>> perPolicy;  ///< [policy][count]
     };
 
