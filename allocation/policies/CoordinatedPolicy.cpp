@@ -294,11 +294,22 @@ namespace fleet
                 g.holdSteps = static_cast<int>(std::ceil((wait + t.duration) * v));
             }
         }
-        // A task allocated at an earlier event to a robot the planning budget left unplanned stays its goal.
+        // A task allocated at an earlier event to a robot the planning budget left unplanned stays its goal, unless
+        // another robot's task now holds its cell.
+        std::vector<Cell> goalCells;
+        for (const Goal &g : goals)
+            if (g.task >= 0)
+                goalCells.push_back(g.goal);
         for (std::size_t i = 0; i < goals.size() && i < reservedTask_.size(); ++i)
             if (const int j = reservedTask_[i];
                 goals[i].task < 0 && j >= 0 && snap.tasks[static_cast<std::size_t>(j)] == TaskStatus::Open)
+            {
+                const Cell cell = world_->tasks[static_cast<std::size_t>(j)].cell;
+                if (std::find(goalCells.begin(), goalCells.end(), cell) != goalCells.end())
+                    continue;
                 assignTask(goals[i], j, snap.time);
+                goalCells.push_back(cell);
+            }
         allocateOpenTasks(snap, goals);
         std::vector<Cell> taken;
         for (const Goal &g : goals)
@@ -342,9 +353,14 @@ namespace fleet
         std::sort(held.begin(), held.end());
         std::vector<Task> open;
         for (std::size_t j = 0; j < snap.tasks.size(); ++j)
-            if (snap.tasks[j] == TaskStatus::Open && !goalOfSome[j] &&
-                !std::binary_search(held.begin(), held.end(), world_->tasks[j].cell))
+        {
+            if (snap.tasks[j] != TaskStatus::Open || goalOfSome[j])
+                continue;
+            if (std::binary_search(held.begin(), held.end(), world_->tasks[j].cell))
+                openBefore_.erase(world_->tasks[j].id);  // news again when its cell is free
+            else
                 open.push_back(world_->tasks[j]);
+        }
         if (open.empty())
             return;
         std::map<int, int> indexOfId;
@@ -376,10 +392,17 @@ namespace fleet
             const int j = indexOfId.at(a.plan.front().task);
             const Task &t = world_->tasks[static_cast<std::size_t>(j)];
             if (candidates_ > 0)
+                settled_[static_cast<std::size_t>(a.robot)] = 0;  // taken or not, it takes part again
+            if (scope_ == ReplanScope::Changed)
             {
-                settled_[static_cast<std::size_t>(a.robot)] = 0;
-                openBefore_.erase(t.id);  // if it comes back, it is news again
+                // Two tasks of one cell given to two robots: the first robot's plan would hold the cell.
+                const auto at = std::lower_bound(held.begin(), held.end(), t.cell);
+                if (at != held.end() && *at == t.cell)
+                    continue;
+                held.insert(at, t.cell);
             }
+            if (candidates_ > 0)
+                openBefore_.erase(t.id);  // if it comes back, it is news again
             assignTask(g, j, snap.time);
         }
     }
