@@ -1,5 +1,6 @@
 // `fleet bench`: every policy on the same episodes through OMPL's benchmark log, Table I as Markdown, box plots
 // (paper Table I).
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -363,6 +364,8 @@ namespace fleet
             std::ostringstream tables, scale;
             std::vector<std::string> names;
             std::vector<ScaleSeries> series;
+            std::vector<std::string> seriesPolicies;
+            std::size_t countIndex = 0;  // robot counts charted so far
             std::string scenarioName;
             for (const int robots : robotCounts)
             {
@@ -381,19 +384,27 @@ namespace fleet
                     continue;
                 const std::vector<ScaleMeans> means = scaleMeans(names, runs, timing);
                 appendScaleRows(scale, robots, names, means, timing);
+                // The charts' lines by policy name (a policy may be left out at some counts: a gap there).
                 series.resize(scaleKeys(timing).size());
-                for (std::size_t k = 0; k < series.size(); ++k)
+                for (std::size_t p = 0; p < names.size(); ++p)
                 {
-                    const MetricDefinition &d = *findMetric(scaleKeys(timing)[k]);
-                    series[k].key = scaleKeys(timing)[k];
-                    series[k].label = d.tableLabel;
-                    series[k].perPolicy.resize(names.size());
-                    for (std::size_t p = 0; p < names.size(); ++p)
-                        series[k].perPolicy[p].push_back(means[p].means[k]);
+                    auto it = std::find(seriesPolicies.begin(), seriesPolicies.end(), names[p]);
+                    const auto line = static_cast<std::size_t>(it - seriesPolicies.begin());
+                    if (it == seriesPolicies.end())
+                        seriesPolicies.push_back(names[p]);
+                    for (std::size_t k = 0; k < series.size(); ++k)
+                    {
+                        series[k].key = scaleKeys(timing)[k];
+                        series[k].label = findMetric(scaleKeys(timing)[k])->tableLabel;
+                        series[k].perPolicy.resize(seriesPolicies.size());
+                        series[k].perPolicy[line].resize(countIndex, std::numeric_limits<double>::quiet_NaN());
+                        series[k].perPolicy[line].push_back(means[p].means[k]);
+                    }
                 }
+                ++countIndex;
             }
             if (several && !plots.empty())
-                writeScalePlots(plots, robotCounts, names, series, scenarioName);
+                writeScalePlots(plots, robotCounts, seriesPolicies, series, scenarioName);
             if (scale.tellp() > 0)
             {
                 scale << "\nThroughput in tasks completed per simulated minute; contacts per episode";
