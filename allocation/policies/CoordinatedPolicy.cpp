@@ -436,11 +436,14 @@ namespace fleet
         for (std::size_t q = 0; q < robots.size(); ++q)
             if (goals[static_cast<std::size_t>(robots[q].id)].task < 0)
                 free.push_back(q);
-        const auto arrival = [&](const Task &t, const allocation::RobotStart &r)
+        // Arrival of robot r at open task j; each task's distance field is looked up once.
+        std::vector<const DistanceField *> fields(open.size(), nullptr);
+        const auto arrival = [&](std::size_t j, const allocation::RobotStart &r)
         {
-            const DistanceField &field = world_->travel->from(t.cell);
-            return field.reachable(r.cell) ? r.ready + field.steps(r.cell) / v
-                                           : std::numeric_limits<double>::infinity();
+            if (!fields[j])
+                fields[j] = &world_->travel->from(open[j].cell);
+            return fields[j]->reachable(r.cell) ? r.ready + fields[j]->steps(r.cell) / v
+                                                : std::numeric_limits<double>::infinity();
         };
         const auto nearest =
             [](std::vector<std::pair<double, std::size_t>> &ranked, std::size_t count, std::vector<char> &chosen)
@@ -456,12 +459,12 @@ namespace fleet
             const auto i = static_cast<std::size_t>(robots[q].id);
             concerned[q] = !settled_[i] || settledCell_[i] != robots[q].cell;
         }
-        for (const Task &t : open)
-            if (openBefore_.count(t.id) == 0)
+        for (std::size_t j = 0; j < open.size(); ++j)
+            if (openBefore_.count(open[j].id) == 0)
             {
                 std::vector<std::pair<double, std::size_t>> ranked;
                 for (const std::size_t q : free)
-                    ranked.emplace_back(arrival(t, robots[q]), q);
+                    ranked.emplace_back(arrival(j, robots[q]), q);
                 nearest(ranked, k, concerned);
             }
         for (const Task &t : open)
@@ -482,7 +485,7 @@ namespace fleet
         {
             std::vector<std::pair<double, std::size_t>> ranked;
             for (std::size_t j = 0; j < open.size(); ++j)
-                ranked.emplace_back(arrival(open[j], robots[q]), j);
+                ranked.emplace_back(arrival(j, robots[q]), j);
             nearest(ranked, k, taskChosen);
         }
         std::vector<char> robotChosen(robots.size(), 0);
@@ -491,7 +494,7 @@ namespace fleet
             {
                 std::vector<std::pair<double, std::size_t>> ranked;
                 for (std::size_t q = 0; q < robots.size(); ++q)
-                    ranked.emplace_back(arrival(open[j], robots[q]), q);
+                    ranked.emplace_back(arrival(j, robots[q]), q);
                 nearest(ranked, k, robotChosen);
             }
         std::vector<allocation::RobotStart> robotSubset;
