@@ -111,7 +111,13 @@ namespace fleet
             // Beams that hit nothing (in prediction or in the reading) or are too close carry no usable range.
             if (!hit.hit || hit.inside || !(reading < caster_->maxRange()))
                 return false;
-            if (hit.range < params_.minRange || reading < params_.minRange)
+            // A prediction too close is dropped in both modes. A reading too close is dropped only in paper
+            // mode: dropping readings by their value censors the beams that see a wall near the robot (at 0.4
+            // cells with sigma_hit 0.2, a third of them) and the survivors read long, so the belief drifts away
+            // from the wall while the robot drives towards it.
+            if (hit.range < params_.minRange)
+                return false;
+            if (params_.mode == LidarFusionMode::Paper && reading < params_.minRange)
                 return false;
             if (std::abs(nd) < 1e-9)
                 return false;

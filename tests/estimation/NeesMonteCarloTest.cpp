@@ -4,7 +4,7 @@
 // commanded to stand still). The averaged NEES of a consistent 3-D filter lies in [2.360, 3.716] (95 %) at a
 // step; GPS-only and gated must hold that on at least 90 % of the steps after a warm-up. The paper mode is
 // reported, not asserted. A standing robot whose nearest walls lie just inside the LiDAR range must stay
-// consistent too (gated).
+// consistent too (gated), and so must one standing close to a shelf, in the coordinate normal to it.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -60,6 +60,23 @@ namespace
         return walledRoom(30);
     }
 
+    /** walledRoom(24) with a shelf in column 12 (rows 3 .. 20), open on its left as beside a two-cell aisle. */
+    fleet::OccupancyGrid shelf()
+    {
+        fleet::OccupancyGrid g = walledRoom(24);
+        for (int y = 3; y <= 20; ++y)
+            g.setBlocked(12, y, true);
+        return g;
+    }
+
+    /** Where the robot is: driving the loop through room(), standing in emptyRoom() or standing beside shelf(). */
+    enum class Scene
+    {
+        Loop,
+        FarWalls,
+        NearWall
+    };
+
     /** The paper's proportional controller towards the next corner of the loop, from the belief mean. */
     struct LoopController
     {
@@ -87,25 +104,32 @@ namespace
         double positionRmse{0.0};
         double belowBand{0.0};
         double aboveBand{0.0};
+        double meanNeesX{0.0};  // NEES of the x coordinate alone (1 when consistent), averaged the same way
     };
 
-    /** \e still: the robot stands at (12.8, 12.8) in emptyRoom() for the whole run (commanded (0, 0)), instead
-        of driving the loop through room(). */
-    Consistency monteCarlo(EstimationMode mode, bool still = false)
+    /** Scene::FarWalls: the robot stands at (12.8, 12.8) in emptyRoom() for the whole run (commanded (0, 0));
+        Scene::NearWall: it stands beside shelf() at (12 - wallDistance, 12, pi/2), facing along the shelf on its
+        right. */
+    Consistency monteCarlo(EstimationMode mode, Scene scene = Scene::Loop, double wallDistance = 0.5)
     {
-        const fleet::OccupancyGrid grid = still ? emptyRoom() : room();
+        const bool still = scene != Scene::Loop;
+        const fleet::OccupancyGrid grid = scene == Scene::Loop       ? room()
+                                          : scene == Scene::FarWalls ? emptyRoom()
+                                                                     : shelf();
         EstimationConfig config;
         config.mode = mode;
         const fleet::ActuationNoise noise{0.03, 0.03};
         const fleet::LocalizerFactory factory = makeLocalizerFactory(config, grid, noise);
         const Eigen::Matrix3d L = config.initialCovariance.llt().matrixL();
         std::vector<double> neesSum(kSteps, 0.0);
-        double squaredError = 0.0;
+        double squaredError = 0.0, neesX = 0.0;
         for (int run = 0; run < kRuns; ++run)
         {
             std::mt19937_64 actuation = fleet::makeRng(static_cast<std::uint64_t>(run), fleet::RandomStream::Actuation);
             std::mt19937_64 sensors = fleet::makeRng(static_cast<std::uint64_t>(run), fleet::RandomStream::Sensors);
-            const fleet::Pose start = still ? fleet::Pose{12.8, 12.8, 0.3} : fleet::Pose{6.5, 6.5, 0.0};
+            const fleet::Pose start = scene == Scene::Loop       ? fleet::Pose{6.5, 6.5, 0.0}
+                                      : scene == Scene::FarWalls ? fleet::Pose{12.8, 12.8, 0.3}
+                                                                 : fleet::Pose{12.0 - wallDistance, 12.0, M_PI / 2};
             // The truth starts at a draw from the filter's prior N(start, P0).
             const Eigen::Vector3d e0 =
                 L * Eigen::Vector3d(fleet::gaussian(actuation, 1.0), fleet::gaussian(actuation, 1.0),
@@ -129,7 +153,10 @@ namespace
                 const fleet::Belief b = localizer->belief();
                 neesSum[static_cast<std::size_t>(step)] += nees(b, truth);
                 if (step >= kWarmUp)
+                {
                     squaredError += std::pow(truth.x - b.mean.x(), 2) + std::pow(truth.y - b.mean.y(), 2);
+                    neesX += std::pow(truth.x - b.mean.x(), 2) / b.covariance(0, 0);
+                }
             }
         }
         Consistency c;
@@ -143,11 +170,15 @@ namespace
             c.aboveBand += avg > kBandHigh ? 1.0 / counted : 0.0;
         }
         c.positionRmse = std::sqrt(squaredError / (static_cast<double>(kRuns) * counted));
+        c.meanNeesX = neesX / (static_cast<double>(kRuns) * counted);
         std::printf(
             "NEES %-6s%s: %.1f %% of steps in [2.360, 3.716] (%.1f %% below, %.1f %% above), mean %.3f, "
-            "position RMSE %.3f cells\n",
-            modeName(mode).c_str(), still ? " (standing)" : "", 100 * c.inBand, 100 * c.belowBand, 100 * c.aboveBand,
-            c.meanNees, c.positionRmse);
+            "x alone %.3f, position RMSE %.3f cells\n",
+            modeName(mode).c_str(),
+            scene == Scene::Loop       ? ""
+            : scene == Scene::FarWalls ? " (standing)"
+                                       : " (shelf)",
+            100 * c.inBand, 100 * c.belowBand, 100 * c.aboveBand, c.meanNees, c.meanNeesX, c.positionRmse);
         return c;
     }
 }  // namespace
@@ -179,6 +210,19 @@ TEST(NeesMonteCarlo, GatedFilterStaysConsistentStandingWithWallsNearMaxRange)
 {
     // Two walls 11.8 cells away: readings of N(11.8, 0.2^2) cut off at 12 average 0.058 short, and at rest the
     // same beams are fused scan after scan, so a filter that used them would converge onto that bias.
-    const Consistency c = monteCarlo(EstimationMode::Gated, true);
+    const Consistency c = monteCarlo(EstimationMode::Gated, Scene::FarWalls);
     EXPECT_GE(c.inBand, 0.90);
+}
+
+TEST(NeesMonteCarlo, GatedFilterStaysConsistentAcrossAShelfItStandsClose)
+{
+    // A disc of radius 0.4 at 0.42 or 0.38 cells from a shelf (a robot about to touch it): the beams towards the
+    // shelf read N(0.42, 0.2^2), a quarter of them below min_range (0.3). A filter that dropped those readings
+    // would fuse the others, which read long, and be overconfident across the shelf exactly where it matters
+    // (x alone 1.58 and 2.49 on these runs). At the cell centre for comparison.
+    for (const double distance : {0.5, 0.42, 0.38})
+    {
+        const Consistency c = monteCarlo(EstimationMode::Gated, Scene::NearWall, distance);
+        EXPECT_LT(c.meanNeesX, 1.3) << "at " << distance << " cells from the shelf";
+    }
 }
