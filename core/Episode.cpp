@@ -347,7 +347,8 @@ namespace fleet
                 checkDeviation(r, belief);
                 const Vec2 speedTarget =
                     sc_.controller.straightRunSpeed ? wps[straightRunEnd(r)] : wps[r.view.waypoint];
-                return steerTowards(belief, wps[r.view.waypoint], speedTarget, sc_.controller, sc_.limits);
+                const Vec2 aim = lineAim(r.segmentStart, wps[r.view.waypoint], belief, sc_.controller.lineLookahead);
+                return steerTowards(belief, aim, speedTarget, sc_.controller, sc_.limits);
             }
 
             /** A robot held at the gate of its first waypoint may be anywhere in its start cell (a new plan

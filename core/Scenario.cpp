@@ -297,7 +297,7 @@ namespace fleet
                 return;
             f.onlyKeys(c, "controller",
                        {"k_v", "k_omega", "waypoint_tolerance", "arrival_tolerance", "heading_scaling", "heading_gate",
-                        "straight_run_speed"});
+                        "straight_run_speed", "line_lookahead"});
             g.kV = f.number(c, "k_v", "controller.k_v", g.kV, 0.0, 1e3, true);
             g.kOmega = f.number(c, "k_omega", "controller.k_omega", g.kOmega, 0.0, 1e3, true);
             g.waypointTolerance = length(f, c, "waypoint_tolerance", "controller.waypoint_tolerance",
@@ -308,6 +308,8 @@ namespace fleet
             g.headingGate = f.number(c, "heading_gate", "controller.heading_gate", g.headingGate, 0.0, M_PI, true);
             g.straightRunSpeed =
                 f.boolean(c, "straight_run_speed", "controller.straight_run_speed", g.straightRunSpeed);
+            g.lineLookahead = length(f, c, "line_lookahead", "controller.line_lookahead", g.lineLookahead, 0.0, 10.0, u,
+                                     false, false);
         }
 
         void readNoise(const YamlFields &f, const YAML::Node &n, ActuationNoise &a, ScenarioUnits &u)

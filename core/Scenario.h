@@ -46,6 +46,11 @@ namespace fleet
         bool headingScaling{true};      ///< v *= max(0, cos alpha): no driving away while turning (false = paper)
         double headingGate{0.1};        ///< |alpha| above this (rad): turn in place, v = 0 (pi = never, the paper)
         bool straightRunSpeed{true};    ///< v from the distance to the end of the straight run, not the next cell
+        /** \brief Steer at the point this far (cells) ahead on the line from the previous waypoint to the next
+            one, not at the waypoint itself, until the waypoint is that close: a robot that left a turn off its
+            new line returns to the line within about this distance instead of closing the offset only at the
+            waypoint (0 = steer at the waypoint, the paper). */
+        double lineLookahead{0.5};
     };
 
     /** \brief Actuation noise: the executed control is (v + N(0, sigma_v^2), omega + N(0, sigma_omega^2)). */

@@ -28,6 +28,19 @@ namespace fleet
         return saturate({v, gains.kOmega * alpha}, limits);
     }
 
+    Vec2 lineAim(const Vec2 &from, const Vec2 &to, const Pose &pose, double lookahead)
+    {
+        const double dx = to.x - from.x, dy = to.y - from.y;
+        const double length = std::hypot(dx, dy);
+        if (lookahead <= 0.0 || length <= 0.0)
+            return to;
+        const double ux = dx / length, uy = dy / length;
+        const double along = std::max(0.0, (pose.x - from.x) * ux + (pose.y - from.y) * uy) + lookahead;
+        if (along >= length)
+            return to;
+        return {from.x + along * ux, from.y + along * uy};
+    }
+
     double positionStd(const Eigen::Matrix3d &covariance)
     {
         const double a = covariance(0, 0), b = covariance(0, 1), d = covariance(1, 1);

@@ -28,6 +28,12 @@ namespace fleet
         return steerTowards(pose, waypoint, waypoint, gains, limits);
     }
 
+    /** \brief The point the controller steers at on the segment from \e from to \e to (the previous waypoint and the
+        next): \e lookahead ahead of the projection of \e pose onto the segment's line, or \e to itself once that
+        point would lie beyond it (and always with \e lookahead 0 or a segment of no length). A robot off the line
+        heads back to it at the angle atan(offset / lookahead). */
+    Vec2 lineAim(const Vec2 &from, const Vec2 &to, const Pose &pose, double lookahead);
+
     /** \brief Above this standard deviation (cells) of its belief's position, in any direction, a robot does not
         translate: in a one-cell aisle the disc of radius 0.4 clears the shelves by 0.1 on either side, and a robot
         steering by a belief that uncertain (a GPS fix that widened the filter) drives into the shelves beside it or

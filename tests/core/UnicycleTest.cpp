@@ -1,6 +1,7 @@
 // The unicycle model and the proportional controller of §III-F, against analytic cases.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/Unicycle.h"
@@ -67,6 +68,49 @@ TEST(Controller, ReachesAWaypointBehindIt)
         // Lower bound: distance / v_max, plus the time to turn through at most pi at omega_max.
         EXPECT_GE(steps * 0.05, (std::hypot(4.0, 1.5) - 0.05) / lim.vMax);
     }
+}
+
+TEST(Controller, LineAimLiesAheadOnTheSegmentUntilTheWaypointIsNear)
+{
+    const fleet::Vec2 a{1.0, 1.0}, b{1.0, 3.0};
+    // Off the line by 0.1 at a quarter of the way: the aim is 0.5 further along the line itself.
+    const fleet::Vec2 aim = fleet::lineAim(a, b, {1.1, 1.5, 0.0}, 0.5);
+    EXPECT_NEAR(aim.x, 1.0, 1e-12);
+    EXPECT_NEAR(aim.y, 2.0, 1e-12);
+    // Behind the start the aim is measured from the start; within the lookahead of the end it is the end.
+    EXPECT_NEAR(fleet::lineAim(a, b, {0.9, 0.2, 0.0}, 0.5).y, 1.5, 1e-12);
+    const fleet::Vec2 end = fleet::lineAim(a, b, {1.05, 2.6, 0.0}, 0.5);
+    EXPECT_EQ(end.x, b.x);
+    EXPECT_EQ(end.y, b.y);
+    // Lookahead 0 (the paper) and a segment of no length: the waypoint itself.
+    EXPECT_EQ(fleet::lineAim(a, b, {1.1, 1.5, 0.0}, 0.0).y, b.y);
+    EXPECT_EQ(fleet::lineAim(b, b, {1.1, 1.5, 0.0}, 0.5).y, b.y);
+}
+
+TEST(Controller, LineTrackingClosesAnOffsetBeforeMidSegment)
+{
+    // A robot that stopped 0.1 short of a corner (the waypoint tolerance) turns in place and drives one cell
+    // along +y, starting 0.1 off its new line. Steering at the waypoint, a quarter of the offset is left at
+    // mid-segment, where a shelf corner beside the line is passed; steering at the line 0.5 ahead, almost none.
+    const auto offsetAtMidSegment = [](double lookahead)
+    {
+        fleet::ControllerGains g;
+        g.lineLookahead = lookahead;
+        fleet::RobotLimits lim;
+        const fleet::Vec2 a{0.5, 0.5}, b{0.5, 1.5};
+        fleet::Pose p{0.4, 0.5, 0.0};  // arrived along +x, 0.1 short of the corner
+        double worst = 0.0;
+        for (int step = 0; step < 400 && p.y < 1.0; ++step)
+        {
+            p = fleet::integrate(p, fleet::steerTowards(p, fleet::lineAim(a, b, p, g.lineLookahead), b, g, lim), 0.1);
+            worst = std::max(worst, std::abs(p.x - 0.5));
+            EXPECT_LE(worst, 0.1 + 1e-9);
+        }
+        EXPECT_GE(p.y, 1.0);
+        return std::abs(p.x - 0.5);
+    };
+    EXPECT_GT(offsetAtMidSegment(0.0), 0.02);
+    EXPECT_LT(offsetAtMidSegment(0.5), 0.01);
 }
 
 namespace
