@@ -1,4 +1,4 @@
-# A League of Robot Runners style problem on the MovingAI warehouse-20-40-10-2-2 (data/lorr: 1000 agents, 5000
+# A League of Robot Runners style problem on the MovingAI warehouse-20-40-10-2-2 (data/lorr: 1000 agents, 20000
 # tasks in the LoRR file formats): the first 200 agents as robots, tasks revealed in file order, numTasksReveal x
 # robots at a time, for 10 simulated minutes. The files give no windows or values: durations, utilities and
 # success probabilities come from the ranges below. Noise and the gated EKF as in the default scenario; the
