@@ -315,7 +315,7 @@ namespace fleet
                 if (r.view.activity == RobotActivity::Idle)
                     return {};
                 // An uncertain belief: keep still (waypoints count as reached only when it is trusted again).
-                if (positionStd(r.view.belief.covariance) > kMaxSteeringStd)
+                if (!steadyEnough(r, belief))
                     r.settledAt = t + kSteeringSettleTime;
                 if (t < r.settledAt)
                     return {};
@@ -349,6 +349,46 @@ namespace fleet
                     sc_.controller.straightRunSpeed ? wps[straightRunEnd(r)] : wps[r.view.waypoint];
                 const Vec2 aim = lineAim(r.segmentStart, wps[r.view.waypoint], belief, sc_.controller.lineLookahead);
                 return steerTowards(belief, aim, speedTarget, sc_.controller, sc_.limits);
+            }
+
+            /** May the robot translate by its belief? Not while its position's standard deviation exceeds
+                kMaxSteeringStd in some direction, nor, where a shelf (or the map's edge) is beside the segment it
+                drives (at the cell it set off from or the cell it heads for), while the standard deviation across
+                the segment exceeds the clearance to that shelf over kClearanceSigmas. */
+            bool steadyEnough(const RobotState &r, const Pose &belief) const
+            {
+                const Eigen::Matrix3d &P = r.view.belief.covariance;
+                if (positionStd(P) > kMaxSteeringStd)
+                    return false;
+                const auto &wps = r.plan.waypoints;
+                if (r.view.waypoint >= wps.size())
+                    return true;
+                const Vec2 to = wps[r.view.waypoint];
+                double ux = to.x - r.segmentStart.x, uy = to.y - r.segmentStart.y;
+                if (std::hypot(ux, uy) < 1e-9)
+                {
+                    ux = std::cos(belief.theta);
+                    uy = std::sin(belief.theta);
+                }
+                // The side cells of a move along the grid axis nearest to the segment's direction.
+                const bool alongX = std::abs(ux) >= std::abs(uy);
+                const auto besideShelf = [&](const Vec2 &p)
+                {
+                    const Cell c = cellOf(p);
+                    for (const int side : {-1, 1})
+                    {
+                        const int x = alongX ? c.x : c.x + side, y = alongX ? c.y + side : c.y;
+                        if (!world_.grid.inBounds(x, y) || world_.grid.blocked(x, y))
+                            return true;
+                    }
+                    return false;
+                };
+                if (!besideShelf(r.segmentStart) && !besideShelf(to))
+                    return true;
+                const double length = std::hypot(ux, uy);
+                const Eigen::Vector2d across(-uy / length, ux / length);
+                const double lateral = std::sqrt(std::max(0.0, across.dot(P.topLeftCorner<2, 2>() * across)));
+                return lateral <= std::max(kMinSteeringStd, (0.5 - sc_.limits.radius) / kClearanceSigmas);
             }
 
             /** A robot held at the gate of its first waypoint may be anywhere in its start cell (a new plan

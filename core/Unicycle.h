@@ -39,6 +39,16 @@ namespace fleet
         steering by a belief that uncertain (a GPS fix that widened the filter) drives into the shelves beside it or
         past the corner ahead of it. */
     constexpr double kMaxSteeringStd = 0.15;
+    /** \brief Beside a shelf the limit is tighter across the robot's way: a robot does not translate while the
+        standard deviation of its belief across the segment it drives exceeds the clearance between its body on the
+        centre line and the shelf beside the segment (0.5 - radius) divided by kClearanceSigmas, so that, tracking
+        the centre line by its belief, it keeps off the shelf unless the belief is that many standard deviations
+        off (0.1 / 3 = 0.033 with the default radius 0.4). Along the way, and in open floor where GPS alone
+        localizes and standard deviations of 0.1 are common, kMaxSteeringStd still applies. */
+    constexpr double kClearanceSigmas = 3.0;
+    /** \brief The tighter limit is never below this (cells): a robot of a radius that leaves almost no clearance
+        would otherwise wait for a belief no filter reaches (standing beside a shelf, beliefs settle at 0.01-0.02). */
+    constexpr double kMinSteeringStd = 0.02;
     /** \brief Seconds a robot keeps still after its belief was last too uncertain to steer by (the filter settles
         over several GPS fixes and scans before the belief is trusted again). */
     constexpr double kSteeringSettleTime = 1.0;

@@ -1,6 +1,10 @@
 // The episode loop's rules and metrics on a hand-built episode whose figures are computed by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
 #include "core/Episode.h"
 
 namespace
@@ -123,6 +127,79 @@ TEST(Episode, FailedSuccessDrawCountsAsFailureNotCompletion)
     EXPECT_EQ(r.metrics.tasksFailed, 1);
     EXPECT_EQ(r.taskStatus[0], fleet::TaskStatus::Failed);
     EXPECT_DOUBLE_EQ(r.metrics.utilityPerStep, 0.0);
+}
+
+namespace
+{
+    /** The true pose with position standard deviations along x and y that start at \e sdX0 and \e sdY0 and
+        narrow by \e rate per step (a filter settling after its start). */
+    class NarrowingLocalizer : public fleet::Localizer
+    {
+    public:
+        NarrowingLocalizer(const fleet::Pose &start, double sdX0, double sdY0, double rate)
+            : sdX_(sdX0), sdY_(sdY0), rate_(rate)
+        {
+            set(start);
+        }
+        void step(int, const fleet::Pose &truePose, const fleet::Control &, double, std::mt19937_64 &) override
+        {
+            sdX_ = std::max(0.0, sdX_ - rate_);
+            sdY_ = std::max(0.0, sdY_ - rate_);
+            set(truePose);
+        }
+        fleet::Belief belief() const override
+        {
+            return belief_;
+        }
+
+    private:
+        void set(const fleet::Pose &p)
+        {
+            belief_.mean = {p.x, p.y, p.theta};
+            belief_.covariance = Eigen::Vector3d(sdX_ * sdX_, sdY_ * sdY_, 0.0).asDiagonal();
+        }
+        double sdX_, sdY_, rate_;
+        fleet::Belief belief_;
+    };
+
+    /** The first step at which robot 0 (driving along +x) has left its start, with its belief narrowing by
+        0.001 a step from the standard deviations \e sdX0 (along its way) and \e sdY0 (across it). */
+    int firstMove(const fleet::World &w, double sdX0, double sdY0)
+    {
+        ScriptedCoordinator c;
+        fleet::EpisodeOptions options;
+        options.record = true;
+        options.localizer = [=](int, const fleet::Pose &start)
+        { return std::make_unique<NarrowingLocalizer>(start, sdX0, sdY0, 0.001); };
+        const auto r = fleet::runEpisode(w, c, options);
+        const auto &path = r.trajectories[0];
+        for (std::size_t k = 0; k < path.size(); ++k)
+            if (std::hypot(path[k].x - w.starts[0].x, path[k].y - w.starts[0].y) > 1e-9)
+                return static_cast<int>(k);
+        return -1;
+    }
+}  // namespace
+
+TEST(Episode, BesideWallsARobotWaitsForABeliefNarrowEnoughForItsClearance)
+{
+    // The corridor leaves a disc of radius 0.3 a clearance of 0.5 - 0.3 = 0.2 cells to the walls: the robot may
+    // translate once its standard deviation across the corridor is at most 0.2 / 3 = 0.0667 (after 34 steps), then
+    // 1 s (10 steps) of settling. Without walls the 0.1 it starts with is under 0.15: it sets off at once.
+    const fleet::World walled = corridor();
+    const int walledMove = firstMove(walled, 0.1, 0.1);
+    EXPECT_GE(walledMove, 34 + 10);
+    EXPECT_LE(walledMove, 34 + 10 + 3);
+    // Uncertain along the corridor only (0.1 < 0.15): it sets off at once.
+    const int alongMove = firstMove(walled, 0.1, 0.02);
+    EXPECT_GE(alongMove, 0);
+    EXPECT_LE(alongMove, 3);
+    fleet::World open = corridor();  // without its walls: the map's edge is 1.5 cells from the centre line
+    open.grid = fleet::OccupancyGrid(10, 3);
+    open.planning = open.grid;
+    open.travel = std::make_unique<fleet::TravelTimes>(open.planning, 1.0);
+    const int openMove = firstMove(open, 0.1, 0.1);
+    EXPECT_GE(openMove, 0);
+    EXPECT_LE(openMove, 3);
 }
 
 TEST(Episode, ObstacleHitRevertsThePose)
