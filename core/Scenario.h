@@ -50,7 +50,7 @@ namespace fleet
             one, not at the waypoint itself, until the waypoint is that close: a robot that left a turn off its
             new line returns to the line within about this distance instead of closing the offset only at the
             waypoint (0 = steer at the waypoint, the paper). */
-        double lineLookahead{0.5};
+        double lineLookahead{0.75};
     };
 
     /** \brief Actuation noise: the executed control is (v + N(0, sigma_v^2), omega + N(0, sigma_omega^2)). */

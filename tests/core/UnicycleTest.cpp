@@ -91,7 +91,8 @@ TEST(Controller, LineTrackingClosesAnOffsetBeforeMidSegment)
 {
     // A robot that stopped 0.1 short of a corner (the waypoint tolerance) turns in place and drives one cell
     // along +y, starting 0.1 off its new line. Steering at the waypoint, a quarter of the offset is left at
-    // mid-segment, where a shelf corner beside the line is passed; steering at the line 0.5 ahead, almost none.
+    // mid-segment, where a shelf corner beside the line is passed; steering at the line 0.75 ahead (the default),
+    // less than a sixth; 0.5 ahead, almost none.
     const auto offsetAtMidSegment = [](double lookahead)
     {
         fleet::ControllerGains g;
@@ -110,6 +111,7 @@ TEST(Controller, LineTrackingClosesAnOffsetBeforeMidSegment)
         return std::abs(p.x - 0.5);
     };
     EXPECT_GT(offsetAtMidSegment(0.0), 0.02);
+    EXPECT_LT(offsetAtMidSegment(fleet::ControllerGains{}.lineLookahead), 0.0167);
     EXPECT_LT(offsetAtMidSegment(0.5), 0.01);
 }
 
