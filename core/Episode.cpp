@@ -608,7 +608,9 @@ namespace fleet
 
             /** The separation guard on the belief means (separationAllows against every robot near enough to
                 matter): a translation that would bring robot i's mean within delta_min plus kSeparationSigmas
-                standard deviations of a neighbour's is held (the rotation is kept), and the robot waits until the
+                standard deviations of a neighbour's is held, and the robot stands still (no rotation either: a robot
+                commanded to turn draws the actuation noise of a moving one, whose translation noise would carry a
+                held robot towards its neighbour, step after step), and waits until the
                 beliefs have narrowed or the neighbour has moved on. Counted in separation_holds. Only for a coordinator
                 that guardsSeparation(). */
             Control guardSeparation(int i, const Control &u)
@@ -635,7 +637,7 @@ namespace fleet
                     if (!separationAllows(mine, next, other, sc_.limits.deltaMin, kSeparationSigmas))
                     {
                         ++result_.metrics.separationHolds;
-                        return {0.0, u.omega};
+                        return {};
                     }
                 }
                 return u;
