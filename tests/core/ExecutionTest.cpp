@@ -157,12 +157,12 @@ TEST(Execution, RobotPressedIntoAnObstacleCornerBacksOffAndArrives)
 
 namespace
 {
-    /** Robot 1 drives along row 1 from (1.5, 1.5) to (7.5, 1.5) with the separation guard; robot 0 has no plan. */
+    /** Robot 1 drives along row 2 from (1.5, 2.5) to (7.5, 2.5) with the separation guard; robot 0 has no plan. */
     OneRoute passParked()
     {
         std::vector<fleet::Vec2> route;
         for (int x = 2; x <= 7; ++x)
-            route.push_back({x + 0.5, 1.5});
+            route.push_back({x + 0.5, 2.5});
         return OneRoute(route, 0.0, 1, true);
     }
 
@@ -193,23 +193,25 @@ namespace
         double sigma_{0.12};
     };
 
-    /** Robot 1 in row 1 of a 12 x 4 room with free rows 1 and 2, robot 0 in cell (4, 2) (\e parked) or (10, 2). */
+    /** Robot 1 in row 2 of a 12 x 5 room with free rows 1 to 3 (no wall beside its way, so the rule that keeps a
+        robot still beside a shelf while its belief is wide across its way does not apply), robot 0 in cell (4, 3)
+        (\e parked) or (10, 3). */
     fleet::World passingWorld(bool parked)
     {
-        fleet::OccupancyGrid g(12, 4);
+        fleet::OccupancyGrid g(12, 5);
         for (int x = 0; x < 12; ++x)
         {
             g.setBlocked(x, 0, true);
-            g.setBlocked(x, 3, true);
+            g.setBlocked(x, 4, true);
         }
-        for (int y = 0; y < 4; ++y)
+        for (int y = 0; y < 5; ++y)
         {
             g.setBlocked(0, y, true);
             g.setBlocked(11, y, true);
         }
-        fleet::World w = world(g, {1.5, 1.5, 0.0}, {7, 1});
+        fleet::World w = world(g, {1.5, 2.5, 0.0}, {7, 2});
         // Without a neighbour on the way, robot 0 waits in the far corner instead, out of reach.
-        w.starts = {parked ? fleet::Pose{4.5, 2.5, 0.0} : fleet::Pose{10.5, 2.5, 0.0}, {1.5, 1.5, 0.0}};
+        w.starts = {parked ? fleet::Pose{4.5, 3.5, 0.0} : fleet::Pose{10.5, 3.5, 0.0}, {1.5, 2.5, 0.0}};
         return w;
     }
 }  // namespace
@@ -231,19 +233,19 @@ TEST(Execution, RobotPassingAParkedNeighbourWithABiasedBeliefKeepsDeltaMin)
         return best;
     };
     options.record = true;
-    // The hazard: alone, the robot steers its belief along y = 1.5, so its body runs 2.5 x 0.12 = 0.3 to the
-    // +y side and passes (4.5, 2.5) at about 0.7 < delta_min = 0.8.
+    // The hazard: alone, the robot steers its belief along y = 2.5, so its body runs 2.5 x 0.12 = 0.3 to the
+    // +y side and passes (4.5, 3.5) at about 0.7 < delta_min = 0.8.
     OneRoute alone = passParked();
     const auto free = fleet::runEpisode(passingWorld(false), alone, options);
     ASSERT_EQ(free.metrics.tasksCompleted, 1);
-    EXPECT_LT(closestTo(free.trajectories[1], {4.5, 2.5}), 0.75);
+    EXPECT_LT(closestTo(free.trajectories[1], {4.5, 3.5}), 0.75);
     // With robot 0 parked there, the separation guard holds robot 1 until its belief has narrowed enough, and it
     // passes without a contact and still arrives.
     OneRoute beside = passParked();
     const auto r = fleet::runEpisode(passingWorld(true), beside, options);
     EXPECT_EQ(r.metrics.collisionEvents, 0);
     EXPECT_EQ(r.metrics.collisionSteps, 0);
-    EXPECT_GE(closestTo(r.trajectories[1], {4.5, 2.5}), 0.8);
+    EXPECT_GE(closestTo(r.trajectories[1], {4.5, 3.5}), 0.8);
     EXPECT_GT(r.metrics.separationHolds, 0);
     EXPECT_EQ(r.metrics.tasksCompleted, 1);
     EXPECT_EQ(r.metrics.obstacleHits, 0);
