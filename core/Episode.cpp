@@ -365,10 +365,12 @@ namespace fleet
                     return true;
                 const Vec2 to = wps[r.view.waypoint];
                 double ux = to.x - r.segmentStart.x, uy = to.y - r.segmentStart.y;
-                if (std::hypot(ux, uy) < 1e-9)
+                double length = std::hypot(ux, uy);
+                if (length < 1e-9)
                 {
                     ux = std::cos(belief.theta);
                     uy = std::sin(belief.theta);
+                    length = 1.0;
                 }
                 // The side cells of a move along the grid axis nearest to the segment's direction.
                 const bool alongX = std::abs(ux) >= std::abs(uy);
@@ -385,7 +387,6 @@ namespace fleet
                 };
                 if (!besideShelf(r.segmentStart) && !besideShelf(to))
                     return true;
-                const double length = std::hypot(ux, uy);
                 const Eigen::Vector2d across(-uy / length, ux / length);
                 const double lateral = std::sqrt(std::max(0.0, across.dot(P.topLeftCorner<2, 2>() * across)));
                 return lateral <= std::max(kMinSteeringStd, (0.5 - sc_.limits.radius) / kClearanceSigmas);
