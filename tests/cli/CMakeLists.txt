@@ -55,6 +55,11 @@ fleet_cli_case(mapf_bench_single_agent_planner 2 "--planner: GridAStar is a sing
     --agents 2 --planner GridAStar)
 fleet_cli_case(run_composed_policy 0 "\"policy\": \"cbba+ECBS:w=1.5\""
     run --allocator cbba --planner ECBS:w=1.5 --json -)
+# The shipped League of Robot Runners scenarios load their problem files and run (a few robots, a few steps).
+fleet_cli_case(run_lorr_warehouse 0 "\"scenario\": \"lifelong-lorr-warehouse-20-40-10-2-2\""
+    run data/scenarios/lifelong-lorr-warehouse.yaml --policy scoba-cbs --robots 10 --steps 30 --json -)
+fleet_cli_case(run_lorr_warehouse_dense 0 "\"scenario\": \"lifelong-lorr-warehouse-10-20-10-2-1\""
+    run data/scenarios/lifelong-lorr-warehouse-dense.yaml --policy scoba-cbs --robots 10 --steps 30 --json -)
 fleet_cli_case(allocate_with_parameters 0 "\"max_iterations\": 7"
     allocate data/allocation/example.yaml --solver cbba:max_iterations=7 --json -)
 
