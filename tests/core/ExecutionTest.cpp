@@ -250,3 +250,60 @@ TEST(Execution, RobotPassingAParkedNeighbourWithABiasedBeliefKeepsDeltaMin)
     EXPECT_EQ(r.metrics.tasksCompleted, 1);
     EXPECT_EQ(r.metrics.obstacleHits, 0);
 }
+
+namespace
+{
+    /** The true pose with a position standard deviation that never narrows: a robot the separation guard holds
+        beside a neighbour stays held. */
+    class WideLocalizer : public fleet::Localizer
+    {
+    public:
+        explicit WideLocalizer(const fleet::Pose &start)
+        {
+            set(start);
+        }
+        void step(int, const fleet::Pose &truePose, const fleet::Control &, double, std::mt19937_64 &) override
+        {
+            set(truePose);
+        }
+        fleet::Belief belief() const override
+        {
+            return belief_;
+        }
+
+    private:
+        void set(const fleet::Pose &p)
+        {
+            belief_.mean = {p.x, p.y, p.theta};
+            belief_.covariance = Eigen::Vector3d(0.01, 0.01, 1e-6).asDiagonal();
+        }
+        fleet::Belief belief_;
+    };
+}  // namespace
+
+TEST(Execution, ARobotHeldBesideANeighbourDoesNotCreepTowardsIt)
+{
+    // Robot 1's belief is 0.1 wide for good, so the guard holds it once a step would bring it within
+    // delta_min + 4 x 0.1 = 1.2 of robot 0 (parked at (4.5, 3.5), a row beside its way), and it waits there to the
+    // end. With actuation noise of 0.3 cells/s, a held robot that still turned on the spot drew that noise on its
+    // speed too and walked towards its neighbour; standing still, it keeps the 1.2.
+    fleet::World w = passingWorld(true);
+    w.scenario.noise = {0.3, 0.03};
+    w.scenario.maxSteps = 600;
+    fleet::EpisodeOptions options;
+    options.record = true;
+    options.localizer = [](int robot, const fleet::Pose &start) -> std::unique_ptr<fleet::Localizer>
+    {
+        if (robot == 1)
+            return std::make_unique<WideLocalizer>(start);
+        return std::make_unique<fleet::TruthLocalizer>(start);
+    };
+    OneRoute c = passParked();
+    const auto r = fleet::runEpisode(w, c, options);
+    EXPECT_GT(r.metrics.separationHolds, 300);
+    EXPECT_EQ(r.metrics.collisionEvents, 0);
+    double closest = 1e9;
+    for (const fleet::Pose &q : r.trajectories[1])
+        closest = std::min(closest, std::hypot(q.x - 4.5, q.y - 3.5));
+    EXPECT_GE(closest, 1.1);
+}
