@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/Episode.h"
+#include "tests/support/NarrowingLocalizer.h"
 
 namespace
 {
@@ -131,37 +132,6 @@ TEST(Episode, FailedSuccessDrawCountsAsFailureNotCompletion)
 
 namespace
 {
-    /** The true pose with position standard deviations along x and y that start at \e sdX0 and \e sdY0 and
-        narrow by \e rate per step (a filter settling after its start). */
-    class NarrowingLocalizer : public fleet::Localizer
-    {
-    public:
-        NarrowingLocalizer(const fleet::Pose &start, double sdX0, double sdY0, double rate)
-            : sdX_(sdX0), sdY_(sdY0), rate_(rate)
-        {
-            set(start);
-        }
-        void step(int, const fleet::Pose &truePose, const fleet::Control &, double, std::mt19937_64 &) override
-        {
-            sdX_ = std::max(0.0, sdX_ - rate_);
-            sdY_ = std::max(0.0, sdY_ - rate_);
-            set(truePose);
-        }
-        fleet::Belief belief() const override
-        {
-            return belief_;
-        }
-
-    private:
-        void set(const fleet::Pose &p)
-        {
-            belief_.mean = {p.x, p.y, p.theta};
-            belief_.covariance = Eigen::Vector3d(sdX_ * sdX_, sdY_ * sdY_, 0.0).asDiagonal();
-        }
-        double sdX_, sdY_, rate_;
-        fleet::Belief belief_;
-    };
-
     /** The first step at which robot 0 (driving along +x) has left its start, with its belief narrowing by
         0.001 a step from the standard deviations \e sdX0 (along its way) and \e sdY0 (across it). */
     int firstMove(const fleet::World &w, double sdX0, double sdY0)
@@ -170,7 +140,7 @@ namespace
         fleet::EpisodeOptions options;
         options.record = true;
         options.localizer = [=](int, const fleet::Pose &start)
-        { return std::make_unique<NarrowingLocalizer>(start, sdX0, sdY0, 0.001); };
+        { return std::make_unique<fleet::test::NarrowingLocalizer>(start, sdX0, sdY0, 0.001); };
         const auto r = fleet::runEpisode(w, c, options);
         const auto &path = r.trajectories[0];
         for (std::size_t k = 0; k < path.size(); ++k)

@@ -7,6 +7,7 @@
 
 #include "core/Episode.h"
 #include "core/Unicycle.h"
+#include "tests/support/NarrowingLocalizer.h"
 
 namespace
 {
@@ -251,36 +252,6 @@ TEST(Execution, RobotPassingAParkedNeighbourWithABiasedBeliefKeepsDeltaMin)
     EXPECT_EQ(r.metrics.obstacleHits, 0);
 }
 
-namespace
-{
-    /** The true pose with a position standard deviation that never narrows: a robot the separation guard holds
-        beside a neighbour stays held. */
-    class WideLocalizer : public fleet::Localizer
-    {
-    public:
-        explicit WideLocalizer(const fleet::Pose &start)
-        {
-            set(start);
-        }
-        void step(int, const fleet::Pose &truePose, const fleet::Control &, double, std::mt19937_64 &) override
-        {
-            set(truePose);
-        }
-        fleet::Belief belief() const override
-        {
-            return belief_;
-        }
-
-    private:
-        void set(const fleet::Pose &p)
-        {
-            belief_.mean = {p.x, p.y, p.theta};
-            belief_.covariance = Eigen::Vector3d(0.01, 0.01, 1e-6).asDiagonal();
-        }
-        fleet::Belief belief_;
-    };
-}  // namespace
-
 TEST(Execution, ARobotHeldBesideANeighbourDoesNotCreepTowardsIt)
 {
     // Robot 1's belief is 0.1 wide for good, so the guard holds it once a step would bring it within
@@ -295,7 +266,7 @@ TEST(Execution, ARobotHeldBesideANeighbourDoesNotCreepTowardsIt)
     options.localizer = [](int robot, const fleet::Pose &start) -> std::unique_ptr<fleet::Localizer>
     {
         if (robot == 1)
-            return std::make_unique<WideLocalizer>(start);
+            return std::make_unique<fleet::test::NarrowingLocalizer>(start, 0.1, 0.1, 0.0);  // 0.1 wide for good
         return std::make_unique<fleet::TruthLocalizer>(start);
     };
     OneRoute c = passParked();
