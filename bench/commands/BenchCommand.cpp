@@ -385,7 +385,9 @@ namespace fleet
                 const std::vector<ScaleMeans> means = scaleMeans(names, runs, timing);
                 appendScaleRows(scale, robots, names, means, timing);
                 // The charts' lines by policy name (a policy may be left out at some counts: a gap there).
-                series.resize(scaleKeys(timing).size());
+                if (series.empty())
+                    for (const std::string &key : scaleKeys(timing))
+                        series.push_back({findMetric(key)->tableLabel, key, {}});
                 for (std::size_t p = 0; p < names.size(); ++p)
                 {
                     auto it = std::find(seriesPolicies.begin(), seriesPolicies.end(), names[p]);
@@ -394,8 +396,6 @@ namespace fleet
                         seriesPolicies.push_back(names[p]);
                     for (std::size_t k = 0; k < series.size(); ++k)
                     {
-                        series[k].key = scaleKeys(timing)[k];
-                        series[k].label = findMetric(scaleKeys(timing)[k])->tableLabel;
                         series[k].perPolicy.resize(seriesPolicies.size());
                         series[k].perPolicy[line].resize(countIndex, std::numeric_limits<double>::quiet_NaN());
                         series[k].perPolicy[line].push_back(means[p].means[k]);
