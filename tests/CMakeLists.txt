@@ -36,6 +36,11 @@ if(TARGET fleet AND Python3_Interpreter_FOUND)
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/trace_nees_episodes -P ${CMAKE_CURRENT_SOURCE_DIR}/estimation/TraceNees.cmake
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(estimation_trace_nees_checker estimation_trace_nees_episodes PROPERTIES TIMEOUT 600)
+    # Closest approaches from a trace (scripts/trace_clearance.py, sharing no code with the collision checks).
+    add_test(NAME trace_clearance_checker
+        COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/trace_clearance.py
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/trace_clearance_checker
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/estimation/TraceClearanceScript.cmake)
 elseif(TARGET fleet)
     message(WARNING "python3 not found: the trace NEES tests are not added (scripts/install-deps.sh installs it)")
 endif()
