@@ -74,6 +74,15 @@ namespace fleet
         AllocationProblem::AllocationProblem(std::vector<RobotStart> robots, std::vector<Task> tasks,
                                              std::vector<std::vector<double>> robotToTask,
                                              std::vector<std::vector<double>> taskToTask, TravelModel model, double now)
+            : AllocationProblem(std::move(robots), std::move(tasks), std::move(robotToTask), std::move(taskToTask),
+                                std::move(model), now, MetricCheck::Check)
+        {
+        }
+
+        AllocationProblem::AllocationProblem(std::vector<RobotStart> robots, std::vector<Task> tasks,
+                                             std::vector<std::vector<double>> robotToTask,
+                                             std::vector<std::vector<double>> taskToTask, TravelModel model, double now,
+                                             MetricCheck check)
             : model_(std::move(model)), now_(now)
         {
             robots_ = std::move(robots);
@@ -107,7 +116,7 @@ namespace fleet
             failureDuration_.resize(tasks_.size());
             for (std::size_t j = 0; j < tasks_.size(); ++j)
                 failureDuration_[j] = tasks_[j].duration;
-            analyseMetric();
+            analyseMetric(check);
         }
 
         void AllocationProblem::validate() const
@@ -162,7 +171,7 @@ namespace fleet
             checkRows(taskToTask_, "travel.task_to_task");
         }
 
-        void AllocationProblem::analyseMetric()
+        void AllocationProblem::analyseMetric(MetricCheck check)
         {
             const std::size_t m = tasks_.size();
             auto violates = [](double direct, double viaA, double viaB)
@@ -171,7 +180,7 @@ namespace fleet
                 return direct > via + 1e-9 * (1.0 + std::abs(via));
             };
             metric_ = true;
-            for (std::size_t b = 0; b < m && metric_; ++b)
+            for (std::size_t b = 0; b < m && metric_ && check == MetricCheck::Check; ++b)
                 for (std::size_t c = 0; c < m && metric_; ++c)
                 {
                     for (std::size_t a = 0; a < m && metric_; ++a)
@@ -210,7 +219,11 @@ namespace fleet
                     if (field.reachable(tasks[a].cell))
                         tt[a][j] = field.steps(tasks[a].cell) / speed;
             }
-            return AllocationProblem(robots, tasks, std::move(rt), std::move(tt), std::move(model), now);
+            // Shortest-path steps over one graph, at one speed: the triangle inequality holds by construction (up
+            // to the rounding the check tolerates), so the cubic check is skipped; it was most of a 1,000-robot
+            // event's allocation.
+            return AllocationProblem(robots, tasks, std::move(rt), std::move(tt), std::move(model), now,
+                                     MetricCheck::ByConstruction);
         }
 
         double AllocationProblem::robotStartTime(std::size_t i) const

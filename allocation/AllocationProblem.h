@@ -187,8 +187,18 @@ namespace fleet
             void setFailureDuration(std::size_t j, double seconds);
 
         private:
+            /** Whether the constructor checks the triangle inequality (O(tasks^2 (tasks + robots))), or the times
+                are shortest-path distances over one graph at one speed and obey it by construction. */
+            enum class MetricCheck
+            {
+                Check,
+                ByConstruction
+            };
+            AllocationProblem(std::vector<RobotStart> robots, std::vector<Task> tasks,
+                              std::vector<std::vector<double>> robotToTask, std::vector<std::vector<double>> taskToTask,
+                              TravelModel model, double now, MetricCheck check);
             void validate() const;
-            void analyseMetric();
+            void analyseMetric(MetricCheck check);
 
             std::vector<RobotStart> robots_;
             std::vector<Task> tasks_;

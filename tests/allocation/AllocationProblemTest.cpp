@@ -1,6 +1,9 @@
 // The problem type: validation, id order, metric detection, route evaluation, map travel times.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+
 #include "allocation/AllocationProblem.h"
 #include "allocation/RouteEvaluation.h"
 #include "core/Error.h"
@@ -101,4 +104,53 @@ TEST(AllocationProblem, TravelTimesFromTheMap)
     const auto p = AllocationProblem::fromTravelTimes({{1, {0, 0}, 0.0}}, {a}, travel);
     EXPECT_DOUBLE_EQ(p.robotToTask(0, 0), 8.0 / 2.0);  // down 2, across 4, up 2
     EXPECT_TRUE(p.metric());
+}
+
+TEST(AllocationProblem, MapTravelTimesPassTheTriangleCheckTheyAreSpared)
+{
+    // fromTravelTimes skips the cubic triangle-inequality check: shortest-path steps at one speed obey it by
+    // construction. The checked constructor, given the same matrices, must agree, on maps with walls and at a
+    // speed whose divisions round.
+    std::mt19937_64 rng(99);
+    for (int trial = 0; trial < 20; ++trial)
+    {
+        OccupancyGrid grid(9, 7);
+        std::vector<Cell> free;
+        for (int y = 0; y < 7; ++y)
+            for (int x = 0; x < 9; ++x)
+            {
+                grid.setBlocked(x, y, std::uniform_real_distribution<double>(0.0, 1.0)(rng) < 0.25);
+                if (!grid.blocked(x, y))
+                    free.push_back({x, y});
+            }
+        if (free.size() < 12)
+            continue;
+        std::shuffle(free.begin(), free.end(), rng);
+        TravelTimes travel(grid, 1.3);
+        std::vector<RobotStart> robots;
+        std::vector<Task> tasks;
+        for (int i = 0; i < 4; ++i)
+            robots.push_back({i, free[static_cast<std::size_t>(i)], 0.0});
+        for (int j = 0; j < 8; ++j)
+        {
+            Task t = task(j);
+            t.cell = free[static_cast<std::size_t>(4 + j)];
+            tasks.push_back(t);
+        }
+        const auto p = AllocationProblem::fromTravelTimes(robots, tasks, travel);
+        Matrix rt(robots.size(), std::vector<double>(tasks.size())),
+            tt(tasks.size(), std::vector<double>(tasks.size()));
+        for (std::size_t j = 0; j < tasks.size(); ++j)
+        {
+            for (std::size_t i = 0; i < robots.size(); ++i)
+                rt[i][j] = p.robotToTask(i, j);
+            for (std::size_t a = 0; a < tasks.size(); ++a)
+                tt[a][j] = p.taskToTask(a, j);
+        }
+        const AllocationProblem checked(robots, tasks, rt, tt);
+        EXPECT_TRUE(p.metric()) << trial;
+        EXPECT_TRUE(checked.metric()) << trial;
+        for (std::size_t j = 0; j < tasks.size(); ++j)
+            EXPECT_EQ(p.fastestInto(j), checked.fastestInto(j)) << trial;
+    }
 }
