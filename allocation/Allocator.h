@@ -99,6 +99,14 @@ namespace fleet
             virtual ~Allocator() = default;
             virtual std::string name() const = 0;
             virtual AllocationResult allocate(const AllocationProblem &problem) = 0;
+            /** \brief Bounds every later allocate() call to \e seconds of wall clock (0: no bound), on top of the
+                allocator's own limits: a call that reaches it returns the best allocation it has by then, flagged
+                (AllocationResult::budgetExhausted). Returns false when the allocator has no way to stop early (a
+                single pass), so that the caller counts its overruns instead. */
+            virtual bool setCallBudget(double seconds)
+            {
+                return seconds <= 0.0;
+            }
             ompl::base::ParamSet &params()
             {
                 return params_;

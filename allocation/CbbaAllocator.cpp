@@ -368,9 +368,14 @@ namespace fleet
                 return added;
             };
             bool outOfTime = false;
+            const auto deadline =
+                callBudget_ > 0.0
+                    ? std::min(deadline_, clockStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                           std::chrono::duration<double>(callBudget_)))
+                    : deadline_;
             while (!converged && iterations < static_cast<std::size_t>(maxIterations_))
             {
-                if (iterations > 0 && std::chrono::steady_clock::now() > deadline_)
+                if (iterations > 0 && std::chrono::steady_clock::now() > deadline)
                 {
                     outOfTime = true;
                     break;

@@ -46,12 +46,19 @@ namespace fleet
             {
                 deadline_ = deadline;
             }
+            /** \brief No round starts later than \e seconds into a call (0: no bound), on top of setDeadline. */
+            bool setCallBudget(double seconds) override
+            {
+                callBudget_ = seconds;
+                return true;
+            }
 
         private:
             double discountTime_{0.0};  ///< 0: the horizon (latest deadline - now)
             double maxIterations_{1000};
             double maxBundle_{0.0};  ///< 0: no limit
             std::chrono::steady_clock::time_point deadline_{std::chrono::steady_clock::time_point::max()};
+            double callBudget_{0.0};
         };
     }  // namespace allocation
 }  // namespace fleet

@@ -218,8 +218,9 @@ namespace fleet
             if (m > static_cast<std::size_t>(maxTasks_))
                 throw InputError("--solver exact", std::to_string(m) + " tasks exceed max_tasks = " +
                                                        std::to_string(static_cast<int>(maxTasks_)));
+            const double limit = callBudget_ > 0.0 ? std::min(timeLimit_, callBudget_) : timeLimit_;
             Deadline deadline(clockStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                               std::chrono::duration<double>(timeLimit_)));
+                                               std::chrono::duration<double>(limit)));
             try
             {
                 return solveDp(problem, deadline, clockStart);
@@ -228,7 +229,7 @@ namespace fleet
             {
                 AllocationResult result = routeResult(name(), problem, std::vector<std::vector<int>>(n));
                 result.budgetExhausted = true;
-                result.note = "time_limit (" + std::to_string(timeLimit_) +
+                result.note = (limit < timeLimit_ ? "call budget (" : "time_limit (") + std::to_string(limit) +
                               " s) reached before the subset DP finished: empty allocation, not optimal";
                 result.runtimeSeconds =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();

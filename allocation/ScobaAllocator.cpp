@@ -399,28 +399,30 @@ namespace fleet
         AllocationResult ScobaAllocator::allocate(const AllocationProblem &problem)
         {
             const auto clockStart = std::chrono::steady_clock::now();
+            budget_ = timeBudget_ > 0.0 && callBudget_ > 0.0 ? std::min(timeBudget_, callBudget_)
+                                                             : std::max(timeBudget_, callBudget_);
             auto elapsed = [&]
             { return std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count(); };
             // CBBA's plan: the warm start (a conflict-free incumbent from the start, the candidate sets of the
             // restricted search) and the floor of every answer.
             const auto deadline = clockStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                   std::chrono::duration<double>(timeBudget_));
+                                                   std::chrono::duration<double>(budget_));
             CbbaAllocator cbbaAllocator;
-            if (timeBudget_ > 0.0)  // CBBA's rounds get half of it at most
+            if (budget_ > 0.0)  // CBBA's rounds get half of it at most
                 cbbaAllocator.setDeadline(clockStart + (deadline - clockStart) / 2);
             const AllocationResult cbba = cbbaAllocator.allocate(problem);
             // The Lagrangian upper bound towards CBBA's value: the gap of every answer, the pruning bound of the
             // conflict search, and a certificate for any incumbent that meets it. Within a time budget it gets up
             // to three quarters of it (CBBA half), so that its set-up and the search's end fit in the rest.
             LagrangianOptions lagrangian;
-            if (timeBudget_ > 0.0)
+            if (budget_ > 0.0)
                 lagrangian.deadline = clockStart + (deadline - clockStart) * 3 / 4;
             LagrangianResult bound;
             bound.bound = std::numeric_limits<double>::infinity();
             if (lagrangian_)
                 bound = lagrangianBound(problem, cbba.expectedUtility, lagrangian);
             scoba::PolicySearch search(problem);  // one memo per planning epoch, fresh every call (defect 10)
-            if (timeBudget_ > 0.0)
+            if (budget_ > 0.0)
                 search.setDeadline(deadline);
             AllocationResult result;
             try
@@ -431,7 +433,7 @@ namespace fleet
             {
                 // The exact per-robot policies are out of reach: CBBA's plan, said so.
                 result = fallback(cbba, search.timedOut()
-                                            ? "time_budget (" + std::to_string(timeBudget_) +
+                                            ? "time budget (" + std::to_string(budget_) +
                                                   " s) ran out before a conflict-free SCoBA allocation was known: "
                                                   "CBBA warm-start plan"
                                             : "state_cap or root_state_budget reached before a conflict-free "
@@ -539,7 +541,7 @@ namespace fleet
                         result.certified = !restricted;
                         break;
                     }
-                    const bool outOfTime = timeBudget_ > 0.0 && elapsed() > timeBudget_;
+                    const bool outOfTime = budget_ > 0.0 && elapsed() > budget_;
                     if (expanded >= nodeBudget_ || search.statesSolved() >= stateBudget_ || outOfTime)
                     {
                         if (!outOfTime)  // a last repair, unless the clock says stop now

@@ -89,6 +89,8 @@ namespace fleet
         bool unfinished{false};
         /** True when the wall clock stopped this event's planning: its outcome depends on the machine's speed. */
         bool wallClockStop{false};
+        /** True when this event's allocation ran to its wall-clock budget (cut short, or over it). */
+        bool allocationCut{false};
     };
 
     /** \brief A policy: decides at replanning events which robot does what and how it gets there. The episode

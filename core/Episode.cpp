@@ -254,6 +254,8 @@ namespace fleet
                     requestReplan(ReplanReason::Unfinished);
                 if (source.wallClockStop)
                     ++result_.metrics.budgetWallOverruns;
+                if (source.allocationCut)
+                    ++result_.metrics.allocationBudgetCuts;
                 if (plans.size() != robots_.size())
                     throw std::logic_error(coordinator_.name() + ": plan() must return one entry per robot");
                 for (std::size_t i = 0; i < plans.size(); ++i)

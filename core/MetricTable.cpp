@@ -98,6 +98,8 @@ namespace fleet
                     .table("Planner fallbacks (events)", 2),
                 Row(&M::budgetWallOverruns, "budget_wall_overruns", "events", "wall-clock budget cuts")
                     .absent(kNotInOlderLogs),
+                Row(&M::allocationBudgetCuts, "allocation_budget_cuts", "events", "allocation budget cuts")
+                    .absent(kNotInOlderLogs),
                 Row(&M::positionRmse, "position_rmse", "cells", "position RMSE (cells)", 4),
                 Row(&M::headingRmse, "heading_rmse", "rad", "heading RMSE (rad)", 4),
                 Row(&M::meanNees, "mean_nees", "", "mean NEES (3-D)", 3).absent("- (estimation off)"),

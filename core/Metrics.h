@@ -23,6 +23,7 @@ namespace fleet
         int replans{0};                  ///< replanning events
         int plannerFallbacks{0};         ///< replanning events at which a fallback rule fired (ReplanEvent::fallback)
         int budgetWallOverruns{0};       ///< replanning events the wall clock stopped (PlanSource::wallClockStop)
+        int allocationBudgetCuts{0};     ///< replanning events whose allocation ran to its budget (allocationCut)
         double positionRmse{0.0};        ///< RMS of |belief mean - true position| over robots and steps
         double headingRmse{0.0};         ///< RMS of the wrapped heading error
         double meanNees{0.0};            ///< mean of e' P^-1 e over robots and steps (NaN when P is not invertible)

@@ -33,6 +33,7 @@ namespace fleet
         constexpr int kParkSteps = 100000;            // a parked robot holds its cell until the next plan
         constexpr double kPlanningTimeLimit = 1.0;    ///< each independent path of the fallback
         constexpr double kPlanningBudget = 0.5;       ///< policy.planning_budget's default (s)
+        constexpr double kAllocationBudget = 0.5;     ///< policy.allocation_budget's default (s)
         constexpr int kMaxPlanningWork = 1000000000;  ///< policy.planning_work's upper bound
 
         /** One event's planning budget. With a work budget (policy.planning_work > 0) it runs out after that many
@@ -199,6 +200,8 @@ namespace fleet
         readPolicyOptions(world);
         budgetOverruns_ = 0;
         unplanned_ = 0;
+        allocationCuts_ = 0;
+        allocatorBounded_ = allocator_->setCallBudget(allocationBudget_);
         absoluteSteps_.clear();
         planTask_.assign(world.starts.size(), -1);
         settled_.assign(world.starts.size(), 0);
@@ -219,6 +222,7 @@ namespace fleet
     {
         scope_ = ReplanScope::All;
         budget_ = kPlanningBudget;
+        allocationBudget_ = kAllocationBudget;
         work_ = 0;
         window_ = -1;
         candidates_ = 0;
@@ -230,6 +234,8 @@ namespace fleet
             scope_ = fields.choice<ReplanScope>(n, "policy.replan",
                                                 {{"all", ReplanScope::All}, {"changed", ReplanScope::Changed}});
         budget_ = fields.number(section, "planning_budget", "policy.planning_budget", kPlanningBudget, 0.001, 60.0);
+        allocationBudget_ =
+            fields.number(section, "allocation_budget", "policy.allocation_budget", kAllocationBudget, 0.0, 3600.0);
         work_ = fields.integer(section, "planning_work", "policy.planning_work", 0, 0, kMaxPlanningWork);
         window_ = fields.integer(section, "window", "policy.window", 0, 0, 1000000);
         candidates_ = fields.integer(section, "candidates", "policy.candidates", 0, 0, 1000000);
@@ -383,7 +389,17 @@ namespace fleet
             return;
         const auto problem =
             allocation::AllocationProblem::fromTravelTimes(robots, open, *world_->travel, travelModel_, snap.time);
+        const auto begin = std::chrono::steady_clock::now();
         const auto result = allocator_->allocate(problem);
+        if (allocationBudget_ > 0.0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() >= allocationBudget_)
+        {
+            // Cut short (its outcome then depends on the machine's speed), or over the budget for an allocator
+            // that cannot stop early: counted either way.
+            ++allocationCuts_;
+            source_.allocationCut = true;
+            source_.wallClockStop = source_.wallClockStop || allocatorBounded_;
+        }
         for (const auto &a : result.assignments)
         {
             Goal &g = goals[static_cast<std::size_t>(a.robot)];
@@ -536,7 +552,8 @@ namespace fleet
     bool CoordinatedPolicy::planJointly(const std::vector<Goal> &goals, std::vector<std::vector<Cell>> &routes,
                                         std::vector<std::vector<int>> &steps)
     {
-        source_ = {plannerName_, ""};
+        source_.planner = plannerName_;
+        source_.fallback.clear();
         planners::MapfProblem problem;
         problem.grid = world_->planning;
         for (const Goal &g : goals)
@@ -568,7 +585,7 @@ namespace fleet
         EventBudget budget(budget_, work_);
         const ompl::base::PlannerStatus status =
             planner->solve(ompl::base::PlannerTerminationCondition([&budget] { return budget.exhausted(); }));
-        source_.wallClockStop = budget.wallClockStopped();
+        source_.wallClockStop = source_.wallClockStop || budget.wallClockStopped();
         if (status == ompl::base::PlannerStatus::TIMEOUT)
         {
             ++budgetOverruns_;
@@ -685,6 +702,7 @@ namespace fleet
     {
         if (scope_ == ReplanScope::Changed)
             return planChanged(snap);
+        source_ = PlanSource();
         std::vector<std::optional<Cell>> leaving;
         const std::vector<Cell> starts = committedStarts(snap, leaving);
         const std::vector<Goal> goals = chooseGoals(snap, starts);
@@ -920,7 +938,7 @@ namespace fleet
             out[i] = std::move(p);
         }
         unplanned_ += noPath;
-        source_.wallClockStop = budget.wallClockStopped();
+        source_.wallClockStop = source_.wallClockStop || budget.wallClockStopped();
         if (notPlanned > 0)
         {
             ++budgetOverruns_;

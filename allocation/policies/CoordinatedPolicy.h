@@ -169,6 +169,18 @@ namespace fleet
         {
             return work_;
         }
+        /** \brief Wall-clock seconds one allocation may take (`policy.allocation_budget`; 0: the allocator's own
+            limits alone). */
+        double allocationBudget() const
+        {
+            return allocationBudget_;
+        }
+        /** \brief Allocations that ran to the allocation budget (cut short, or over it for an allocator that cannot
+            stop early). */
+        int allocationBudgetCuts() const
+        {
+            return allocationCuts_;
+        }
         /** \brief Events at which the planning budget ran out before every changed robot was planned. */
         int budgetOverruns() const
         {
@@ -244,6 +256,9 @@ namespace fleet
         int candidates_{0};  ///< policy.candidates: tasks per free robot and robots per task (0: all of them)
         int budgetOverruns_{0};
         int unplanned_{0};
+        double allocationBudget_{0.0};  ///< policy.allocation_budget (s; 0: none)
+        bool allocatorBounded_{true};   ///< the allocator stops at allocationBudget_ (setCallBudget)
+        int allocationCuts_{0};
         std::unique_ptr<planners::GridGraph> gridGraph_;      ///< SIPP's graph of the planning grid
         std::unique_ptr<planners::SafeIntervalTable> table_;  ///< the kept plans, cleared at every event
         /** Per robot, of the graph's route: the absolute planned step (nominal-speed moves since t = 0) of each

@@ -3,7 +3,8 @@
 // code with the allocation library) its schedules must be feasible when checked from the problem's definition
 // (every task at most once, no start before the robot can be there or before the release, on-time services
 // inside their windows), its expected utility must not exceed the brute-force optimum, the same problem twice
-// must give the same result, and an instance without tasks must plan nothing.
+// must give the same result, a spent call budget must still give feasible schedules, and an instance without
+// tasks must plan nothing.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -98,6 +99,30 @@ TEST_P(AllocatorBattery, SameProblemSameResult)
                 EXPECT_EQ(a.assignments[k].plan[e].task, b.assignments[k].plan[e].task) << trial;
                 EXPECT_EQ(a.assignments[k].plan[e].start, b.assignments[k].plan[e].start) << trial;
             }
+        }
+    }
+}
+
+TEST_P(AllocatorBattery, ASpentCallBudgetStillGivesFeasibleSchedules)
+{
+    // A caller's wall-clock bound spent before the call starts: an allocator that can stop early does (and says
+    // so by budgetExhausted unless it finished first), and what it returns is still a feasible plan. One that
+    // cannot stop says so (setCallBudget returns false) and answers in full.
+    std::mt19937_64 rng(515);
+    for (int trial = 0; trial < 15; ++trial)
+    {
+        const test::TinyInstance in =
+            test::randomInstance(rng, 2 + trial % 2, 3 + trial % 3, test::Model::Deterministic);
+        const auto allocator = allocation::AllocatorRegistry::instance().create({GetParam(), {}});
+        const bool bounded = allocator->setCallBudget(1e-9);
+        const auto result = allocator->allocate(test::toProblem(in));
+        const std::string what =
+            GetParam() + (bounded ? " (bounded)" : " (one pass)") + ", trial " + std::to_string(trial);
+        checkSchedules(in, result, what);
+        EXPECT_LE(result.expectedUtility, test::brutePartitionValue(in) + 1e-6) << what;
+        if (!bounded)
+        {
+            EXPECT_EQ(result.expectedUtility, allocate(test::toProblem(in)).expectedUtility) << what;
         }
     }
 }

@@ -372,6 +372,49 @@ TEST(ScobaAllocator, ExhaustedBudgetOnRandomInstancesStaysConflictFree)
     }
 }
 
+TEST(ScobaAllocator, ACallBudgetStopsTheSearchLikeItsOwnTimeBudget)
+{
+    // A caller's wall-clock bound (setCallBudget, the policy's allocation_budget) and the `time_budget` parameter
+    // bound a call alike, the smaller of the two applying. Spent before the search starts, either leaves a
+    // conflict-free allocation no worse than its warm start (CBBA's first round), flagged unless the search had
+    // nothing to resolve.
+    std::mt19937_64 rng(4242);
+    int callCuts = 0, paramCuts = 0;
+    for (int k = 0; k < 30; ++k)
+    {
+        const auto in = test::randomInstance(rng, 3, 6, Model::DiscreteTravel);
+        const AllocationProblem problem = test::toProblem(in);
+        const double optimum = test::brutePartitionValue(in);
+        CbbaAllocator oneRound;  // the warm start within a spent budget: CBBA's first round
+        oneRound.setCallBudget(1e-9);
+        const double cbba = oneRound.allocate(problem).expectedUtility;
+        ScobaAllocator byCall;
+        ASSERT_TRUE(byCall.setCallBudget(1e-9));
+        ScobaAllocator byParam;
+        fleet::applyParam(byParam.params(), "time_budget", "0.000000001", "test", "scoba");
+        byParam.setCallBudget(3600.0);  // the smaller bound applies
+        for (ScobaAllocator *a : {&byCall, &byParam})
+        {
+            const auto r = a->allocate(problem);
+            expectConflictFree(problem, r);
+            EXPECT_LE(r.expectedUtility, optimum + 1e-9) << k;
+            EXPECT_GE(r.expectedUtility, cbba - 1e-9) << k;
+            EXPECT_TRUE(r.budgetExhausted || r.certified) << k << ": " << r.note;
+            if (r.budgetExhausted)
+            {
+                EXPECT_FALSE(r.certified) << k;
+                ++(a == &byCall ? callCuts : paramCuts);
+            }
+        }
+        // No bound (0) is the default: the same answer as an allocator never given one.
+        ScobaAllocator unbounded;
+        unbounded.setCallBudget(0.0);
+        EXPECT_EQ(unbounded.allocate(problem).expectedUtility, ScobaAllocator().allocate(problem).expectedUtility) << k;
+    }
+    EXPECT_GT(callCuts, 10);
+    EXPECT_GT(paramCuts, 10);
+}
+
 TEST(ScobaAllocator, Defect8OnTimeProbabilityUsesTheRemainingTime)
 {
     // Travel 10 s nominal, +-25 % with equal odds; deadline 100. Leaving at 95: 0; leaving at 90: 0.5.

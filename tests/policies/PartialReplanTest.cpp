@@ -329,6 +329,42 @@ TEST(PartialReplan, PolicyOptionsAreCheckedWithFileLineAndField)
     fleet::test::expectInputError([&] { policy.reset(w); }, {"policy.window"});
     w.scenario.policy = YAML::Load("{candidates: 1.5}");
     fleet::test::expectInputError([&] { policy.reset(w); }, {"policy.candidates"});
+    w.scenario.policy = YAML::Load("{allocation_budget: -1}");
+    fleet::test::expectInputError([&] { policy.reset(w); }, {"policy.allocation_budget"});
+}
+
+TEST(PartialReplan, AnAllocationBudgetThatRunsOutIsCountedAndTheEpisodeGoesOn)
+{
+    // An allocation budget spent before the allocator starts: every allocation runs to it. SCoBA and CBBA stop
+    // there (CBBA's first round always runs; SCoBA then keeps CBBA's plan), so every such event is counted as a
+    // cut and as an outcome that depends on the machine's speed; the ratio rule is one pass and cannot stop, so
+    // its events are counted as over the budget only. Tasks are still served, without contacts.
+    for (const char *allocator : {"scoba", "cbba", "ratio"})
+    {
+        const fleet::World w = smallWarehouse(5, "{replan: changed, allocation_budget: 0.000000001}");
+        fleet::CoordinatedPolicy policy("p", {allocator, {}}, {"PMCBS", {}});
+        fleet::EpisodeOptions options;
+        const fleet::EpisodeResult r = fleet::runEpisode(w, policy, options);
+        EXPECT_GT(r.metrics.allocationBudgetCuts, 0) << allocator;
+        EXPECT_EQ(r.metrics.allocationBudgetCuts, policy.allocationBudgetCuts()) << allocator;
+        if (std::string(allocator) == "ratio")
+        {
+            EXPECT_EQ(r.metrics.budgetWallOverruns, 0) << allocator;
+        }
+        else
+        {
+            EXPECT_GE(r.metrics.budgetWallOverruns, r.metrics.allocationBudgetCuts) << allocator;
+        }
+        EXPECT_GT(r.metrics.tasksCompleted, 0) << allocator;
+        EXPECT_EQ(r.metrics.collisionEvents, 0) << allocator;
+        EXPECT_EQ(r.metrics.obstacleHits, 0) << allocator;
+    }
+    // A budget no allocation reaches counts nothing.
+    const fleet::World w = smallWarehouse(5, "{replan: changed, allocation_budget: 60}");
+    fleet::CoordinatedPolicy policy("scoba-cbs", {"scoba", {}}, {"PMCBS", {}});
+    const fleet::EpisodeResult r = fleet::runEpisode(w, policy, fleet::EpisodeOptions());
+    EXPECT_EQ(r.metrics.allocationBudgetCuts, 0);
+    EXPECT_GT(r.metrics.tasksCompleted, 0);
 }
 
 namespace
