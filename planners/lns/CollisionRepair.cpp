@@ -99,6 +99,8 @@ namespace fleet
                         if (options_.maxRepairs > 0 && stats_.repairs >= options_.maxRepairs)
                         {
                             result.outcome = JointSearchResult::Exhausted;
+                            result.reason = std::to_string(stats_.repairs) + " collision repairs (repairs) left " +
+                                            std::to_string(colliding.size()) + " agents colliding";
                             return result;
                         }
                         if (!repair(colliding))

@@ -440,9 +440,21 @@ namespace fleet
                 lowLevelExpanded_ += pass.expanded;
                 result.outcome = pass.outcome;
                 result.paths = std::move(pass.paths);
+                if (pass.outcome == JointSearchResult::Exhausted)
+                    result.reason = "in the prioritized initial plan agent " + std::to_string(pass.failedAgent) +
+                                    " finds no path around the agents before it";
             }
             if (result.outcome != JointSearchResult::Solved)
+            {
+                if (result.outcome == JointSearchResult::Exhausted && init_ != 0)
+                {
+                    // Only LaCAM's initial plan is complete: the other two give up without a proof.
+                    result.gaveUp = true;
+                    if (result.reason.empty())
+                        result.reason = "the initial plan gave up";
+                }
                 return result;
+            }
             std::vector<CellPath> &paths = result.paths;
             long soc = 0;
             for (const CellPath &p : paths)

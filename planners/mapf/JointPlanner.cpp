@@ -70,6 +70,8 @@ namespace fleet
             checkValidity();
             sumOfCosts_ = -1;
             makespan_ = -1;
+            gaveUp_ = false;
+            failureReason_.clear();
             const JointGridStateSpace &space = jointSpaceOf(si_, getName());
             const ob::State *startState = pdef_->getStartStateCount() > 0 ? pdef_->getStartState(0) : nullptr;
             const auto goals = goalCells(*pdef_);
@@ -83,6 +85,7 @@ namespace fleet
             if (verdict.kind != InstanceVerdict::Plausible)
             {
                 OMPL_INFORM("%s: %s", getName().c_str(), verdict.reason.c_str());
+                failureReason_ = verdict.reason;
                 if (verdict.kind == InstanceVerdict::InvalidStart)
                     return ob::PlannerStatus::INVALID_START;
                 if (verdict.kind == InstanceVerdict::InvalidGoal)
@@ -96,7 +99,11 @@ namespace fleet
             if (r.outcome == JointSearchResult::Stopped)
                 return ob::PlannerStatus::TIMEOUT;
             if (r.outcome == JointSearchResult::Exhausted)
+            {
+                gaveUp_ = r.gaveUp;
+                failureReason_ = r.reason;
                 return ob::PlannerStatus::ABORT;
+            }
 
             if (r.paths.size() != instance.agentCount())
                 throw ompl::Exception(getName(), "solveInstance returned " + std::to_string(r.paths.size()) +

@@ -25,6 +25,11 @@ namespace fleet
                 Exhausted,  ///< complete planners: proved unsolvable; incomplete ones: gave up
             };
             Outcome outcome{Exhausted};
+            /** \brief With Exhausted: the search gave up without a proof although the planner is registered as
+                complete (a configuration that is not, e.g. LNS from a prioritized initial plan). */
+            bool gaveUp{false};
+            /** \brief With Exhausted: why, in words (e.g. the agent that found no path), or empty. */
+            std::string reason;
             /** \brief Per agent (instance order), cell indices of instance.graph, index = time step, from the start
                 at t = 0 to the goal at the agent's last arrival (no trailing waits on the goal). */
             std::vector<CellPath> paths;
@@ -51,6 +56,17 @@ namespace fleet
             void clear() override;
             void getPlannerData(ob::PlannerData &data) const override;
 
+            /** \brief After a solve() that ended Exhausted (ABORT): whether it gave up without a proof
+                (JointSearchResult::gaveUp) and why (JointSearchResult::reason, may be empty). */
+            bool gaveUp() const
+            {
+                return gaveUp_;
+            }
+            const std::string &failureReason() const
+            {
+                return failureReason_;
+            }
+
         protected:
             /** \brief Solves \e instance (already pre-checked, so starts and goals are free, distinct and each goal
                 reachable from its start). Must poll \e stop (true once the termination condition fired) in every
@@ -70,6 +86,8 @@ namespace fleet
             std::atomic<long> lowLevelExpanded_{0};
             std::atomic<long> sumOfCosts_{-1};
             std::atomic<long> makespan_{-1};
+            bool gaveUp_{false};
+            std::string failureReason_;
         };
     }  // namespace planners
 }  // namespace fleet

@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "core/Error.h"
+#include "planners/mapf/JointPlanner.h"
 #include "planners/mapf/MapfSetup.h"
 #include "planners/mapf/PlanCheck.h"
 
@@ -139,10 +140,22 @@ namespace fleet
             result.highLevelExpanded = progressValue(*planner, "high level expanded INTEGER");
             result.lowLevelExpanded = progressValue(*planner, "low level expanded INTEGER");
             result.firstSolutionSeconds = firstSolutionSeconds(*planner);
-            result.status = statusOf(status, info.complete);
+            // A planner registered as complete may run in a configuration that is not (JointSearchResult::gaveUp):
+            // its ABORT is then a failure, not a proof.
+            const auto *joint = dynamic_cast<const JointPlanner *>(planner.get());
+            const bool gaveUp = joint != nullptr && joint->gaveUp();
+            result.status = statusOf(status, info.complete && !gaveUp);
             if (result.status != MapfStatus::Solved)
             {
-                result.message = plannerName + ": " + status.asString();
+                // OMPL 1.5's asString() has no text for ABORT ("Unknown status"): say what it means here.
+                const bool abort = ob::PlannerStatus::StatusType(status) == ob::PlannerStatus::ABORT;
+                result.message =
+                    plannerName + ": " +
+                    (!abort                                    ? std::string(status.asString())
+                     : result.status == MapfStatus::Infeasible ? std::string("no solution exists")
+                                                               : std::string("gave up, which proves nothing"));
+                if (joint != nullptr && !joint->failureReason().empty())
+                    result.message += " (" + joint->failureReason() + ")";
                 return result;
             }
             const auto path = omplProblem.pdef->getSolutionPath();

@@ -165,6 +165,9 @@ namespace fleet
                 {
                     failedAgent_ = pass.failedAgent;
                     result.outcome = JointSearchResult::Exhausted;
+                    result.reason = "agent " + std::to_string(failed) + " (priority " + std::to_string(position) +
+                                    ") finds no path around the agents before it, after " +
+                                    std::to_string(attempt + 1) + (attempt == 0 ? " order" : " orders");
                     return result;
                 }
                 // The agent that failed goes first; the others in a random order (Fisher-Yates, seeded).

@@ -96,6 +96,25 @@ TEST(LNS, PrioritizedInitialPlan)
     EXPECT_LE(r.sumOfCosts, pp.sumOfCosts);
 }
 
+TEST(LNS, AnInitialPlanThatGivesUpIsAFailureNotAProof)
+{
+    // Two agents in a corridor with one passing bay: solvable (one steps into the bay), but prioritized planning
+    // in index order plans agent 0 straight through and leaves agent 1 no path. LNS from that initial plan fails
+    // and must say it proves nothing; from LaCAM's (complete) it solves the instance.
+    MapfProblem p;
+    p.grid = OccupancyGrid(5, 2);
+    for (int x : {0, 1, 3, 4})
+        p.grid.setBlocked(x, 1, true);
+    p.starts = {{0, 0}, {4, 0}};
+    p.goals = {{4, 0}, {0, 0}};
+    const MapfResult prioritized = test::solveChecked("LNS", p, {{"init", "1"}}, 5.0);
+    EXPECT_EQ(prioritized.status, MapfStatus::Failed) << prioritized.message;
+    EXPECT_NE(prioritized.message.find("gave up"), std::string::npos) << prioritized.message;
+    EXPECT_NE(prioritized.message.find("agent 1"), std::string::npos) << prioritized.message;
+    const MapfResult lacam = test::solveChecked("LNS", p, {{"init", "0"}, {"anytime", "0"}, {"iterations", "10"}}, 5.0);
+    EXPECT_TRUE(lacam.solved()) << lacam.message;
+}
+
 TEST(LNS, BestSumOfCostsNeverRisesWhileItRuns)
 {
     const MapfProblem p = test::movingAiProblem("random-32-32-10", "random-32-32-10-random-1", 150);
@@ -158,7 +177,9 @@ TEST(LNS, CollisionRepairInitialPlanAgreesWithBruteForce)
         ++solvable;
         if (!r.solved())
         {
-            EXPECT_EQ(r.status, MapfStatus::Infeasible) << "trial " << trial << ": " << r.message;
+            // Giving up proves nothing: a solvable instance must not be called infeasible.
+            EXPECT_EQ(r.status, MapfStatus::Failed) << "trial " << trial << ": " << r.message;
+            EXPECT_NE(r.message.find("gave up"), std::string::npos) << "trial " << trial << ": " << r.message;
             continue;
         }
         EXPECT_GE(r.sumOfCosts, *oracle) << "trial " << trial;
