@@ -381,10 +381,11 @@ namespace
 
 TEST(PartialReplan, AWorkBudgetThatFiresGivesTheSameEpisodeTwice)
 {
-    // A work budget small enough to cut planning short at some events, and a wall-clock cap far above what the
-    // planning takes: every cut is made by the count of termination checks, so two runs are identical.
-    for (const char *yaml : {"{replan: changed, planning_budget: 30, planning_work: 4}",
-                             "{replan: all, planning_budget: 30, planning_work: 40}"})
+    // A work budget small enough to cut planning short at some events, and wall-clock caps far above what the
+    // planning and the allocation take (under the sanitizers too): every cut is made by the count of termination
+    // checks, so two runs are identical.
+    for (const char *yaml : {"{replan: changed, planning_budget: 30, allocation_budget: 30, planning_work: 4}",
+                             "{replan: all, planning_budget: 30, allocation_budget: 30, planning_work: 40}"})
     {
         const fleet::World w = smallWarehouse(3, yaml);
         const fleet::EpisodeResult a = runRecorded(w);
