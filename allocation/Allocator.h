@@ -78,6 +78,9 @@ namespace fleet
                 objective of docs/scoba.md §4 under the model; exact: the deterministic model). */
             bool certified{false};
             bool budgetExhausted{false};
+            /** \brief A wall-clock limit (a time budget, a call budget, a caller's deadline) stopped part of the call:
+                the answer may differ on a faster or slower machine. */
+            bool clockStopped{false};
             /** \brief Upper bound on (optimum - expectedUtility): 0 when certified; else the smaller of the solver's
                 own bound (SCoBA: best open node) and upperBound - expectedUtility (attachGapBound). */
             double gapBound{0.0};

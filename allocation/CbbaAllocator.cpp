@@ -469,6 +469,7 @@ namespace fleet
                 }
             AllocationResult result = routeResult(name(), problem, routes);
             result.nodesExpanded = iterations;
+            result.clockStopped = outOfTime;
             if (outOfTime)
                 result.note = "stopped at the caller's deadline before convergence";
             else if (!converged)

@@ -229,6 +229,7 @@ namespace fleet
             {
                 AllocationResult result = routeResult(name(), problem, std::vector<std::vector<int>>(n));
                 result.budgetExhausted = true;
+                result.clockStopped = true;
                 result.note = (limit < timeLimit_ ? "call budget (" : "time_limit (") + std::to_string(limit) +
                               " s) reached before the subset DP finished: empty allocation, not optimal";
                 result.runtimeSeconds =

@@ -92,7 +92,10 @@ namespace fleet
             LagrangianResult out;
             out.bound = std::numeric_limits<double>::infinity();
             if (std::chrono::steady_clock::now() > options.deadline)
+            {
+                out.clockStopped = true;
                 return out;  // no time even for L(cap): no bound
+            }
             // cap_j = max_i p_ij u_j over the robots that can be on time for j: the most one attempt earns. At
             // lambda = cap no robot gains from any task, so L(cap) = sum_j cap_j (every task served, once).
             std::vector<double> cap(m, 0.0), prices(m, 0.0), share(m), attempts;
@@ -125,7 +128,10 @@ namespace fleet
             for (int step = 0; step < options.iterations; ++step)
             {
                 if (std::chrono::steady_clock::now() > options.deadline)
+                {
+                    out.clockStopped = true;
                     break;
+                }
                 if (out.bound - lowerBound <= 1e-9 * (1.0 + std::abs(lowerBound)))
                     break;  // it meets a known allocation: no smaller bound exists
                 PricedBound priced(problem, prices, options);
@@ -138,6 +144,7 @@ namespace fleet
                     if (std::chrono::steady_clock::now() > options.deadline)
                     {
                         late = true;
+                        out.clockStopped = true;
                         break;
                     }
                     bool exact = false;

@@ -74,6 +74,7 @@ namespace fleet
             std::vector<double> prices;  ///< the lambda of that bound, by task index
             int iterations{0};           ///< L(lambda) evaluations
             std::size_t exactRobots{0};  ///< robots whose priced policy was solved exactly at the last step
+            bool clockStopped{false};    ///< the deadline ended it before its iterations
         };
 
         /** \brief Upper bound on the expected utility of every allocation of \e problem, by Lagrangian relaxation of

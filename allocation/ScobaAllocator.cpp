@@ -454,6 +454,9 @@ namespace fleet
             }
             result.lowLevelStates = search.statesSolved();
             result.runtimeSeconds = elapsed();
+            // Any part the clock cut: CBBA's rounds, the bound's steps, the policy search, or the conflict search.
+            result.clockStopped = cbba.clockStopped || bound.clockStopped || search.timedOut() ||
+                                  (budget_ > 0.0 && result.budgetExhausted && result.runtimeSeconds > budget_);
             return result;
         }
 

@@ -201,7 +201,7 @@ namespace fleet
         budgetOverruns_ = 0;
         unplanned_ = 0;
         allocationCuts_ = 0;
-        allocatorBounded_ = allocator_->setCallBudget(allocationBudget_);
+        allocator_->setCallBudget(allocationBudget_);  // one-pass rules cannot stop: their overruns are counted
         absoluteSteps_.clear();
         planTask_.assign(world.starts.size(), -1);
         settled_.assign(world.starts.size(), 0);
@@ -391,14 +391,16 @@ namespace fleet
             allocation::AllocationProblem::fromTravelTimes(robots, open, *world_->travel, travelModel_, snap.time);
         const auto begin = std::chrono::steady_clock::now();
         const auto result = allocator_->allocate(problem);
-        if (allocationBudget_ > 0.0 &&
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() >= allocationBudget_)
+        const bool over =
+            allocationBudget_ > 0.0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() >= allocationBudget_;
+        if (result.clockStopped || over)
         {
-            // Cut short (its outcome then depends on the machine's speed), or over the budget for an allocator
-            // that cannot stop early: counted either way.
+            // A clock cut part of it (its outcome then depends on the machine's speed: SCoBA's CBBA warm start,
+            // for one, has half the budget), or it ran over the budget without being able to stop: counted.
             ++allocationCuts_;
             source_.allocationCut = true;
-            source_.wallClockStop = source_.wallClockStop || allocatorBounded_;
+            source_.wallClockStop = source_.wallClockStop || result.clockStopped;
         }
         for (const auto &a : result.assignments)
         {

@@ -257,7 +257,6 @@ namespace fleet
         int budgetOverruns_{0};
         int unplanned_{0};
         double allocationBudget_{0.0};  ///< policy.allocation_budget (s; 0: none)
-        bool allocatorBounded_{true};   ///< the allocator stops at allocationBudget_ (setCallBudget)
         int allocationCuts_{0};
         std::unique_ptr<planners::GridGraph> gridGraph_;      ///< SIPP's graph of the planning grid
         std::unique_ptr<planners::SafeIntervalTable> table_;  ///< the kept plans, cleared at every event

@@ -400,6 +400,7 @@ TEST(ScobaAllocator, ACallBudgetStopsTheSearchLikeItsOwnTimeBudget)
             EXPECT_LE(r.expectedUtility, optimum + 1e-9) << k;
             EXPECT_GE(r.expectedUtility, cbba - 1e-9) << k;
             EXPECT_TRUE(r.budgetExhausted || r.certified) << k << ": " << r.note;
+            EXPECT_TRUE(r.clockStopped) << k;  // the bound's steps at least
             if (r.budgetExhausted)
             {
                 EXPECT_FALSE(r.certified) << k;
@@ -409,7 +410,9 @@ TEST(ScobaAllocator, ACallBudgetStopsTheSearchLikeItsOwnTimeBudget)
         // No bound (0) is the default: the same answer as an allocator never given one.
         ScobaAllocator unbounded;
         unbounded.setCallBudget(0.0);
-        EXPECT_EQ(unbounded.allocate(problem).expectedUtility, ScobaAllocator().allocate(problem).expectedUtility) << k;
+        const AllocationResult u = unbounded.allocate(problem);
+        EXPECT_FALSE(u.clockStopped) << k;
+        EXPECT_EQ(u.expectedUtility, ScobaAllocator().allocate(problem).expectedUtility) << k;
     }
     EXPECT_GT(callCuts, 10);
     EXPECT_GT(paramCuts, 10);

@@ -335,10 +335,10 @@ TEST(PartialReplan, PolicyOptionsAreCheckedWithFileLineAndField)
 
 TEST(PartialReplan, AnAllocationBudgetThatRunsOutIsCountedAndTheEpisodeGoesOn)
 {
-    // An allocation budget spent before the allocator starts: every allocation runs to it. SCoBA and CBBA stop
-    // there (CBBA's first round always runs; SCoBA then keeps CBBA's plan), so every such event is counted as a
-    // cut and as an outcome that depends on the machine's speed; the ratio rule is one pass and cannot stop, so
-    // its events are counted as over the budget only. Tasks are still served, without contacts.
+    // An allocation budget spent before the allocator starts: every allocation runs to it and is counted. SCoBA
+    // and CBBA stop there (CBBA's first round always runs; SCoBA then keeps CBBA's plan), and the events the clock
+    // cut are also counted as outcomes that depend on the machine's speed; the ratio rule is one pass and cannot
+    // stop, so its events are counted as over the budget only. Tasks are still served, without contacts.
     for (const char *allocator : {"scoba", "cbba", "ratio"})
     {
         const fleet::World w = smallWarehouse(5, "{replan: changed, allocation_budget: 0.000000001}");
@@ -353,7 +353,7 @@ TEST(PartialReplan, AnAllocationBudgetThatRunsOutIsCountedAndTheEpisodeGoesOn)
         }
         else
         {
-            EXPECT_GE(r.metrics.budgetWallOverruns, r.metrics.allocationBudgetCuts) << allocator;
+            EXPECT_GT(r.metrics.budgetWallOverruns, 0) << allocator;  // the clock cut some of them
         }
         EXPECT_GT(r.metrics.tasksCompleted, 0) << allocator;
         EXPECT_EQ(r.metrics.collisionEvents, 0) << allocator;
