@@ -2,6 +2,7 @@
 #define FLEET_ALLOCATION_ALLOCATOR_
 
 #include <cstddef>
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <string>
@@ -106,9 +107,10 @@ namespace fleet
                 allocator's own limits: a call that reaches it returns the best allocation it has by then, flagged
                 (AllocationResult::budgetExhausted). Returns false when the allocator has no way to stop early (a
                 single pass), so that the caller counts its overruns instead. */
-            virtual bool setCallBudget(double seconds)
+            bool setCallBudget(double seconds)
             {
-                return seconds <= 0.0;
+                callBudget_ = seconds;
+                return seconds <= 0.0 || stopsEarly();
             }
             ompl::base::ParamSet &params()
             {
@@ -120,6 +122,17 @@ namespace fleet
             }
 
         protected:
+            /** \brief True when allocate() honours the call budget (callLimit()); false for a single pass. */
+            virtual bool stopsEarly() const
+            {
+                return false;
+            }
+            /** \brief The bound of a call with the allocator's own limit \e own (seconds, 0: none): the smaller of it
+               and the call budget, 0 when neither is set. */
+            double callLimit(double own) const
+            {
+                return own > 0.0 && callBudget_ > 0.0 ? std::min(own, callBudget_) : std::max(own, callBudget_);
+            }
             /** \brief Declares tunable \e name of type T (double, int or bool) with its range suggestion
                 ("lo:step:hi", bounds inclusive; "0,1" for bool), as ompl::base::Planner::declareParam does. */
             template <typename T, typename Setter, typename Getter>
@@ -131,6 +144,7 @@ namespace fleet
             }
 
             ompl::base::ParamSet params_;
+            double callBudget_{0.0};  ///< setCallBudget's seconds, 0 = none
         };
     }  // namespace allocation
 }  // namespace fleet

@@ -368,10 +368,11 @@ namespace fleet
                 return added;
             };
             bool outOfTime = false;
+            const double limit = callLimit(0.0);
             const auto deadline =
-                callBudget_ > 0.0
+                limit > 0.0
                     ? std::min(deadline_, clockStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                           std::chrono::duration<double>(callBudget_)))
+                                                           std::chrono::duration<double>(limit)))
                     : deadline_;
             while (!converged && iterations < static_cast<std::size_t>(maxIterations_))
             {

@@ -46,10 +46,11 @@ namespace fleet
             {
                 deadline_ = deadline;
             }
-            /** \brief No round starts later than \e seconds into a call (0: no bound), on top of setDeadline. */
-            bool setCallBudget(double seconds) override
+
+        protected:
+            /** \brief No round starts later than the call budget into a call, on top of setDeadline. */
+            bool stopsEarly() const override
             {
-                callBudget_ = seconds;
                 return true;
             }
 
@@ -58,7 +59,6 @@ namespace fleet
             double maxIterations_{1000};
             double maxBundle_{0.0};  ///< 0: no limit
             std::chrono::steady_clock::time_point deadline_{std::chrono::steady_clock::time_point::max()};
-            double callBudget_{0.0};
         };
     }  // namespace allocation
 }  // namespace fleet

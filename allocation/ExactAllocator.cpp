@@ -218,7 +218,7 @@ namespace fleet
             if (m > static_cast<std::size_t>(maxTasks_))
                 throw InputError("--solver exact", std::to_string(m) + " tasks exceed max_tasks = " +
                                                        std::to_string(static_cast<int>(maxTasks_)));
-            const double limit = callBudget_ > 0.0 ? std::min(timeLimit_, callBudget_) : timeLimit_;
+            const double limit = callLimit(timeLimit_);
             Deadline deadline(clockStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                std::chrono::duration<double>(limit)));
             try

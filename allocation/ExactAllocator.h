@@ -29,22 +29,21 @@ namespace fleet
                 return "exact";
             }
             AllocationResult allocate(const AllocationProblem &problem) override;
-            /** \brief The smaller of \e seconds and `time_limit` bounds a call. */
-            bool setCallBudget(double seconds) override
-            {
-                callBudget_ = seconds;
-                return true;
-            }
-
             /** \brief Per-robot table: servable[S] and the value sum_{j in S} p_ij u_j (0 if not servable). */
             static std::vector<double> robotSubsetValues(const AllocationProblem &problem, std::size_t robot);
             /** \brief A route (task indices in order) serving exactly \e subset, or empty if none is feasible. */
             static std::vector<int> routeFor(const AllocationProblem &problem, std::size_t robot, unsigned subset);
 
+        protected:
+            /** \brief The smaller of the call budget and `time_limit` bounds a call. */
+            bool stopsEarly() const override
+            {
+                return true;
+            }
+
         private:
             double maxTasks_{14};
             double timeLimit_{60.0};  ///< seconds, polled in the subset loops
-            double callBudget_{0.0};  ///< setCallBudget's seconds, 0 = none
         };
     }  // namespace allocation
 }  // namespace fleet

@@ -399,8 +399,7 @@ namespace fleet
         AllocationResult ScobaAllocator::allocate(const AllocationProblem &problem)
         {
             const auto clockStart = std::chrono::steady_clock::now();
-            budget_ = timeBudget_ > 0.0 && callBudget_ > 0.0 ? std::min(timeBudget_, callBudget_)
-                                                             : std::max(timeBudget_, callBudget_);
+            budget_ = callLimit(timeBudget_);
             auto elapsed = [&]
             { return std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count(); };
             // CBBA's plan: the warm start (a conflict-free incumbent from the start, the candidate sets of the

@@ -56,12 +56,6 @@ namespace fleet
                 return "scoba";
             }
             AllocationResult allocate(const AllocationProblem &problem) override;
-            /** \brief A call's wall-clock bound from its caller: the smaller of it and `time_budget` applies. */
-            bool setCallBudget(double seconds) override
-            {
-                callBudget_ = seconds;
-                return true;
-            }
 
             void setNodeBudget(double n)
             {
@@ -88,6 +82,13 @@ namespace fleet
                 treeNodeCap_ = static_cast<std::size_t>(n);
             }
 
+        protected:
+            /** \brief The smaller of the call budget and `time_budget` bounds a call. */
+            bool stopsEarly() const override
+            {
+                return true;
+            }
+
         private:
             AllocationResult solveEpoch(const AllocationProblem &problem, const AllocationResult &cbba,
                                         scoba::PolicySearch &search, const LagrangianResult &bound,
@@ -99,7 +100,6 @@ namespace fleet
             std::size_t rootStateBudget_{20000};
             std::size_t restrictedStateBudget_{20000};
             double timeBudget_{0.0};  ///< seconds, 0 = none (the `time_budget` parameter)
-            double callBudget_{0.0};  ///< seconds, 0 = none (setCallBudget)
             double budget_{0.0};      ///< the bound of the call under way: the smaller positive of the two
             bool policyTrees_{false};
             bool strongBranching_{true};
