@@ -449,9 +449,7 @@ namespace fleet
                 if (result.outcome == JointSearchResult::Exhausted && init_ != 0)
                 {
                     // Only LaCAM's initial plan is complete: the other two give up without a proof.
-                    result.gaveUp = true;
-                    if (result.reason.empty())
-                        result.reason = "the initial plan gave up";
+                    result.gaveUp = true;  // both say why in result.reason
                 }
                 return result;
             }

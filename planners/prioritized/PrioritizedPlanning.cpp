@@ -159,15 +159,16 @@ namespace fleet
                 const std::size_t position =
                     static_cast<std::size_t>(std::find(order.begin(), order.end(), failed) - order.begin());
                 highLevelExpanded_ += static_cast<long>(position);
-                OMPL_INFORM("%s: agent %zu (priority %zu) finds no path around the agents before it%s",
-                            getName().c_str(), failed, position, attempt < restarts_ ? "; trying another order" : "");
+                const std::string why = "agent " + std::to_string(failed) + " (priority " + std::to_string(position) +
+                                        ") finds no path around the agents before it";
+                OMPL_INFORM("%s: %s%s", getName().c_str(), why.c_str(),
+                            attempt < restarts_ ? "; trying another order" : "");
                 if (attempt >= restarts_)
                 {
                     failedAgent_ = pass.failedAgent;
                     result.outcome = JointSearchResult::Exhausted;
-                    result.reason = "agent " + std::to_string(failed) + " (priority " + std::to_string(position) +
-                                    ") finds no path around the agents before it, after " +
-                                    std::to_string(attempt + 1) + (attempt == 0 ? " order" : " orders");
+                    result.reason =
+                        why + ", after " + std::to_string(attempt + 1) + (attempt == 0 ? " order" : " orders");
                     return result;
                 }
                 // The agent that failed goes first; the others in a random order (Fisher-Yates, seeded).
