@@ -42,38 +42,12 @@ namespace fleet
                 Search(const GridGraph &graph, const SippQuery &q)
                     : graph_(graph), q_(q), ws_(q.workspace != nullptr ? *q.workspace : local_)
                 {
-                    const auto cells = static_cast<std::size_t>(graph.cellCount());
-                    if (ws_.stamp.size() != cells)
-                    {
-                        ws_.stamp.assign(cells, 0);
-                        ws_.record.assign(cells, -1);
-                        ws_.generation = 0;
-                    }
-                    if (++ws_.generation == 0)  // wrapped: no stamp may look current
-                    {
-                        std::fill(ws_.stamp.begin(), ws_.stamp.end(), 0);
-                        ws_.generation = 1;
-                    }
-                    ws_.used = 0;
-                    ws_.best.clear();
+                    ws_.begin(static_cast<std::size_t>(graph.cellCount()));
                 }
 
-                /** The record of \e cell's safe intervals, read from the table on first use in this search. */
                 const SippWorkspace::CellRecord &recordOf(int cell)
                 {
-                    const auto uc = static_cast<std::size_t>(cell);
-                    if (ws_.stamp[uc] != ws_.generation)
-                    {
-                        ws_.stamp[uc] = ws_.generation;
-                        if (ws_.used == ws_.records.size())
-                            ws_.records.emplace_back();
-                        ws_.record[uc] = static_cast<int>(ws_.used);
-                        SippWorkspace::CellRecord &r = ws_.records[ws_.used++];
-                        r.intervals = &q_.reservations->intervals(cell);
-                        r.firstState = static_cast<int>(ws_.best.size());
-                        ws_.best.resize(ws_.best.size() + r.intervals->size(), -1);
-                    }
-                    return ws_.records[static_cast<std::size_t>(ws_.record[uc])];
+                    return ws_.recordOf(*q_.reservations, cell);
                 }
                 const std::vector<SafeInterval> &intervalsOf(int cell)
                 {
@@ -220,6 +194,41 @@ namespace fleet
                 int floor_{0};
             };
         }  // namespace
+
+        void SippWorkspace::begin(std::size_t cells)
+        {
+            if (stamp.size() != cells)
+            {
+                stamp.assign(cells, 0);
+                record.assign(cells, -1);
+                generation = 0;
+            }
+            if (++generation == 0)  // wrapped: no stamp may look current
+            {
+                std::fill(stamp.begin(), stamp.end(), 0);
+                generation = 1;
+            }
+            used = 0;
+            best.clear();
+        }
+
+        const SippWorkspace::CellRecord &SippWorkspace::recordOf(const SafeIntervalTable &table, int cell, bool gaps)
+        {
+            const auto uc = static_cast<std::size_t>(cell);
+            if (stamp[uc] != generation)
+            {
+                stamp[uc] = generation;
+                if (used == records.size())
+                    records.emplace_back();
+                record[uc] = static_cast<int>(used);
+                CellRecord &r = records[used++];
+                r.intervals = &table.intervals(cell);
+                r.firstState = static_cast<int>(best.size());
+                const std::size_t n = r.intervals->size();
+                best.resize(best.size() + (gaps ? 2 * n + 1 : n), -1);
+            }
+            return records[static_cast<std::size_t>(record[uc])];
+        }
 
         SpaceTimeResult sipp(const GridGraph &graph, const SippQuery &query, const std::function<bool()> &stop)
         {

@@ -33,6 +33,13 @@ namespace fleet
             std::size_t used{0};               // records in use by the current search
             std::vector<int> best;             // per state: node of its earliest arrival so far, -1
             std::uint32_t generation{0};
+
+            /** \brief Starts a search on a graph of \e cells cells: no cell has been read yet. */
+            void begin(std::size_t cells);
+            /** \brief The record of \e cell, its safe intervals read from \e table on first use in this search,
+                with one state slot per interval, or with \e gaps one per interval and per run of reserved steps
+                around them (2 n + 1 slots for n intervals). */
+            const CellRecord &recordOf(const SafeIntervalTable &table, int cell, bool gaps = false);
         };
 
         /** \brief One single-agent query against reserved paths: from \e start at t = 0 to \e goal, where it stays,
