@@ -49,9 +49,9 @@ namespace fleet
                 {
                     return ws_.recordOf(*q_.reservations, cell);
                 }
-                const std::vector<SafeInterval> &intervalsOf(int cell)
+                const IntervalSpan &intervalsOf(int cell)
                 {
-                    return *recordOf(cell).intervals;
+                    return recordOf(cell).intervals;
                 }
                 int h(int cell) const
                 {
@@ -133,7 +133,7 @@ namespace fleet
                         const int v = nb[k];
                         if (h(v) < 0)
                             continue;
-                        const std::vector<SafeInterval> &iv = intervalsOf(v);
+                        const IntervalSpan iv = intervalsOf(v);
                         // The first interval still open at t + 1 (intervals are sorted and disjoint).
                         const auto first = std::lower_bound(iv.begin(), iv.end(), n.t + 1,
                                                             [](const SafeInterval &i, int t) { return i.hi < t; });
@@ -195,39 +195,34 @@ namespace fleet
             };
         }  // namespace
 
-        void SippWorkspace::begin(std::size_t cells)
+        void SippWorkspace::begin(std::size_t cellCount)
         {
-            if (stamp.size() != cells)
+            if (cells.size() != cellCount)
             {
-                stamp.assign(cells, 0);
-                record.assign(cells, -1);
+                cells.assign(cellCount, CellRecord{});
                 generation = 0;
             }
             if (++generation == 0)  // wrapped: no stamp may look current
             {
-                std::fill(stamp.begin(), stamp.end(), 0);
+                for (CellRecord &r : cells)
+                    r.stamp = 0;
                 generation = 1;
             }
-            used = 0;
             best.clear();
         }
 
         const SippWorkspace::CellRecord &SippWorkspace::recordOf(const SafeIntervalTable &table, int cell, bool gaps)
         {
-            const auto uc = static_cast<std::size_t>(cell);
-            if (stamp[uc] != generation)
+            CellRecord &r = cells[static_cast<std::size_t>(cell)];
+            if (r.stamp != generation)
             {
-                stamp[uc] = generation;
-                if (used == records.size())
-                    records.emplace_back();
-                record[uc] = static_cast<int>(used);
-                CellRecord &r = records[used++];
-                r.intervals = &table.intervals(cell);
+                r.stamp = generation;
+                const std::vector<SafeInterval> &iv = table.intervals(cell);
+                r.intervals = {iv.data(), iv.size()};
                 r.firstState = static_cast<int>(best.size());
-                const std::size_t n = r.intervals->size();
-                best.resize(best.size() + (gaps ? 2 * n + 1 : n), -1);
+                best.resize(best.size() + (gaps ? 2 * iv.size() + 1 : iv.size()), -1);
             }
-            return records[static_cast<std::size_t>(record[uc])];
+            return r;
         }
 
         SpaceTimeResult sipp(const GridGraph &graph, const SippQuery &query, const std::function<bool()> &stop)

@@ -4,7 +4,6 @@
 #define FLEET_PLANNERS_SEARCH_SIPP_
 
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -17,25 +16,59 @@ namespace fleet
 {
     namespace planners
     {
-        /** \brief Scratch memory a caller can keep between many sipp() calls on one graph: the cells read so far
-            and the best node per state, indexed by cell and reset in O(1) by a generation stamp, so repeated
-            searches allocate nothing once the buffers have grown. */
+        /** \brief A cell's safe intervals as a search reads them: a view of the table's own, valid while the table
+            is unchanged. */
+        struct IntervalSpan
+        {
+            const SafeInterval *data{nullptr};
+            std::size_t count{0};
+            const SafeInterval *begin() const
+            {
+                return data;
+            }
+            const SafeInterval *end() const
+            {
+                return data + count;
+            }
+            std::size_t size() const
+            {
+                return count;
+            }
+            bool empty() const
+            {
+                return count == 0;
+            }
+            const SafeInterval &operator[](std::size_t i) const
+            {
+                return data[i];
+            }
+            const SafeInterval &front() const
+            {
+                return data[0];
+            }
+            const SafeInterval &back() const
+            {
+                return data[count - 1];
+            }
+        };
+
+        /** \brief Scratch memory a caller can keep between many sipp() and sipps() calls on one graph: per cell, its
+            safe intervals once read and the index of its first state, reset in O(1) by a generation stamp, and the
+            best node per state, so repeated searches allocate nothing once the buffers have grown. */
         struct SippWorkspace
         {
             struct CellRecord
             {
-                const std::vector<SafeInterval> *intervals;  // the table's, unchanged during a search
-                int firstState;                              // index of the cell's first interval in best
+                std::uint32_t stamp{0};  // generation that read the intervals
+                int firstState{0};       // index of the cell's first state in best
+                IntervalSpan intervals;  // the table's, unchanged during a search
             };
-            std::vector<std::uint32_t> stamp;  // per cell: generation that read its intervals
-            std::vector<int> record;           // per cell: index into records
-            std::deque<CellRecord> records;    // a deque: records stay in place as it grows
-            std::size_t used{0};               // records in use by the current search
-            std::vector<int> best;             // per state: node of its earliest arrival so far, -1
+            std::vector<CellRecord> cells;
+            std::vector<int> best;  // per state: node of its earliest arrival so far (sipps: its newest), -1
             std::uint32_t generation{0};
 
-            /** \brief Starts a search on a graph of \e cells cells: no cell has been read yet. */
-            void begin(std::size_t cells);
+            /** \brief Starts a search on a graph of \e cellCount cells: no cell has been read yet. */
+            void begin(std::size_t cellCount);
             /** \brief The record of \e cell, its safe intervals read from \e table on first use in this search,
                 with one state slot per interval, or with \e gaps one per interval and per run of reserved steps
                 around them (2 n + 1 slots for n intervals). */

@@ -27,8 +27,7 @@ namespace fleet
             class Timeline
             {
             public:
-                explicit Timeline(const std::vector<SafeInterval> &f)
-                    : f_(f), lead_(f.empty() || f.front().lo > 0 ? 1 : 0)
+                explicit Timeline(const IntervalSpan &f) : f_(f), lead_(f.empty() || f.front().lo > 0 ? 1 : 0)
                 {
                 }
                 int count() const
@@ -59,7 +58,7 @@ namespace fleet
                 }
 
             private:
-                const std::vector<SafeInterval> &f_;
+                IntervalSpan f_;
                 int lead_;
             };
 
@@ -142,9 +141,9 @@ namespace fleet
                 }
 
             private:
-                const std::vector<SafeInterval> &intervalsOf(int cell)
+                const IntervalSpan &intervalsOf(int cell)
                 {
-                    return *ws_.recordOf(*q_.obstacles, cell, true).intervals;
+                    return ws_.recordOf(*q_.obstacles, cell, true).intervals;
                 }
                 int h(int cell) const
                 {
@@ -155,10 +154,15 @@ namespace fleet
                     is no later; drops the open ones it dominates. */
                 void offer(int cell, int segment, int t, int c, int parent)
                 {
+                    offer(cell, ws_.recordOf(*q_.obstacles, cell, true).firstState, segment, t, c, parent);
+                }
+                /** The same, with the first state slot of \e cell's record known. */
+                void offer(int cell, int firstState, int segment, int t, int c, int parent)
+                {
                     const int f = t + h(cell);
                     if (f > q_.costLimit)
                         return;
-                    const auto slot = static_cast<std::size_t>(ws_.recordOf(*q_.obstacles, cell, true).firstState + segment);
+                    const auto slot = static_cast<std::size_t>(firstState + segment);
                     for (int i = ws_.best[slot]; i >= 0; i = nodes_[static_cast<std::size_t>(i)].nextLabel)
                     {
                         Node &o = nodes_[static_cast<std::size_t>(i)];
@@ -188,8 +192,10 @@ namespace fleet
                         const int v = nb[k];
                         if (h(v) < 0)
                             continue;
-                        const Timeline there(intervalsOf(v));
-                        for (int s = there.containing(n.t + 1); s < there.count(); ++s)
+                        const SippWorkspace::CellRecord &record = ws_.recordOf(*q_.obstacles, v, true);
+                        const Timeline there(record.intervals);
+                        const int count = there.count();
+                        for (int s = there.containing(n.t + 1); s < count; ++s)
                         {
                             const Segment seg = there.at(s);
                             if (here.hi != kForever && seg.lo > here.hi + 1)
@@ -198,19 +204,22 @@ namespace fleet
                             if (a + h(v) > q_.costLimit)
                                 break;  // later intervals are reached later still
                             const int c = n.c + (seg.soft ? 1 : 0);
-                            // A swap at departure d needs a path on n.cell at d + 1: none inside a safe interval.
-                            const bool mayswap = here.soft || a - 1 == here.hi;
-                            if (!mayswap || !q_.obstacles->moveForbidden(n.cell, v, a - 1))
+                            // A swap at departure d needs a path on n.cell at d + 1 and on v at d: none inside a
+                            // safe interval of either (v at d = a - 1 is in this interval when a > seg.lo, else in
+                            // the one before it, of the other kind).
+                            const bool hereClaimed = here.soft || a - 1 == here.hi;
+                            const bool thereClaimed = a > seg.lo ? seg.soft : !seg.soft;
+                            if (!hereClaimed || !thereClaimed || !q_.obstacles->moveForbidden(n.cell, v, a - 1))
                             {
-                                offer(v, s, a, c, idx);
+                                offer(v, record.firstState, s, a, c, idx);
                                 continue;
                             }
-                            offer(v, s, a, c + 1, idx);  // through the swap
+                            offer(v, record.firstState, s, a, c + 1, idx);  // through the swap
                             // or the first departure after it that swaps with nothing, in the same two intervals
                             for (int d = a; d <= here.hi && d + 1 <= seg.hi; ++d)
                                 if (!q_.obstacles->moveForbidden(n.cell, v, d))
                                 {
-                                    offer(v, s, d + 1, c, idx);
+                                    offer(v, record.firstState, s, d + 1, c, idx);
                                     break;
                                 }
                         }
