@@ -3,14 +3,14 @@
 #include "planners/lns/CollisionRepair.h"
 
 #include <algorithm>
-#include <limits>
+#include <stdexcept>
+#include <string>
 #include <numeric>
 
 #include "core/Random.h"
 #include "planners/search/ConflictTable.h"
 #include "planners/search/SafeIntervalTable.h"
-#include "planners/search/Sipp.h"
-#include "planners/search/SpaceTimeSearch.h"
+#include "planners/search/Sipps.h"
 
 namespace fleet
 {
@@ -113,46 +113,28 @@ namespace fleet
                 }
 
             private:
-                /** Plans \e a against the placed paths into paths_[a] (not placed): by SIPP around them when a
-                    path of cost at most w times the shortest one avoids them all, else by focal search with them as
-                    soft constraints; false when stopped. */
+                /** Plans \e a against the placed paths into paths_[a] (not placed): by SIPPS with them as soft
+                    obstacles, the fewest collisions among paths of cost at most w times the shortest one, or more
+                    when its goal is passed late; false when stopped. \e conflicts: the path's collisions with them,
+                    counted by collisions(). */
                 bool plan(int a, long &conflicts)
                 {
                     const auto ua = static_cast<std::size_t>(a);
                     const int shortest = inst_.distance(ua, inst_.starts[ua]);
-                    SippQuery hard{inst_.starts[ua], inst_.goals[ua], &inst_.distanceToGoal[ua], &reserved_};
-                    hard.workspace = &sippWorkspace_;
-                    hard.costLimit = static_cast<int>(options_.w * std::max(shortest, 1));
-                    SpaceTimeResult r = sipp(*inst_.graph, hard, stop_);
+                    SippsQuery q{inst_.starts[ua], inst_.goals[ua], &inst_.distanceToGoal[ua], &reserved_};
+                    q.workspace = &sippWorkspace_;
+                    // At least until the goal is free for good, so that waiting for the last agent passing it is
+                    // one of the answers.
+                    const std::vector<SafeInterval> &atGoal = reserved_.intervals(inst_.goals[ua]);
+                    const int freeForGood = atGoal.empty() ? 0 : atGoal.back().lo;
+                    q.costLimit = std::max({shortest, static_cast<int>(options_.w * shortest), freeForGood + shortest});
+                    SpaceTimeResult r = sipps(*inst_.graph, q, stop_);
                     stats_.expanded += r.expanded;
                     if (r.stopped)
                         return false;
-                    if (!r.found)
-                    {
-                        // A long wait (for an agent that passes the goal late) may avoid them: no limit.
-                        hard.costLimit = std::numeric_limits<int>::max();
-                        r = sipp(*inst_.graph, hard, stop_);
-                        stats_.expanded += r.expanded;
-                        if (r.stopped)
-                            return false;
-                    }
-                    if (r.found)
-                    {
-                        conflicts = 0;
-                        paths_[ua] = std::move(r.path);
-                        return true;
-                    }
-                    SpaceTimeQuery q;
-                    q.start = inst_.starts[ua];
-                    q.goal = inst_.goals[ua];
-                    q.distances = &inst_.distanceToGoal[ua];
-                    q.avoid = &table_;
-                    q.workspace = &workspace_;
-                    r = spaceTimeAStar(*inst_.graph, q, stop_);
-                    stats_.expanded += r.expanded;
-                    if (r.stopped || !r.found)
-                        return false;  // not found cannot happen: nothing is forbidden and the goal is reachable
-                    conflicts = r.conflicts;
+                    if (!r.found)  // nothing is forbidden, and goals differ, so no other path holds this one
+                        throw std::logic_error("collisionRepair: SIPPS found no path for agent " + std::to_string(a));
+                    conflicts = collisions(r.path, table_);
                     paths_[ua] = std::move(r.path);
                     return true;
                 }
@@ -234,12 +216,30 @@ namespace fleet
                 {
                     const int seed = colliding[static_cast<std::size_t>(
                         uniformInt(rng_, 0, static_cast<int>(colliding.size()) - 1))];
+                    // The seed's part of the collision graph, breadth first (as MAPF-LNS2's collision-based
+                    // neighbourhood), then agents whose paths cross the seed's: a collision may be unavoidable unless
+                    // a third agent moves too (one that must wait for another to pass its goal, with nowhere to wait).
                     std::vector<int> group = {seed};
-                    std::vector<int> near = partners(seed);
-                    shuffle(near, rng_);
+                    for (std::size_t i = 0; i < group.size() && group.size() < options_.neighbourhood; ++i)
+                    {
+                        std::vector<int> next = partners(group[i]);
+                        shuffle(next, rng_);
+                        for (int b : next)
+                            if (group.size() < options_.neighbourhood)
+                                addUnique(group, b);
+                    }
+                    std::vector<int> crossing;
+                    for (int c : paths_[static_cast<std::size_t>(seed)])
+                        for (int b : visitors_[static_cast<std::size_t>(c)])
+                            crossing.push_back(b);
+                    std::sort(crossing.begin(), crossing.end());
+                    crossing.erase(std::unique(crossing.begin(), crossing.end()), crossing.end());
+                    shuffle(crossing, rng_);
                     std::vector<int> others = colliding;
                     shuffle(others, rng_);
-                    for (const std::vector<int> *pool : {&near, &others})
+                    const bool crossersFirst = uniformInt(rng_, 0, 1) == 1;
+                    for (const std::vector<int> *pool :
+                         {crossersFirst ? &crossing : &others, crossersFirst ? &others : &crossing})
                         for (int b : *pool)
                             if (group.size() < options_.neighbourhood)
                                 addUnique(group, b);
@@ -247,13 +247,12 @@ namespace fleet
                     // the order below.
                     for (int a : group)
                         unplace(a);
-                    long oldCollisions = 0, oldCost = 0;
+                    long oldCollisions = 0;
                     std::vector<CellPath> old;
                     for (int a : group)
                     {
                         const CellPath &p = paths_[static_cast<std::size_t>(a)];
                         oldCollisions += collisions(p, table_);
-                        oldCost += costOf(p);
                         old.push_back(p);
                         table_.add(p);
                     }
@@ -261,7 +260,7 @@ namespace fleet
                         table_.remove(paths_[static_cast<std::size_t>(a)]);
                     std::vector<int> order = group;
                     shuffle(order, rng_);
-                    long newCollisions = 0, newCost = 0;
+                    long newCollisions = 0;
                     std::vector<int> planned;
                     bool stopped = false;
                     for (int a : order)
@@ -273,18 +272,17 @@ namespace fleet
                             break;
                         }
                         newCollisions += c;
-                        newCost += costOf(paths_[static_cast<std::size_t>(a)]);
                         add(paths_[static_cast<std::size_t>(a)]);
                         planned.push_back(a);
                         if (newCollisions > oldCollisions)
-                            break;  // cannot be better
+                            break;  // cannot be kept
                     }
-                    const bool better =
-                        !stopped && planned.size() == order.size() &&
-                        (newCollisions < oldCollisions || (newCollisions == oldCollisions && newCost < oldCost));
+                    // Kept unless it has more collisions: equal counts are kept too, so that repairs move along a
+                    // plateau (the same group replanned against the same paths often finds the same paths again).
+                    const bool kept = !stopped && planned.size() == order.size() && newCollisions <= oldCollisions;
                     for (int a : planned)
                         remove(paths_[static_cast<std::size_t>(a)]);
-                    if (!better)
+                    if (!kept)
                         for (std::size_t i = 0; i < group.size(); ++i)
                             paths_[static_cast<std::size_t>(group[i])] = std::move(old[i]);
                     for (int a : group)
@@ -299,7 +297,6 @@ namespace fleet
                 CollisionRepairStats &stats_;
                 ConflictTable table_;
                 SafeIntervalTable reserved_;  // the same paths, for the SIPP low level
-                SpaceTimeWorkspace workspace_;
                 SippWorkspace sippWorkspace_;
                 std::vector<std::vector<int>> visitors_;  // per cell: the agents on it, once per step
                 std::vector<int> goalOwner_;

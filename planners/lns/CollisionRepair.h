@@ -18,8 +18,9 @@ namespace fleet
         {
             /** \brief Agents replanned together per repair. */
             std::size_t neighbourhood{8};
-            /** \brief Cost limit of the first SIPP attempt per agent, as a multiple of its shortest path. */
-            double w{2.0};
+            /** \brief Cost limit of SIPPS per agent, as a multiple of its shortest path (raised, when its goal is
+                passed late, to the step from which the goal is free for good plus the shortest path). */
+            double w{10.0};
             /** \brief Repairs before giving up (Exhausted); 0: until the termination condition. */
             long maxRepairs{0};
         };
@@ -33,13 +34,15 @@ namespace fleet
         };
 
         /** \brief The initial plan of MAPF-LNS2 (Li, Chen, Harabor, Stuckey, Koenig, "MAPF-LNS2: Fast Repairing for
-            Multi-Agent Path Finding via Large Neighborhood Search", AAAI 2022), with the SIPP of prioritized planning
-            as its low level in place of the paper's SIPPS: prioritized planning in a random order that never fails
-            (an agent takes its SIPP path around the agents before it, first within w times its shortest path, then
-            with no limit; when there is none, a shortest path with the fewest collisions with them, by space-time
-            A*), then collision-repair LNS: a neighbourhood of a colliding agent and the agents it collides with
-            (filled up with other colliding agents) is replanned the same way against all the others in a random
-            order, and kept when it has fewer collisions (ties: lower sum of costs), until no collision is left. A
+            Multi-Agent Path Finding via Large Neighborhood Search", AAAI 2022) with its low level, SIPPS (sipps()):
+            prioritized planning in a random order that never fails (each agent takes the path with the fewest
+            collisions with the agents before it, then the lowest cost, among paths within options.w times its
+            shortest one, or until its goal is free for good), then collision-repair LNS. A repair takes a random
+            colliding agent and its part of the collision graph, breadth first, then (in an order drawn each time)
+            other colliding agents and agents whose paths cross its own (a collision neither of two agents can avoid
+            alone often needs a third one to make way), up to options.neighbourhood agents; they are replanned the
+            same way against all the others in a random order, and their new paths are kept unless they have more
+            collisions (equal counts are kept, so that repairs move along plateaus), until no collision is left. A
             collision is a vertex conflict, a swap, or an agent on another's goal after that one arrived, each
             counted per step. Returns Solved with collision-free paths, Stopped, or Exhausted after
             options.maxRepairs repairs (it does not prove an instance unsolvable). */

@@ -21,8 +21,8 @@ namespace fleet
            MAPF-LNS (Li, Chen, Harabor, Stuckey, Koenig, IJCAI 2021): anytime improvement of a plan by large
            neighbourhood search. The initial plan comes from LaCAM (`init=0`, complete, anytime off), from
            prioritized planning by SIPP (`init=1`), or from the collision repair of MAPF-LNS2 (`init=2`, Li et al.,
-           AAAI 2022; see collisionRepair(): prioritized planning that never fails, its collisions then repaired by
-           LNS; `initw` is the cost limit of its first SIPP attempt per agent, as a multiple of the shortest path). Each
+           AAAI 2022; see collisionRepair(): prioritized planning by SIPPS that never fails, its collisions then
+           repaired by LNS; `initw` is SIPPS's cost limit per agent, as a multiple of the shortest path). Each
            iteration picks a neighbourhood of `neighbourhood` agents by one of four heuristics, chosen by roulette over
            adaptive weights (ALNS: a heuristic's weight moves toward the cost it saved, with reaction factor
            `reaction`):
@@ -45,7 +45,7 @@ namespace fleet
            with `init=2` "initial collisions INTEGER" and "collision repairs INTEGER". "high level expanded" counts
            iterations, "low level expanded" SIPP expansions.
            @par Parameters
-           `init` (0 LaCAM, 1 PrioritizedPlanning, 2 collision repair; 0), `guide` (0 .. 10, 2), `initw` (1 .. 10, 2),
+           `init` (0 LaCAM, 1 PrioritizedPlanning, 2 collision repair; 0), `guide` (0 .. 10, 2), `initw` (1 .. 10, 10),
            `repairs` (collision repairs before init=2 gives up, 0 = until the termination condition; 0), `neighbourhood`
            (2 .. 128, 8; also the collision-repair neighbourhood), `adaptive` (0/1, 1: sizes 2, 4, 8, ... up to
            `neighbourhood` by a roulette over weights that follow the cost saved per agent replanned, with the same
@@ -75,8 +75,8 @@ namespace fleet
             {
                 return guide_;
             }
-            /** \brief Cost limit of the first SIPP attempt per agent in the collision-repair initial plan (init=2), as
-               a multiple of the agent's shortest path. */
+            /** \brief Cost limit of SIPPS per agent in the collision-repair initial plan (init=2), as a multiple of
+               the agent's shortest path (at least until the agent's goal is free for good). */
             void setInitW(double w);
             double getInitW() const
             {
@@ -143,7 +143,7 @@ namespace fleet
             void resetRecords();
             int init_{0};
             int guide_{2};
-            double initW_{2.0};
+            double initW_{10.0};
             int repairs_{0};
             int neighbourhood_{8};
             double reaction_{0.01};

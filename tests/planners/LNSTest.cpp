@@ -10,6 +10,8 @@
 
 #include <ompl/base/PlannerData.h>
 
+#include "planners/lns/CollisionRepair.h"
+#include "planners/mapf/MapfInstance.h"
 #include "planners/mapf/MapfSetup.h"
 #include "planners/mapf/SolveMapf.h"
 #include "planners/registry/PlannerRegistry.h"
@@ -187,6 +189,41 @@ TEST(LNS, CollisionRepairInitialPlanAgreesWithBruteForce)
     }
     EXPECT_GT(solvable, 30);
     EXPECT_GE(solved * 10, solvable * 7) << solved << " of " << solvable << " solvable instances solved";
+}
+
+// The collision repair's low level may wait longer than its cost limit (w times the shortest path) for an agent that
+// passes its goal late: agent 0 stands in a pocket beside its goal in a one-row corridor, agent 1 runs the whole
+// corridor through that goal. Agent 0 must wait in the pocket until agent 1 has passed (arrival at step 9 or later,
+// nine times its shortest path of 1); with w = 1 and no such allowance the collision cannot be repaired.
+TEST(LNS, CollisionRepairWaitsForAnAgentThatPassesItsGoalLate)
+{
+    OccupancyGrid grid(10, 2);
+    for (int x = 0; x < 10; ++x)
+        if (x != 1)
+            grid.setBlocked(x, 1, true);
+    const std::vector<Cell> starts{{1, 1}, {9, 0}}, goals{{1, 0}, {0, 0}};
+    const MapfInstance inst = makeInstance(grid, starts, goals);
+    CollisionRepairOptions options;
+    options.w = 1.0;
+    options.maxRepairs = 50;
+    for (std::uint64_t seed = 0; seed < 10; ++seed)
+    {
+        std::mt19937_64 rng(seed);
+        CollisionRepairStats stats;
+        const JointSearchResult r = collisionRepair(
+            inst, options, rng, [] { return false; }, stats);
+        ASSERT_EQ(r.outcome, JointSearchResult::Solved) << "seed " << seed << ": " << r.reason;
+        std::vector<std::vector<Cell>> paths;
+        for (const CellPath &q : r.paths)
+        {
+            paths.emplace_back();
+            for (int c : q)
+                paths.back().push_back(inst.graph->cell(c));
+        }
+        const test::Verdict v = test::validatePlan(grid, starts, goals, paths);
+        EXPECT_TRUE(v.valid) << "seed " << seed << ": " << v.error;
+        EXPECT_GE(r.paths[0].size(), 10u) << "seed " << seed << ": agent 0 did not wait for agent 1";
+    }
 }
 
 // init=2 on a warehouse instance dense enough that soft prioritized planning leaves collisions to repair: the
