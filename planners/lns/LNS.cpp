@@ -3,10 +3,13 @@
 #include "planners/lns/LNS.h"
 
 #include <algorithm>
+#include <exception>
 #include <limits>
 #include <numeric>
+#include <thread>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 
 #include "core/Random.h"
 #include "planners/lacam/LacamSearch.h"
@@ -26,6 +29,14 @@ namespace fleet
             long costOf(const CellPath &p)
             {
                 return static_cast<long>(p.size()) - 1;
+            }
+
+            long sumOfCosts(const std::vector<CellPath> &paths)
+            {
+                long soc = 0;
+                for (const CellPath &p : paths)
+                    soc += costOf(p);
+                return soc;
             }
 
             /** Where the current plan's agents are: (cell, step) -> agent before arrival, and the agents that
@@ -301,7 +312,7 @@ namespace fleet
         LNS::LNS(const ob::SpaceInformationPtr &si) : JointPlanner(si, "LNS")
         {
             specs_.optimizingPaths = true;
-            declareParam<int>("init", this, &LNS::setInit, &LNS::getInit, "0:1:2");
+            declareParam<int>("init", this, &LNS::setInit, &LNS::getInit, "0:1:3");
             declareParam<int>("guide", this, &LNS::setGuide, &LNS::getGuide, "0:1:10");
             declareParam<double>("initw", this, &LNS::setInitW, &LNS::getInitW, "1.:0.1:10.");
             declareParam<int>("repairs", this, &LNS::setRepairs, &LNS::getRepairs, "0:1:100000000");
@@ -318,13 +329,16 @@ namespace fleet
                                        [this] { return std::to_string(initialCollisions_.load()); });
             addPlannerProgressProperty("collision repairs INTEGER",
                                        [this] { return std::to_string(collisionRepairs_.load()); });
+            addPlannerProgressProperty("collision repair adopted time REAL",
+                                       [this] { return std::to_string(repairAdoptedSeconds_.load()); });
         }
 
         void LNS::setInit(int v)
         {
-            if (v < 0 || v > 2)
+            if (v < 0 || v > 3)
                 throw ompl::Exception(getName(),
-                                      "init must be 0 (LaCAM), 1 (PrioritizedPlanning) or 2 (collision repair)");
+                                      "init must be 0 (LaCAM), 1 (PrioritizedPlanning), 2 (collision "
+                                      "repair) or 3 (LaCAM, and collision repair on a second thread)");
             init_ = v;
         }
 
@@ -385,6 +399,7 @@ namespace fleet
             iterationsDone_ = 0;
             initialCollisions_ = 0;
             collisionRepairs_ = 0;
+            repairAdoptedSeconds_ = -1.0;
         }
 
         void LNS::clear()
@@ -405,9 +420,61 @@ namespace fleet
             auto elapsed = [this]
             { return std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart_).count(); };
             const std::size_t k = instance.agentCount();
+            auto repair = [&, this](const std::function<bool()> &until)
+            {
+                CollisionRepairOptions options;
+                options.neighbourhood = static_cast<std::size_t>(neighbourhood_);
+                options.w = initW_;
+                options.maxRepairs = repairs_;
+                std::mt19937_64 initRng(mix64(seed_ ^ 0x4c4e5332ULL));
+                CollisionRepairStats stats;
+                JointSearchResult r = collisionRepair(instance, options, initRng, until, stats);
+                lowLevelExpanded_ += stats.expanded;
+                initialCollisions_ = stats.initialCollisions;
+                collisionRepairs_ = stats.repairs;
+                return r;
+            };
+            // init=3: the collision repair on a second thread, beside LaCAM and the LNS on this one; its plan replaces
+            // the one being improved when it is cheaper. The guard stops and joins it on every way out.
+            struct Beside
+            {
+                std::thread thread;
+                std::atomic<bool> cancel{false};
+                std::atomic<bool> done{false};
+                JointSearchResult result;
+                std::exception_ptr error;
+                bool taken{false};
+                void join()
+                {
+                    if (thread.joinable())
+                        thread.join();
+                    if (error)
+                        std::rethrow_exception(std::exchange(error, nullptr));
+                }
+                ~Beside()
+                {
+                    cancel = true;
+                    if (thread.joinable())
+                        thread.join();
+                }
+            } beside;
+            if (init_ == 3)
+                beside.thread = std::thread(
+                    [&]
+                    {
+                        try
+                        {
+                            beside.result = repair([&] { return beside.cancel.load() || stop(); });
+                        }
+                        catch (...)
+                        {
+                            beside.error = std::current_exception();
+                        }
+                        beside.done = true;
+                    });
             JointSearchResult result;
             // The initial plan.
-            if (init_ == 0)
+            if (init_ == 0 || init_ == 3)
             {
                 LacamSearch::Options options;
                 options.anytime = false;
@@ -420,18 +487,7 @@ namespace fleet
                 result = search.run(stop);
             }
             else if (init_ == 2)
-            {
-                CollisionRepairOptions options;
-                options.neighbourhood = static_cast<std::size_t>(neighbourhood_);
-                options.w = initW_;
-                options.maxRepairs = repairs_;
-                std::mt19937_64 initRng(mix64(seed_ ^ 0x4c4e5332ULL));
-                CollisionRepairStats stats;
-                result = collisionRepair(instance, options, initRng, stop, stats);
-                lowLevelExpanded_ += stats.expanded;
-                initialCollisions_ = stats.initialCollisions;
-                collisionRepairs_ = stats.repairs;
-            }
+                result = repair(stop);
             else
             {
                 std::vector<std::size_t> order(k);
@@ -444,9 +500,25 @@ namespace fleet
                     result.reason = "in the prioritized initial plan agent " + std::to_string(pass.failedAgent) +
                                     " finds no path around the agents before it";
             }
+            if (init_ == 3 && (!anytime_ || result.outcome != JointSearchResult::Solved))
+            {
+                // With a fixed number of iterations the repair's plan is taken (or not) before them, so that the
+                // answer does not depend on the machine's speed; without LaCAM's plan there is nothing to improve.
+                if (result.outcome != JointSearchResult::Solved)
+                    beside.cancel = result.outcome == JointSearchResult::Exhausted;  // proved unsolvable
+                beside.join();
+                beside.taken = true;
+                if (beside.result.outcome == JointSearchResult::Solved &&
+                    (result.outcome != JointSearchResult::Solved ||
+                     sumOfCosts(beside.result.paths) < sumOfCosts(result.paths)))
+                {
+                    result = std::move(beside.result);
+                    repairAdoptedSeconds_ = elapsed();
+                }
+            }
             if (result.outcome != JointSearchResult::Solved)
             {
-                if (result.outcome == JointSearchResult::Exhausted && init_ != 0)
+                if (result.outcome == JointSearchResult::Exhausted && init_ != 0 && init_ != 3)
                 {
                     // Only LaCAM's initial plan is complete: the other two give up without a proof.
                     result.gaveUp = true;  // both say why in result.reason
@@ -454,9 +526,7 @@ namespace fleet
                 return result;
             }
             std::vector<CellPath> &paths = result.paths;
-            long soc = 0;
-            for (const CellPath &p : paths)
-                soc += costOf(p);
+            long soc = sumOfCosts(paths);
             bestSumOfCosts_ = soc;
             firstSolutionSeconds_ = bestSolutionSeconds_ = elapsed();
 
@@ -481,11 +551,32 @@ namespace fleet
                     sizes.push_back(n);
             sizes.push_back(static_cast<std::size_t>(neighbourhood_));
             std::vector<double> sizeWeights(sizes.size(), 1.0);
+            // init=3: the repair's plan, once it is done, replaces the plan being improved when it is cheaper.
+            auto adoptRepair = [&]
+            {
+                beside.join();
+                beside.taken = true;
+                if (beside.result.outcome != JointSearchResult::Solved || sumOfCosts(beside.result.paths) >= soc)
+                    return;
+                for (std::size_t a = 0; a < k; ++a)
+                {
+                    table.release(paths[a]);
+                    occupancy.remove(static_cast<int>(a), paths[a]);
+                    paths[a] = std::move(beside.result.paths[a]);
+                    table.reserve(paths[a]);
+                    occupancy.add(static_cast<int>(a), paths[a]);
+                }
+                soc = sumOfCosts(paths);
+                bestSumOfCosts_ = soc;
+                bestSolutionSeconds_ = repairAdoptedSeconds_ = elapsed();
+            };
             SippWorkspace workspace;
             for (long it = 0; anytime_ ? !stop() : it < iterations_; ++it)
             {
                 if (!anytime_ && stop())
                     break;  // the best plan so far is still a plan
+                if (init_ == 3 && !beside.taken && beside.done)
+                    adoptRepair();
                 // Roulette over the adaptive weights.
                 const double total = std::accumulate(std::begin(weights), std::end(weights), 0.0);
                 double r = uniform(rng, 0.0, total);
@@ -574,6 +665,11 @@ namespace fleet
                     bestSolutionSeconds_ = elapsed();
                 }
             }
+            if (init_ == 3 && !beside.taken)
+            {
+                beside.cancel = true;  // the time is up; a plan it finished just now is still taken
+                adoptRepair();
+            }
             return result;
         }
     }  // namespace planners
@@ -583,7 +679,7 @@ FLEET_REGISTER_PLANNER(LNS, (fleet::planners::PlannerInfo{
                                 "LNS",
                                 "anytime: improves an initial plan (LaCAM, prioritized planning or collision "
                                 "repair) by large neighbourhood search until the termination condition; "
-                                "suboptimal, complete with init=0 (LaCAM)",
+                                "suboptimal, complete with init=0 and init=3 (LaCAM)",
                                 fleet::planners::PlannerSpace::Joint, true,
                                 [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
                                 { return std::make_shared<fleet::planners::LNS>(si); }}));

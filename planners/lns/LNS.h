@@ -22,7 +22,10 @@ namespace fleet
            neighbourhood search. The initial plan comes from LaCAM (`init=0`, complete, anytime off), from
            prioritized planning by SIPP (`init=1`), or from the collision repair of MAPF-LNS2 (`init=2`, Li et al.,
            AAAI 2022; see collisionRepair(): prioritized planning by SIPPS that never fails, its collisions then
-           repaired by LNS; `initw` is SIPPS's cost limit per agent, as a multiple of the shortest path). Each
+           repaired by LNS; `initw` is SIPPS's cost limit per agent, as a multiple of the shortest path), or from both
+           (`init=3`): LaCAM's plan is improved at once while the collision repair runs on a second thread, and the
+           repaired plan replaces the one being improved when it is done and cheaper (with `anytime` off the repair is
+           waited for before the iterations, so that the answer does not depend on the machine's speed). Each
            iteration picks a neighbourhood of `neighbourhood` agents by one of four heuristics, chosen by roulette over
            adaptive weights (ALNS: a heuristic's weight moves toward the cost it saved, with reaction factor
            `reaction`):
@@ -42,16 +45,16 @@ namespace fleet
            condition fires and returns the best plan; with it off it runs exactly `iterations` iterations (so the result
            does not depend on the machine's speed). Progress properties: "best sum of costs INTEGER", "first solution
            time REAL", "best solution time REAL" (seconds since solve() began; -1 before), "iterations INTEGER", and
-           with `init=2` "initial collisions INTEGER" and "collision repairs INTEGER". "high level expanded" counts
+           with `init=2` and 3 "initial collisions INTEGER" and "collision repairs INTEGER", with `init=3` "collision
+           repair adopted time REAL" (-1 while LaCAM's plan is the one improved). "high level expanded" counts
            iterations, "low level expanded" SIPP expansions.
            @par Parameters
-           `init` (0 LaCAM, 1 PrioritizedPlanning, 2 collision repair; 0), `guide` (0 .. 10, 2), `initw` (1 .. 10, 10),
-           `repairs` (collision repairs before init=2 gives up, 0 = until the termination condition; 0), `neighbourhood`
-           (2 .. 128, 8; also the collision-repair neighbourhood), `adaptive` (0/1, 1: sizes 2, 4, 8, ... up to
-           `neighbourhood` by a roulette over weights that follow the cost saved per agent replanned, with the same
-           reaction factor), `reaction` (0 .. 1, 0.01),
-           `walks` (1 .. 1000, 10),
-           `anytime` (0/1, 1), `iterations` (used with anytime off, 100), `seed`.
+           `init` (0 LaCAM, 1 PrioritizedPlanning, 2 collision repair, 3 LaCAM and collision repair; 3), `guide` (0 ..
+           10, 2), `initw` (1 .. 10, 10), `repairs` (collision repairs before init=2 gives up, 0 = until the termination
+           condition; 0), `neighbourhood` (2 .. 128, 8; also the collision-repair neighbourhood), `adaptive` (0/1, 1:
+           sizes 2, 4, 8, ... up to `neighbourhood` by a roulette over weights that follow the cost saved per agent
+           replanned, with the same reaction factor), `reaction` (0 .. 1, 0.01), `walks` (1 .. 1000, 10), `anytime`
+           (0/1, 1), `iterations` (used with anytime off, 100), `seed`.
            @par External documentation
            J. Li, Z. Chen, D. Harabor, P. J. Stuckey, S. Koenig, Anytime Multi-Agent Path Finding via Large
            Neighborhood Search, IJCAI 2021. M. Phillips, M. Likhachev, SIPP, ICRA 2011.
@@ -141,7 +144,7 @@ namespace fleet
 
         private:
             void resetRecords();
-            int init_{0};
+            int init_{3};
             int guide_{2};
             double initW_{10.0};
             int repairs_{0};
@@ -159,6 +162,7 @@ namespace fleet
             std::atomic<long> iterationsDone_{0};
             std::atomic<long> initialCollisions_{0};
             std::atomic<long> collisionRepairs_{0};
+            std::atomic<double> repairAdoptedSeconds_{-1.0};
         };
     }  // namespace planners
 }  // namespace fleet

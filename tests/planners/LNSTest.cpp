@@ -4,7 +4,10 @@
 // (the progress property sampled from another thread), and prioritized planning as the initial plan.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <map>
+#include <string>
 #include <random>
 #include <thread>
 
@@ -74,13 +77,15 @@ TEST(LNS, ImprovesOnItsInitialPlanAndNeverWorsensIt)
     const MapfProblem p = test::movingAiProblem("random-32-32-10", "random-32-32-10-random-1", 150);
     const MapfResult lacam = test::solveChecked("LaCAM", p, {{"anytime", "0"}, {"guide", "2"}}, 30.0);
     ASSERT_TRUE(lacam.solved()) << lacam.message;
-    const MapfResult none = test::solveChecked("LNS", p, {{"anytime", "0"}, {"iterations", "0"}, {"guide", "2"}}, 30.0);
+    const MapfResult none =
+        test::solveChecked("LNS", p, {{"init", "0"}, {"anytime", "0"}, {"iterations", "0"}, {"guide", "2"}}, 30.0);
     ASSERT_TRUE(none.solved()) << none.message;
     EXPECT_EQ(none.paths, lacam.paths) << "without iterations LNS returns LaCAM's first plan";
     long previous = none.sumOfCosts;
     for (const char *iterations : {"20", "200", "1000"})
     {
-        const MapfResult r = test::solveChecked("LNS", p, {{"anytime", "0"}, {"iterations", iterations}}, 30.0);
+        const MapfResult r =
+            test::solveChecked("LNS", p, {{"init", "0"}, {"anytime", "0"}, {"iterations", iterations}}, 30.0);
         ASSERT_TRUE(r.solved()) << r.message;
         EXPECT_LE(r.sumOfCosts, previous) << iterations << " iterations (same seed: a continuation)";
         previous = r.sumOfCosts;
@@ -250,4 +255,40 @@ TEST(LNS, CollisionRepairOnAWarehouse)
         test::solveChecked("LNS", p, {{"init", "2"}, {"anytime", "0"}, {"iterations", "200"}}, 60.0);
     ASSERT_TRUE(improved.solved()) << improved.message;
     EXPECT_LE(improved.sumOfCosts, init.sumOfCosts);
+}
+
+// init=3 runs LaCAM and the collision repair side by side and improves the cheaper plan. With anytime off the repair
+// is waited for, so with no iterations the answer is exactly the cheaper of init=0's and init=2's plans (the same
+// seeds), whichever it is, and the same on a second run; the adopted time says which one it took.
+TEST(LNS, BothInitialPlansSideBySideKeepTheCheaper)
+{
+    const MapfProblem p = test::movingAiProblem("warehouse-10-20-10-2-1", "warehouse-10-20-10-2-1-random-1", 300);
+    const std::map<std::string, std::string> fixed{{"anytime", "0"}, {"iterations", "0"}, {"seed", "5"}};
+    auto with = [&](const std::string &init)
+    {
+        std::map<std::string, std::string> params = fixed;
+        params["init"] = init;
+        return params;
+    };
+    const MapfResult lacam = test::solveChecked("LNS", p, with("0"), 60.0);
+    const MapfResult repaired = test::solveChecked("LNS", p, with("2"), 60.0);
+    ASSERT_TRUE(lacam.solved() && repaired.solved()) << lacam.message << " / " << repaired.message;
+    ASSERT_NE(lacam.sumOfCosts, repaired.sumOfCosts) << "equal plans: a weaker test";
+    for (int run = 0; run < 2; ++run)
+    {
+        const MapfResult both = test::solveChecked("LNS", p, with("3"), 60.0);
+        ASSERT_TRUE(both.solved()) << both.message;
+        EXPECT_EQ(both.sumOfCosts, std::min(lacam.sumOfCosts, repaired.sumOfCosts)) << "run " << run;
+    }
+    const MapfOmplProblem problem = makeOmplProblem(p, PlannerSpace::Joint);
+    ob::PlannerPtr planner = PlannerRegistry::instance().create("LNS", problem.si);
+    for (const auto &[key, value] : with("3"))
+        planner->params().setParam(key, value);
+    planner->setProblemDefinition(problem.pdef);
+    planner->setup();
+    ASSERT_EQ(ob::PlannerStatus::StatusType(planner->solve(ob::timedPlannerTerminationCondition(60.0))),
+              ob::PlannerStatus::EXACT_SOLUTION);
+    const double adopted =
+        std::stod(planner->getPlannerProgressProperties().at("collision repair adopted time REAL")());
+    EXPECT_EQ(adopted >= 0.0, repaired.sumOfCosts < lacam.sumOfCosts);
 }
