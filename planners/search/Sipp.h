@@ -89,6 +89,26 @@ namespace fleet
             SippWorkspace *workspace{nullptr};  ///< optional; speeds up repeated searches
         };
 
+        /** \brief The path of an interval search: the chain of \e nodes (each with a cell, its arrival t and its
+            parent, -1 at the start) that ends at \e idx, waiting in each cell until the departure to the next. */
+        template <typename Node>
+        CellPath pathOfChain(const std::vector<Node> &nodes, int idx)
+        {
+            std::vector<int> chain;
+            for (int i = idx; i >= 0; i = nodes[static_cast<std::size_t>(i)].parent)
+                chain.push_back(i);
+            CellPath p;
+            for (auto k = chain.size(); k-- > 0;)
+            {
+                const Node &n = nodes[static_cast<std::size_t>(chain[k])];
+                if (!p.empty())
+                    while (static_cast<int>(p.size()) < n.t)
+                        p.push_back(p.back());  // wait until the departure at n.t - 1
+                p.push_back(n.cell);
+            }
+            return p;
+        }
+
         /** \brief Safe interval path planning (Phillips and Likhachev, ICRA 2011) on the 4-connected grid graph with
             unit steps: A* over (cell, safe interval) states, each reached at its earliest arrival (waiting is free
             inside an interval), moves into a neighbour's interval at the first departure that leaves both

@@ -251,23 +251,7 @@ namespace fleet
 
                 CellPath path(int idx) const
                 {
-                    std::vector<int> chain;
-                    for (int i = idx; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent)
-                        chain.push_back(i);
-                    std::reverse(chain.begin(), chain.end());
-                    CellPath p;
-                    for (std::size_t k = 0; k < chain.size(); ++k)
-                    {
-                        const Node &n = nodes_[static_cast<std::size_t>(chain[k])];
-                        if (k > 0)
-                        {
-                            const Node &prev = nodes_[static_cast<std::size_t>(chain[k - 1])];
-                            while (static_cast<int>(p.size()) < n.t)
-                                p.push_back(prev.cell);  // wait until the departure at n.t - 1
-                        }
-                        p.push_back(n.cell);
-                    }
-                    return p;
+                    return pathOfChain(nodes_, idx);
                 }
 
                 const GridGraph &graph_;
