@@ -229,6 +229,7 @@ namespace fleet
                 j["first_solution_s"] = result.firstSolutionSeconds;
             j["high_level_expanded"] = result.highLevelExpanded;
             j["low_level_expanded"] = result.lowLevelExpanded;
+            j["progress"] = result.progress;
             j["planner"] = planner;
             j["guarantee"] = info.guarantee;
             j["params"] = params;

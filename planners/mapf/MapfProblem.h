@@ -3,6 +3,7 @@
 #ifndef FLEET_PLANNERS_MAPF_MAPFPROBLEM_
 #define FLEET_PLANNERS_MAPF_MAPFPROBLEM_
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,9 @@ namespace fleet
             long highLevelExpanded{0};
             long lowLevelExpanded{0};
             double firstSolutionSeconds{-1.0};  ///< anytime planners: when the first plan was found, -1 otherwise
+            /** \brief The planner's OMPL progress properties as it returned (name, as OMPL's benchmark log names
+                them, to value). */
+            std::map<std::string, std::string> progress;
 
             bool solved() const
             {

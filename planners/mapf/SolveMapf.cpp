@@ -140,6 +140,8 @@ namespace fleet
             result.highLevelExpanded = progressValue(*planner, "high level expanded INTEGER");
             result.lowLevelExpanded = progressValue(*planner, "low level expanded INTEGER");
             result.firstSolutionSeconds = firstSolutionSeconds(*planner);
+            for (const auto &[name, value] : planner->getPlannerProgressProperties())
+                result.progress[name] = value();
             // A planner registered as complete may run in a configuration that is not (JointSearchResult::gaveUp):
             // its ABORT is then a failure, not a proof.
             const auto *joint = dynamic_cast<const JointPlanner *>(planner.get());

@@ -1,5 +1,6 @@
 # Runs `FLEET_EXE mapf ARGS --json A` and `FLEET_MAPF_EXE ARGS --json B` (ARGS '|'-separated) and checks that both
-# exit with code 0 and write the same JSON summary but for the measured times, with EXPECT_SOC as the sum of costs.
+# exit with code 0 and write the same JSON summary but for the measured times (and the progress properties, which
+# hold times), with EXPECT_SOC as the sum of costs.
 string(REPLACE "|" ";" args "${ARGS}")
 set(a ${OUT_DIR}/fleet-mapf-case-fleet.json)
 set(b ${OUT_DIR}/fleet-mapf-case-lean.json)
@@ -11,7 +12,7 @@ if(NOT rc_a STREQUAL "0" OR NOT rc_b STREQUAL "0")
 endif()
 file(READ ${a} json_a)
 file(READ ${b} json_b)
-foreach(time runtime_s first_solution_s)
+foreach(time runtime_s first_solution_s progress)  # progress holds times too
     string(JSON json_a ERROR_VARIABLE ignored REMOVE "${json_a}" ${time})
     string(JSON json_b ERROR_VARIABLE ignored REMOVE "${json_b}" ${time})
 endforeach()

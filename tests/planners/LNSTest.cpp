@@ -279,16 +279,8 @@ TEST(LNS, BothInitialPlansSideBySideKeepTheCheaper)
         const MapfResult both = test::solveChecked("LNS", p, with("3"), 60.0);
         ASSERT_TRUE(both.solved()) << both.message;
         EXPECT_EQ(both.sumOfCosts, std::min(lacam.sumOfCosts, repaired.sumOfCosts)) << "run " << run;
+        const double adopted = std::stod(both.progress.at("collision repair adopted time REAL"));
+        EXPECT_EQ(adopted >= 0.0, repaired.sumOfCosts < lacam.sumOfCosts) << "run " << run;
     }
-    const MapfOmplProblem problem = makeOmplProblem(p, PlannerSpace::Joint);
-    ob::PlannerPtr planner = PlannerRegistry::instance().create("LNS", problem.si);
-    for (const auto &[key, value] : with("3"))
-        planner->params().setParam(key, value);
-    planner->setProblemDefinition(problem.pdef);
-    planner->setup();
-    ASSERT_EQ(ob::PlannerStatus::StatusType(planner->solve(ob::timedPlannerTerminationCondition(60.0))),
-              ob::PlannerStatus::EXACT_SOLUTION);
-    const double adopted =
-        std::stod(planner->getPlannerProgressProperties().at("collision repair adopted time REAL")());
-    EXPECT_EQ(adopted >= 0.0, repaired.sumOfCosts < lacam.sumOfCosts);
+    EXPECT_DOUBLE_EQ(std::stod(lacam.progress.at("collision repair adopted time REAL")), -1.0);
 }
