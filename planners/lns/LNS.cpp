@@ -434,8 +434,10 @@ namespace fleet
                 collisionRepairs_ = stats.repairs;
                 return r;
             };
-            // init=3: the collision repair on a second thread, beside LaCAM and the LNS on this one; its plan replaces
-            // the one being improved when it is cheaper. The guard stops and joins it on every way out.
+            // init=3 with anytime on: the collision repair on a second thread, beside LaCAM and the LNS on this one;
+            // its plan replaces the one being improved when it is cheaper. Only this thread polls the termination
+            // condition (a counted work budget stays single-threaded); the other one stops when cancelled, which the
+            // guard does on every way out.
             struct Beside
             {
                 std::thread thread;
@@ -458,13 +460,14 @@ namespace fleet
                         thread.join();
                 }
             } beside;
-            if (init_ == 3)
+            const bool concurrent = init_ == 3 && anytime_;
+            if (concurrent)
                 beside.thread = std::thread(
                     [&]
                     {
                         try
                         {
-                            beside.result = repair([&] { return beside.cancel.load() || stop(); });
+                            beside.result = repair([&] { return beside.cancel.load(); });
                         }
                         catch (...)
                         {
@@ -500,13 +503,18 @@ namespace fleet
                     result.reason = "in the prioritized initial plan agent " + std::to_string(pass.failedAgent) +
                                     " finds no path around the agents before it";
             }
-            if (init_ == 3 && (!anytime_ || result.outcome != JointSearchResult::Solved))
+            if (init_ == 3 && (!concurrent || result.outcome != JointSearchResult::Solved))
             {
-                // With a fixed number of iterations the repair's plan is taken (or not) before them, so that the
-                // answer does not depend on the machine's speed; without LaCAM's plan there is nothing to improve.
-                if (result.outcome != JointSearchResult::Solved)
-                    beside.cancel = result.outcome == JointSearchResult::Exhausted;  // proved unsolvable
-                beside.join();
+                // With anytime off the repair runs here, after LaCAM and before the iterations, so that the answer
+                // does not depend on the machine's speed. Without LaCAM's plan (the time is up, or none exists) the
+                // repair's is taken only if it is there already.
+                if (concurrent)
+                {
+                    beside.cancel = true;
+                    beside.join();
+                }
+                else if (result.outcome == JointSearchResult::Solved)
+                    beside.result = repair(stop);
                 beside.taken = true;
                 if (beside.result.outcome == JointSearchResult::Solved &&
                     (result.outcome != JointSearchResult::Solved ||
@@ -575,7 +583,7 @@ namespace fleet
             {
                 if (!anytime_ && stop())
                     break;  // the best plan so far is still a plan
-                if (init_ == 3 && !beside.taken && beside.done)
+                if (concurrent && !beside.taken && beside.done)
                     adoptRepair();
                 // Roulette over the adaptive weights.
                 const double total = std::accumulate(std::begin(weights), std::end(weights), 0.0);
@@ -665,7 +673,7 @@ namespace fleet
                     bestSolutionSeconds_ = elapsed();
                 }
             }
-            if (init_ == 3 && !beside.taken)
+            if (concurrent && !beside.taken)
             {
                 beside.cancel = true;  // the time is up; a plan it finished just now is still taken
                 adoptRepair();

@@ -24,8 +24,9 @@ namespace fleet
            AAAI 2022; see collisionRepair(): prioritized planning by SIPPS that never fails, its collisions then
            repaired by LNS; `initw` is SIPPS's cost limit per agent, as a multiple of the shortest path), or from both
            (`init=3`): LaCAM's plan is improved at once while the collision repair runs on a second thread, and the
-           repaired plan replaces the one being improved when it is done and cheaper (with `anytime` off the repair is
-           waited for before the iterations, so that the answer does not depend on the machine's speed). Each
+           repaired plan replaces the one being improved when it is done and cheaper, so the answer depends on when
+           the repair finishes, even under a counted work budget; with `anytime` off the repair runs after LaCAM on
+           the same thread, before the iterations, and the answer does not depend on the machine's speed. Each
            iteration picks a neighbourhood of `neighbourhood` agents by one of four heuristics, chosen by roulette over
            adaptive weights (ALNS: a heuristic's weight moves toward the cost it saved, with reaction factor
            `reaction`):
@@ -49,7 +50,7 @@ namespace fleet
            repair adopted time REAL" (-1 while LaCAM's plan is the one improved). "high level expanded" counts
            iterations, "low level expanded" SIPP expansions.
            @par Parameters
-           `init` (0 LaCAM, 1 PrioritizedPlanning, 2 collision repair, 3 LaCAM and collision repair; 3), `guide` (0 ..
+           `init` (0 LaCAM, 1 PrioritizedPlanning, 2 collision repair, 3 LaCAM and collision repair; 0), `guide` (0 ..
            10, 2), `initw` (1 .. 10, 10), `repairs` (collision repairs before init=2 gives up, 0 = until the termination
            condition; 0), `neighbourhood` (2 .. 128, 8; also the collision-repair neighbourhood), `adaptive` (0/1, 1:
            sizes 2, 4, 8, ... up to `neighbourhood` by a roulette over weights that follow the cost saved per agent
@@ -144,7 +145,7 @@ namespace fleet
 
         private:
             void resetRecords();
-            int init_{3};
+            int init_{0};
             int guide_{2};
             double initW_{10.0};
             int repairs_{0};

@@ -257,9 +257,10 @@ TEST(LNS, CollisionRepairOnAWarehouse)
     EXPECT_LE(improved.sumOfCosts, init.sumOfCosts);
 }
 
-// init=3 runs LaCAM and the collision repair side by side and improves the cheaper plan. With anytime off the repair
-// is waited for, so with no iterations the answer is exactly the cheaper of init=0's and init=2's plans (the same
-// seeds), whichever it is, and the same on a second run; the adopted time says which one it took.
+// init=3 runs LaCAM and the collision repair and improves the cheaper plan. With anytime off the repair runs after
+// LaCAM, so with no iterations the answer is exactly the cheaper of init=0's and init=2's plans (the same seeds),
+// whichever it is, and the same on a second run; the adopted time says which one it took. Anytime, the repair runs on
+// a second thread.
 TEST(LNS, BothInitialPlansSideBySideKeepTheCheaper)
 {
     const MapfProblem p = test::movingAiProblem("warehouse-10-20-10-2-1", "warehouse-10-20-10-2-1-random-1", 300);
@@ -283,4 +284,8 @@ TEST(LNS, BothInitialPlansSideBySideKeepTheCheaper)
         EXPECT_EQ(adopted >= 0.0, repaired.sumOfCosts < lacam.sumOfCosts) << "run " << run;
     }
     EXPECT_DOUBLE_EQ(std::stod(lacam.progress.at("collision repair adopted time REAL")), -1.0);
+    // Anytime, the repair runs on a second thread: still a valid plan, no worse than LaCAM's.
+    const MapfResult anytime = test::solveChecked("LNS", p, {{"init", "3"}, {"seed", "5"}}, 3.0);
+    ASSERT_TRUE(anytime.solved()) << anytime.message;
+    EXPECT_LE(anytime.sumOfCosts, lacam.sumOfCosts);
 }
