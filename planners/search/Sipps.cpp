@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <queue>
 
 namespace fleet
@@ -237,16 +238,10 @@ namespace fleet
                     int c = n.c;
                     for (int s = n.segment + 1; s < line.count(); ++s)
                         c += line.at(s).soft ? 1 : 0;
-                    if (bestFinish_ >= 0)
-                    {
-                        const Entry &b = finishes_[static_cast<std::size_t>(bestFinish_)];
-                        if (b.c < c || (b.c == c && b.f <= n.t))
-                            return;
-                    }
-                    const Entry e{c, n.t, -n.t, 0, seq_++, idx};
-                    bestFinish_ = static_cast<int>(finishes_.size());
-                    finishes_.push_back(e);
-                    open_.push(e);
+                    if (bestFinish_ && (bestFinish_->c < c || (bestFinish_->c == c && bestFinish_->f <= n.t)))
+                        return;
+                    bestFinish_ = Entry{c, n.t, -n.t, 0, seq_++, idx};
+                    open_.push(*bestFinish_);
                 }
 
                 CellPath path(int idx) const
@@ -259,8 +254,7 @@ namespace fleet
                 SippWorkspace local_;
                 SippWorkspace &ws_;
                 std::vector<Node> nodes_;
-                std::vector<Entry> finishes_;
-                int bestFinish_{-1};
+                std::optional<Entry> bestFinish_;  // the best finish offered so far
                 std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
                 std::uint32_t seq_{0};
                 long expanded_{0};
