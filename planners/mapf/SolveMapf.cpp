@@ -3,6 +3,7 @@
 #include "planners/mapf/SolveMapf.h"
 
 #include <chrono>
+#include <map>
 
 #include "core/Error.h"
 #include "planners/mapf/JointPlanner.h"
@@ -31,15 +32,16 @@ namespace fleet
 
         namespace
         {
-            long progressValue(const ob::Planner &planner, const std::string &key)
+            /** The integer progress property \e key of \e progress (solveMapf's copy of the planner's), 0 without
+                one. */
+            long progressValue(const std::map<std::string, std::string> &progress, const std::string &key)
             {
-                const auto &props = planner.getPlannerProgressProperties();
-                const auto it = props.find(key);
-                if (it == props.end())
+                const auto it = progress.find(key);
+                if (it == progress.end())
                     return 0;
                 try
                 {
-                    return std::stol(it->second());
+                    return std::stol(it->second);
                 }
                 catch (const std::exception &)
                 {
@@ -47,12 +49,11 @@ namespace fleet
                 }
             }
 
-            /** The planner's "first solution time REAL" progress property (anytime planners), -1 without one. */
-            double firstSolutionSeconds(const ob::Planner &planner)
+            /** The "first solution time REAL" progress property (anytime planners), -1 without one. */
+            double firstSolutionSeconds(const std::map<std::string, std::string> &progress)
             {
-                const auto &props = planner.getPlannerProgressProperties();
-                const auto it = props.find("first solution time REAL");
-                return it == props.end() ? -1.0 : std::stod(it->second());
+                const auto it = progress.find("first solution time REAL");
+                return it == progress.end() ? -1.0 : std::stod(it->second);
             }
 
             /** The planner's parameter "window" when it is set (> 0: a windowed plan), else -1. */
@@ -137,11 +138,11 @@ namespace fleet
             const auto t0 = std::chrono::steady_clock::now();
             const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(timeLimitSeconds));
             result.runtimeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            result.highLevelExpanded = progressValue(*planner, "high level expanded INTEGER");
-            result.lowLevelExpanded = progressValue(*planner, "low level expanded INTEGER");
-            result.firstSolutionSeconds = firstSolutionSeconds(*planner);
             for (const auto &[name, value] : planner->getPlannerProgressProperties())
                 result.progress[name] = value();
+            result.highLevelExpanded = progressValue(result.progress, "high level expanded INTEGER");
+            result.lowLevelExpanded = progressValue(result.progress, "low level expanded INTEGER");
+            result.firstSolutionSeconds = firstSolutionSeconds(result.progress);
             // A planner registered as complete may run in a configuration that is not (JointSearchResult::gaveUp):
             // its ABORT is then a failure, not a proof.
             const auto *joint = dynamic_cast<const JointPlanner *>(planner.get());
