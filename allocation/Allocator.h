@@ -1,8 +1,8 @@
 #ifndef FLEET_ALLOCATION_ALLOCATOR_
 #define FLEET_ALLOCATION_ALLOCATOR_
 
-#include <cstddef>
 #include <algorithm>
+#include <cstddef>
 #include <limits>
 #include <memory>
 #include <string>
