@@ -205,6 +205,60 @@ namespace fleet
                     return out;
                 }
 
+                /** The agents on a cell at breadth-first distance d <= 6 of one of \e a's collisions, within d + 4
+                    steps of it: by increasing d, up to four neighbourhoods' worth. */
+                std::vector<int> nearCollisions(int a)
+                {
+                    const CellPath &p = paths_[static_cast<std::size_t>(a)];
+                    std::vector<std::pair<int, int>> spots;  // (cell, step) of each collision
+                    for (int b : partners(a))
+                    {
+                        const CellPath &q = paths_[static_cast<std::size_t>(b)];
+                        const std::size_t end = std::max(p.size(), q.size());
+                        for (std::size_t t = 0; t < end; ++t)
+                            if (at(p, t) == at(q, t) ||
+                                (t + 1 < end && at(p, t) == at(q, t + 1) && at(p, t + 1) == at(q, t)))
+                                spots.emplace_back(at(p, t), static_cast<int>(t));
+                    }
+                    std::vector<int> out;
+                    const std::size_t want = 4 * options_.neighbourhood;
+                    for (const auto &[cell, step] : spots)
+                    {
+                        std::vector<int> frontier = {cell};
+                        std::vector<int> seen = {cell};
+                        for (int d = 0; !frontier.empty() && d <= 6 && out.size() < want; ++d)
+                        {
+                            std::vector<int> next;
+                            for (int c : frontier)
+                            {
+                                for (int b : visitors_[static_cast<std::size_t>(c)])
+                                {
+                                    if (b == a || std::find(out.begin(), out.end(), b) != out.end())
+                                        continue;
+                                    const CellPath &q = paths_[static_cast<std::size_t>(b)];
+                                    for (int t = std::max(0, step - d - 4); t <= step + d + 4; ++t)
+                                        if (at(q, static_cast<std::size_t>(t)) == c)
+                                        {
+                                            out.push_back(b);
+                                            break;
+                                        }
+                                }
+                                for (int k = 0; k < inst_.graph->degree(c); ++k)
+                                {
+                                    const int v = inst_.graph->neighbours(c)[k];
+                                    if (std::find(seen.begin(), seen.end(), v) == seen.end())
+                                    {
+                                        seen.push_back(v);
+                                        next.push_back(v);
+                                    }
+                                }
+                            }
+                            frontier = std::move(next);
+                        }
+                    }
+                    return out;
+                }
+
                 static void addUnique(std::vector<int> &group, int a)
                 {
                     if (std::find(group.begin(), group.end(), a) == group.end())
@@ -228,6 +282,13 @@ namespace fleet
                             if (group.size() < options_.neighbourhood)
                                 addUnique(group, b);
                     }
+                    // With few agents colliding (the last collisions, often at a goal another agent must pass), the
+                    // agents near the seed's collisions in space and time come next: they hold the cells where it
+                    // could wait or step aside.
+                    if (colliding.size() <= options_.neighbourhood)
+                        for (int b : nearCollisions(seed))
+                            if (group.size() < options_.neighbourhood)
+                                addUnique(group, b);
                     std::vector<int> crossing;
                     for (int c : paths_[static_cast<std::size_t>(seed)])
                         for (int b : visitors_[static_cast<std::size_t>(c)])

@@ -38,9 +38,13 @@ namespace fleet
             prioritized planning in a random order that never fails (each agent takes the path with the fewest
             collisions with the agents before it, then the lowest cost, among paths within options.w times its
             shortest one, or until its goal is free for good), then collision-repair LNS. A repair takes a random
-            colliding agent and its part of the collision graph, breadth first, then (in an order drawn each time)
-            other colliding agents and agents whose paths cross its own (a collision neither of two agents can avoid
-            alone often needs a third one to make way), up to options.neighbourhood agents; they are replanned the
+            colliding agent and its part of the collision graph, breadth first; then, when at most
+            options.neighbourhood agents collide, the agents near its collisions in space and time (on a cell within 6
+            steps of a collision's cell, within that distance plus 4 steps of its time, nearest first: the last
+            collisions are often at a goal another agent must pass, resolved only when a bystander makes room); then
+            (in an order drawn each time) other colliding agents and agents whose paths cross its own (a collision
+            neither of two agents can avoid alone often needs a third one to make way), up to options.neighbourhood
+            agents; they are replanned the
             same way against all the others in a random order, and their new paths are kept unless they have more
             collisions (equal counts are kept, so that repairs move along plateaus), until no collision is left. A
             collision is a vertex conflict, a swap, or an agent on another's goal after that one arrived, each
