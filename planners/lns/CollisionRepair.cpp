@@ -28,18 +28,27 @@ namespace fleet
                 return p[std::min(t, p.size() - 1)];
             }
 
-            /** Whether two paths collide: a shared cell at one step (a path stays on its last cell), or a swap. */
-            bool collide(const CellPath &a, const CellPath &b)
+            /** Calls \e visit(t) for each step t at which two paths collide: a shared cell at t (a path stays on its
+                last cell), or a swap between t and t + 1. Stops, returning true, when \e visit returns true. */
+            template <typename Visit>
+            bool forEachCollision(const CellPath &a, const CellPath &b, Visit visit)
             {
                 const std::size_t end = std::max(a.size(), b.size());
                 for (std::size_t t = 0; t < end; ++t)
                 {
-                    if (at(a, t) == at(b, t))
-                        return true;
-                    if (t + 1 < end && at(a, t) != at(a, t + 1) && at(a, t) == at(b, t + 1) && at(a, t + 1) == at(b, t))
+                    const bool shared = at(a, t) == at(b, t);
+                    const bool swap =
+                        t + 1 < end && at(a, t) != at(a, t + 1) && at(a, t) == at(b, t + 1) && at(a, t + 1) == at(b, t);
+                    if ((shared || swap) && visit(t))
                         return true;
                 }
                 return false;
+            }
+
+            /** Whether two paths collide. */
+            bool collide(const CellPath &a, const CellPath &b)
+            {
+                return forEachCollision(a, b, [](std::size_t) { return true; });
             }
 
             /** Collisions of \e path with the paths in \e table (\e path itself not among them), counted as the
@@ -212,14 +221,12 @@ namespace fleet
                     const CellPath &p = paths_[static_cast<std::size_t>(a)];
                     std::vector<std::pair<int, int>> spots;  // (cell, step) of each collision
                     for (int b : partners(a))
-                    {
-                        const CellPath &q = paths_[static_cast<std::size_t>(b)];
-                        const std::size_t end = std::max(p.size(), q.size());
-                        for (std::size_t t = 0; t < end; ++t)
-                            if (at(p, t) == at(q, t) ||
-                                (t + 1 < end && at(p, t) == at(q, t + 1) && at(p, t + 1) == at(q, t)))
-                                spots.emplace_back(at(p, t), static_cast<int>(t));
-                    }
+                        forEachCollision(p, paths_[static_cast<std::size_t>(b)],
+                                         [&](std::size_t t)
+                                         {
+                                             spots.emplace_back(at(p, t), static_cast<int>(t));
+                                             return false;
+                                         });
                     std::vector<int> out;
                     const std::size_t want = 4 * options_.neighbourhood;
                     for (const auto &[cell, step] : spots)
