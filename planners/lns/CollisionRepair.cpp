@@ -3,9 +3,9 @@
 #include "planners/lns/CollisionRepair.h"
 
 #include <algorithm>
+#include <numeric>
 #include <stdexcept>
 #include <string>
-#include <numeric>
 
 #include "core/Random.h"
 #include "planners/search/ConflictTable.h"
@@ -278,8 +278,9 @@ namespace fleet
                     const int seed = colliding[static_cast<std::size_t>(
                         uniformInt(rng_, 0, static_cast<int>(colliding.size()) - 1))];
                     // The seed's part of the collision graph, breadth first (as MAPF-LNS2's collision-based
-                    // neighbourhood), then agents whose paths cross the seed's: a collision may be unavoidable unless
-                    // a third agent moves too (one that must wait for another to pass its goal, with nowhere to wait).
+                    // neighbourhood); later, agents near its collisions, other colliding agents and agents whose paths
+                    // cross the seed's: a collision may be unavoidable unless a third agent moves too (one that must
+                    // wait for another to pass its goal, with nowhere to wait).
                     std::vector<int> group = {seed};
                     for (std::size_t i = 0; i < group.size() && group.size() < options_.neighbourhood; ++i)
                     {

@@ -460,6 +460,9 @@ namespace fleet
                         thread.join();
                 }
             } beside;
+            // Whether the repair's plan is there and costs less than \e soc.
+            auto repairCheaper = [&](long soc)
+            { return beside.result.outcome == JointSearchResult::Solved && sumOfCosts(beside.result.paths) < soc; };
             const bool concurrent = init_ == 3 && anytime_;
             if (concurrent)
                 beside.thread = std::thread(
@@ -516,9 +519,8 @@ namespace fleet
                 else if (result.outcome == JointSearchResult::Solved)
                     beside.result = repair(stop);
                 beside.taken = true;
-                if (beside.result.outcome == JointSearchResult::Solved &&
-                    (result.outcome != JointSearchResult::Solved ||
-                     sumOfCosts(beside.result.paths) < sumOfCosts(result.paths)))
+                if (repairCheaper(result.outcome == JointSearchResult::Solved ? sumOfCosts(result.paths)
+                                                                              : std::numeric_limits<long>::max()))
                 {
                     result = std::move(beside.result);
                     repairAdoptedSeconds_ = elapsed();
@@ -564,7 +566,7 @@ namespace fleet
             {
                 beside.join();
                 beside.taken = true;
-                if (beside.result.outcome != JointSearchResult::Solved || sumOfCosts(beside.result.paths) >= soc)
+                if (!repairCheaper(soc))
                     return;
                 for (std::size_t a = 0; a < k; ++a)
                 {

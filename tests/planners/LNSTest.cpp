@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <atomic>
 #include <map>
-#include <string>
 #include <random>
+#include <string>
 #include <thread>
 
 #include <ompl/base/PlannerData.h>
