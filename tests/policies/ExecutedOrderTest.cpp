@@ -1,8 +1,8 @@
 // Episodes of the coordinated policy, with actuation noise and the gated EKF: the executed order (the cell of
-// every robot's true position at every step, from the episode trace) is checked against the issued plans by
-// support/ExecutedOrderChecker.h, which shares no code with the executor. Between two replanning events, every
-// robot enters only its planned cells, in order, every cell's entries come in the plan's order, and no two robots
-// are ever in one cell or swap cells. The episodes also end without contacts of either kind.
+// every robot's true position at every step, from the episode trace, changing once the centre is 0.05 past an edge) is
+// checked against the issued plans by support/ExecutedOrderChecker.h, which shares no code with the executor. Between
+// two replanning events, every robot enters only its planned cells, in order, every cell's entries come in the plan's
+// order, and no two robots are ever in one cell or swap cells. The episodes also end without contacts of either kind.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,8 +37,20 @@ namespace
         options.localizer = fleet::estimation::makeLocalizerFactory(config, world.planning, world.scenario.noise);
         const std::size_t n = static_cast<std::size_t>(world.robotCount());
         std::vector<std::vector<Cell>> cells(n);  // true cell per robot per step (after the step)
+        // A robot leaves its cell when its centre is more than kEdge past the cell's edge: a robot held with its
+        // centre on an edge (its belief a little behind the truth) and turning in place there, under actuation noise
+        // on the translation, would otherwise cross back and forth by thousandths of a cell. Contacts are counted
+        // from the true poses, not from these cells.
+        constexpr double kEdge = 0.05;
         options.trace = [&](const fleet::TraceRow &row)
-        { cells[static_cast<std::size_t>(row.robot)].push_back(cellOf(row.truth)); };
+        {
+            std::vector<Cell> &mine = cells[static_cast<std::size_t>(row.robot)];
+            const Cell now = cellOf(row.truth);
+            const Cell before = mine.empty() ? cellOf(world.starts[static_cast<std::size_t>(row.robot)]) : mine.back();
+            const bool inside = row.truth.x > before.x - kEdge && row.truth.x < before.x + 1 + kEdge &&
+                                row.truth.y > before.y - kEdge && row.truth.y < before.y + 1 + kEdge;
+            mine.push_back(inside ? before : now);
+        };
         result = fleet::runEpisode(world, policy, options);
         const int steps = result.metrics.steps;
         // Where each robot is before step s: its start for s = 0, else its cell after step s - 1.
