@@ -96,6 +96,24 @@ namespace fleet
             return nis;
         }
 
+        double Ekf::updateAssociated(double y, const Eigen::RowVector3d &H, double r, double beta)
+        {
+            const Eigen::Vector3d PHt = covariance_ * H.transpose();
+            const double S = H.dot(PHt) + r;
+            if (!(S > 0.0) || !std::isfinite(S))
+                throw RuntimeFailure("EKF update: innovation covariance S is not positive definite");
+            const Eigen::Vector3d K = PHt / S;
+            const Eigen::Vector3d shift = K * y;
+            const Eigen::Matrix3d A = Eigen::Matrix3d::Identity() - K * H;
+            const Eigen::Matrix3d updated = A * covariance_ * A.transpose() + r * K * K.transpose();
+            covariance_ = beta * updated + (1.0 - beta) * covariance_ + beta * (1.0 - beta) * shift * shift.transpose();
+            covariance_ = 0.5 * (covariance_ + covariance_.transpose());
+            mean_ += beta * shift;
+            mean_.z() = wrapAngle(mean_.z());
+            requireFinite("update");
+            return y * y / S;
+        }
+
         double nees(const Belief &belief, const Pose &truth)
         {
             const Eigen::Vector3d e(truth.x - belief.mean.x(), truth.y - belief.mean.y(),

@@ -53,6 +53,14 @@ namespace fleet
             double update(const Eigen::VectorXd &y, const Eigen::MatrixXd &H, const Eigen::MatrixXd &R,
                           double eta = 1.0);
 
+            /** \brief Scalar update for a reading that is the modelled measurement (innovation \e y, Jacobian \e H,
+                noise \e r) with probability \e beta and carries no information about the pose otherwise: the
+                probabilistic data association filter with one validated reading (Bar-Shalom & Fortmann, Tracking
+                and Data Association, 1988, §6.4). The mean moves by beta K y; the covariance is that of the
+                two-component mixture, beta P+ + (1 - beta) P + beta (1 - beta) (K y)(K y)^T, with P+ the Joseph-form
+                update. beta = 1 is the Kalman update. Returns the NIS y^2 / S. */
+            double updateAssociated(double y, const Eigen::RowVector3d &H, double r, double beta);
+
         private:
             void requireFinite(const char *stage) const;
 

@@ -40,6 +40,7 @@ namespace fleet
                     p.gate = c.gatedGate;
                     p.cornerMargin = c.cornerMargin;
                     p.minIncidence = c.minIncidence;
+                    p.maxSecondOrder = c.maxSecondOrder;
                 }
                 return p;
             }

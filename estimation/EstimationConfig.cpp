@@ -124,6 +124,7 @@ namespace fleet
             nonNegative(c.cornerMargin, where, "gated.corner_margin");
             if (!(c.minIncidence >= 0.0 && c.minIncidence < 1.0))
                 throw InputError(where("gated.min_incidence"), "must lie in [0, 1)");
+            positive(c.maxSecondOrder, where, "gated.max_second_order");
             positive(c.recoveryGpsNis, where, "recovery.gps_nis");
             positiveInt(c.recoveryGpsFixes, where, "recovery.gps_fixes");
             positiveInt(c.recoveryScans, where, "recovery.lidar_scans");
@@ -212,14 +213,16 @@ namespace fleet
             number(paper, paperPath, "r_lidar", c.paperRLidar);
             number(paper, paperPath, "eta", c.paperEta);
             const std::string gatedPath = YamlFields::join(path, "gated");
-            const YAML::Node gated = section(
-                node, path, "gated", {"interval", "beams", "r_lidar", "gate", "corner_margin", "min_incidence"});
+            const YAML::Node gated =
+                section(node, path, "gated",
+                        {"interval", "beams", "r_lidar", "gate", "corner_margin", "min_incidence", "max_second_order"});
             integer(gated, gatedPath, "interval", c.gatedInterval);
             integer(gated, gatedPath, "beams", c.gatedBeams);
             number(gated, gatedPath, "r_lidar", c.gatedRLidar);
             number(gated, gatedPath, "gate", c.gatedGate);
             number(gated, gatedPath, "corner_margin", c.cornerMargin);
             number(gated, gatedPath, "min_incidence", c.minIncidence);
+            number(gated, gatedPath, "max_second_order", c.maxSecondOrder);
             const std::string recoveryPath = YamlFields::join(path, "recovery");
             const YAML::Node recovery =
                 section(node, path, "recovery", {"enabled", "gps_nis", "gps_fixes", "lidar_scans", "heading_variance"});

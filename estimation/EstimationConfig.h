@@ -48,12 +48,13 @@ namespace fleet
             double paperRLidar{1.0};  ///< large R_lidar (cells^2), 25 sigma_hit^2
             double paperEta{0.5};     ///< damped gain factor eta in (0, 1]
 
-            int gatedInterval{2};       ///< LiDAR update every 2nd step
-            int gatedBeams{4};          ///< at most this many surviving beams per update
-            double gatedRLidar{0.04};   ///< R_lidar (cells^2); sigma_hit^2 unless set
-            double gatedGate{10.828};   ///< chi^2(1) gate on nu^2/S (10.828 = 99.9 %)
-            double cornerMargin{0.05};  ///< extra distance to a face-changing corner (cells)
-            double minIncidence{0.2};   ///< smallest |cos| between beam and face normal
+            int gatedInterval{2};         ///< LiDAR update every 2nd step
+            int gatedBeams{4};            ///< at most this many surviving beams per update
+            double gatedRLidar{0.04};     ///< R_lidar (cells^2); sigma_hit^2 unless set
+            double gatedGate{10.828};     ///< chi^2(1) gate on nu^2/S (10.828 = 99.9 %)
+            double cornerMargin{0.05};    ///< extra distance to a face-changing corner (cells)
+            double minIncidence{0.2};     ///< smallest |cos| between beam and face normal
+            double maxSecondOrder{0.25};  ///< largest second-order heading term of a fused range, in sqrt(R_lidar)
 
             /** \brief Divergence recovery (gps and gated modes; never in paper mode, which stays as written).
                 When the belief has left the truth behind with a small covariance, the chi^2 gate rejects the

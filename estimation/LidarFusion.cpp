@@ -15,74 +15,12 @@ namespace fleet
         {
         }
 
-        namespace
+        double hitProbability(const BeamModel &model, double z, double h, double nu, double S)
         {
-            /** Integrals of nu^k exp(-l nu) over [a, b] for k = 0, 1, 2, from the antiderivatives. */
-            void exponentialMoments(double l, double a, double b, double out[3])
-            {
-                auto prim = [l](double v, double r[3])
-                {
-                    const double e = -std::exp(-l * v);
-                    r[0] = e / l;
-                    r[1] = e * (v / l + 1.0 / (l * l));
-                    r[2] = e * (v * v / l + 2.0 * v / (l * l) + 2.0 / (l * l * l));
-                };
-                double pa[3], pb[3];
-                prim(a, pa);
-                prim(b, pb);
-                for (int k = 0; k < 3; ++k)
-                    out[k] = pb[k] - pa[k];
-            }
-        }  // namespace
-
-        GateMoments gatedInnovationMoments(const BeamModel &model, double h, double S, double gate)
-        {
-            // True returns: N(0, S) cut to [-h, z_max - h] and renormalised there, as the sensor draws them
-            // (a true return near z_max reads short on average), then restricted to the gate |nu| <= g sqrt(S).
-            const double g = std::sqrt(gate);
-            const double sq = std::sqrt(S);
-            const double zMax = model.params().maxRange;
-            const auto cdf = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };
-            const auto pdf = [](double x) { return std::exp(-0.5 * x * x) / std::sqrt(2.0 * M_PI); };
-            const double lo = std::max(-g, -h / sq), hi = std::min(g, (zMax - h) / sq);
-            const double norm = cdf((zMax - h) / sq) - cdf(-h / sq);
-            double hitMass = 0.0, hitFirst = 0.0, hitSecond = 0.0;
-            if (hi > lo && norm > 0.0)
-            {
-                // Mass, mean and second moment of the standard normal on [lo, hi], scaled to N(0, S).
-                const double z = cdf(hi) - cdf(lo);
-                hitMass = model.weightHit() * z / norm;
-                hitFirst = hitMass * sq * (pdf(lo) - pdf(hi)) / z;
-                hitSecond = hitMass * S * (1.0 + (lo * pdf(lo) - hi * pdf(hi)) / z);
-            }
-            // Short and random returns inside the window, integrated in closed form (the expected range h
-            // stands in for the unknown true range). In the innovation nu = z - h the short density is
-            // w_s l exp(-l h) exp(-l nu) / (1 - exp(-l h)) on [-h, 0]; the random one w_r / z_max on [-h, z_max - h).
-            const double half = g * sq;
-            double mass = 0.0, first = hitFirst, second = hitSecond;
-            if (h > 0.0)
-            {
-                const double l = model.params().lambdaShort;
-                const double c = model.weightShort() * l * std::exp(-l * h) / (1.0 - std::exp(-l * h));
-                double m[3];
-                exponentialMoments(l, std::max(-half, -h), 0.0, m);
-                mass += c * m[0];
-                first += c * m[1];
-                second += c * m[2];
-            }
-            const double a = std::max(-half, -h), b = std::min(half, zMax - h);
-            if (b > a)
-            {
-                const double c = model.weightRand() / zMax;
-                mass += c * (b - a);
-                first += c * (b * b - a * a) / 2.0;
-                second += c * (b * b * b - a * a * a) / 3.0;
-            }
-            const double total = hitMass + mass;
-            GateMoments out;
-            out.bias = first / total;
-            out.variance = second / total - out.bias * out.bias;
-            return out;
+            const double hit = model.weightHit() * std::exp(-0.5 * nu * nu / S) / std::sqrt(2.0 * M_PI * S);
+            const double other =
+                model.weightShort() * model.shortDensity(z, h) + model.weightRand() * model.randDensity(z);
+            return hit + other > 0.0 ? hit / (hit + other) : 0.0;
         }
 
         bool LidarFusion::nearFaceCorner(const RayCaster &caster, const RayHit &hit, double px, double py,
@@ -159,12 +97,19 @@ namespace fleet
                 cand.beam = k;
                 cand.innovation = z - hit.range;
                 cand.H = analyticRangeJacobian(hit, dx, dy);
-                // Near the end of the range the true return may lie beyond z_max, where the sensor reads the
-                // clamped range instead of a return: no range model holds there, so such beams are not fused.
-                if (params_.mode == LidarFusionMode::Gated &&
-                    hit.range + 3.0 * std::sqrt((cand.H * P).dot(cand.H)) >= caster_->maxRange())
-                    continue;
-                cand.r = params_.rLidar;
+                if (params_.mode == LidarFusionMode::Gated)
+                {
+                    // Near the end of the range the reading may lie beyond z_max (the true range under the prior,
+                    // plus the sensor's noise), where the sensor reads the clamped range instead of a return and
+                    // the returns it does give read short: no range model holds there.
+                    if (hit.range + 3.0 * std::sqrt((cand.H * P).dot(cand.H) + params_.rLidar) >= caster_->maxRange())
+                        continue;
+                    // A beam whose range bends away from its tangent within the heading's spread (grazing and far)
+                    // would be fused by the linear update as if it measured the pose far better than it does.
+                    if (0.5 * rangeHeadingCurvature(hit, dx, dy) * P(2, 2) >
+                        params_.maxSecondOrder * std::sqrt(params_.rLidar))
+                        continue;
+                }
                 candidates_.push_back(cand);
             }
             LidarFusionReport report;
@@ -177,6 +122,11 @@ namespace fleet
             report.fused = static_cast<int>(selected_.size());
             if (selected_.empty())
                 return report;
+            if (params_.mode == LidarFusionMode::Gated && model_)
+            {
+                report.nis = fuseAssociated(ekf, readings);
+                return report;
+            }
             const int m = report.fused;
             Eigen::VectorXd y(m);
             Eigen::MatrixXd H(m, 3);
@@ -185,12 +135,30 @@ namespace fleet
                 y(i) = selected_[static_cast<std::size_t>(i)].innovation;
                 H.row(i) = selected_[static_cast<std::size_t>(i)].H;
             }
-            Eigen::MatrixXd R = Eigen::MatrixXd::Zero(m, m);
-            for (int i = 0; i < m; ++i)
-                R(i, i) = selected_[static_cast<std::size_t>(i)].r;
+            const Eigen::MatrixXd R = Eigen::MatrixXd::Identity(m, m) * params_.rLidar;
             const double eta = params_.mode == LidarFusionMode::Paper ? params_.eta : 1.0;
             report.nis = ekf.update(y, H, R, eta);
             return report;
+        }
+
+        double LidarFusion::fuseAssociated(Ekf &ekf, const std::vector<double> &readings) const
+        {
+            // One beam at a time (the readings' noises are independent), each linearised at the scan's prior mean
+            // and its innovation carried to the current one; the probability that a reading is a true return is
+            // judged against the belief the beams before it left.
+            const Eigen::Vector3d prior = ekf.mean();
+            double nis = 0.0;
+            for (const Candidate &cand : selected_)
+            {
+                Eigen::Vector3d moved = ekf.mean() - prior;
+                moved.z() = wrapAngle(moved.z());
+                const double nu = cand.innovation - cand.H.dot(moved);
+                const double S = (cand.H * ekf.covariance()).dot(cand.H) + params_.rLidar;
+                const double h = predicted_[static_cast<std::size_t>(cand.beam)].range;
+                const double beta = hitProbability(*model_, readings[static_cast<std::size_t>(cand.beam)], h, nu, S);
+                nis += ekf.updateAssociated(nu, cand.H, params_.rLidar, beta);
+            }
+            return nis;
         }
 
         void LidarFusion::selectPaper()
@@ -213,22 +181,12 @@ namespace fleet
             std::size_t kept = 0;
             for (std::size_t i = 0; i < candidates_.size(); ++i)
             {
-                Candidate cand = candidates_[i];
-                const double hph = (cand.H * P).dot(cand.H);
-                const double S = hph + cand.r;
+                const Candidate &cand = candidates_[i];
+                const double S = (cand.H * P).dot(cand.H) + params_.rLidar;
                 if (cand.innovation * cand.innovation / S > params_.gate)
                 {
                     ++gatedOut_;
                     continue;
-                }
-                if (model_)
-                {
-                    // Short and random returns inside the gate are not true hits: match the first two moments
-                    // of what the gate lets through, so they neither bias the update nor make it overconfident.
-                    const double expected = predicted_[static_cast<std::size_t>(cand.beam)].range;
-                    const GateMoments gm = gatedInnovationMoments(*model_, expected, S, params_.gate);
-                    cand.innovation -= gm.bias;
-                    cand.r = std::max(cand.r, gm.variance - hph);
                 }
                 candidates_[kept++] = cand;
             }
@@ -245,7 +203,7 @@ namespace fleet
                 {
                     if (taken[i])
                         continue;
-                    const double gain = (candidates_[i].H * Pc).dot(candidates_[i].H) / candidates_[i].r;
+                    const double gain = (candidates_[i].H * Pc).dot(candidates_[i].H) / params_.rLidar;
                     if (best < 0 || gain > bestGain)
                     {
                         best = static_cast<int>(i);
@@ -257,7 +215,7 @@ namespace fleet
                 taken[static_cast<std::size_t>(best)] = true;
                 const Candidate &chosen = candidates_[static_cast<std::size_t>(best)];
                 const Eigen::Vector3d Ph = Pc * chosen.H.transpose();
-                Pc -= Ph * Ph.transpose() / (chosen.H.dot(Ph) + chosen.r);
+                Pc -= Ph * Ph.transpose() / (chosen.H.dot(Ph) + params_.rLidar);
                 selected_.push_back(candidates_[static_cast<std::size_t>(best)]);
             }
         }

@@ -21,10 +21,11 @@ namespace fleet
             Paper,
             /** \brief Per-beam chi^2(1) gate on the normalised innovation, then the most informative
                 surviving beams (greedy on the covariance reduction), R_lidar = sigma_hit^2, no damping. Beams
-                at grazing incidence or near a corner where the hit face can change are dropped first; with the
-                beam model given, the short and random returns that still fall inside the gate, and the true
-                returns cut off at z_max (which read short near the end of the range), are accounted for by
-                matching the mean and variance of what the gate lets through (gatedInnovationMoments). */
+                at grazing incidence, near a corner where the hit face can change, whose true range may lie beyond
+                z_max, or whose range is too far from linear in the heading under the prior are dropped first.
+                With the beam model given, each chosen beam is fused on its own, weighted by the probability that
+                its reading is a true return rather than a short or random one (hitProbability,
+                Ekf::updateAssociated); without it, all chosen beams are fused in one Kalman update. */
             Gated
         };
 
@@ -38,19 +39,16 @@ namespace fleet
             double minRange{0.3};       ///< readings or predictions closer than this are dropped
             double cornerMargin{0.05};  ///< gated: drop hits this close (plus 3 sigma) to a face-changing corner
             double minIncidence{0.2};   ///< gated: drop beams with |n.d| below this (grazing incidence)
+            /** \brief gated: drop beams whose second-order range term in the heading under the prior,
+                0.5 rangeHeadingCurvature P_thetatheta, exceeds this many sqrt(R_lidar). */
+            double maxSecondOrder{0.25};
         };
 
-        /** \brief Mean and variance of the innovation z - h of the readings a chi^2 gate lets through, under
-            the beam model: the true returns (N(0, S) cut to the readings' range [0, z_max] and renormalised, as
-            the sensor draws them, then truncated to the gate) plus the short and random returns
-            that happen to fall inside the gate window |z - h| <= sqrt(gate S) (the short ones only below h, so
-            they bias the innovation). */
-        struct GateMoments
-        {
-            double bias{0.0};
-            double variance{0.0};
-        };
-        GateMoments gatedInnovationMoments(const BeamModel &model, double h, double S, double gate);
+        /** \brief Probability that reading \e z of a beam with expected range \e h and innovation \e nu (variance
+            \e S, prior and sensor noise) is a true return, by Bayes' rule on the beam model's components: w_hit
+            N(nu; 0, S) against w_short p_short(z | h) + w_rand p_rand(z). The max-range component does not enter:
+            readings at z_max are never fused. */
+        double hitProbability(const BeamModel &model, double z, double h, double nu, double S);
 
         /** \brief What one LiDAR update did. */
         struct LidarFusionReport
@@ -62,12 +60,13 @@ namespace fleet
         };
 
         /** \brief Fuses one LiDAR scan into an EKF: casts every beam from the mean, compares with the readings,
-            selects beams by the mode's rule and makes one batch update with the analytic range Jacobians.
+            selects beams by the mode's rule and updates with the analytic range Jacobians.
             Keeps its buffers between calls, so a scan allocates only when the beam count grows. */
         class LidarFusion
         {
         public:
-            /** \brief \e model (may be null) lets the gated mode account for the outliers inside its gate. */
+            /** \brief \e model (may be null) lets the gated mode weigh each reading by how likely it is a true
+                return. */
             LidarFusion(const LidarFusionParams &params, const RayCaster &caster, const BeamPattern &pattern,
                         const BeamModel *model = nullptr);
 
@@ -90,12 +89,12 @@ namespace fleet
                 int beam{0};
                 double innovation{0.0};
                 Eigen::RowVector3d H{Eigen::RowVector3d::Zero()};
-                double r{0.0};  ///< this beam's noise variance in the update
             };
 
             bool usable(const RayHit &hit, double reading, double nd) const;
             void selectPaper();
             void selectGated(const Eigen::Matrix3d &P);
+            double fuseAssociated(Ekf &ekf, const std::vector<double> &readings) const;
 
             LidarFusionParams params_;
             const RayCaster *caster_;

@@ -16,10 +16,19 @@ namespace fleet
             n.d != 0; the sensor sits at the robot centre. */
         Eigen::RowVector3d analyticRangeJacobian(const RayHit &hit, double dx, double dy);
 
+        /** \brief Second derivative of that range in the heading: a flat face at distance D seen at angle phi from
+            its normal lies at h = D / cos(phi), so d^2h/dtheta^2 = h (1 + sin^2 phi) / cos^2 phi = h (2 - (n.d)^2) /
+            (n.d)^2. The range is linear in the position (for a fixed face), so this is its only second-order term; a
+            grazing beam's is large, and there the linear model of the EKF update fails. */
+        double rangeHeadingCurvature(const RayHit &hit, double dx, double dy);
+
         /** \brief The same Jacobian by central differences of the cast range with step \e delta, for checking
             the analytic one. */
         Eigen::RowVector3d numericRangeJacobian(const RayCaster &caster, const Pose &pose, const BeamPattern &pattern,
                                                 int k, double delta = 1e-4);
+        /** \brief The heading curvature by a central second difference with step \e delta, for checking it. */
+        double numericRangeHeadingCurvature(const RayCaster &caster, const Pose &pose, const BeamPattern &pattern,
+                                            int k, double delta = 1e-3);
     }  // namespace estimation
 }  // namespace fleet
 

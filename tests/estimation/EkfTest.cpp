@@ -1,6 +1,7 @@
 // The EKF against closed forms: a linear case (random walk and static position observed by GPS), the damped
 // Joseph update in one dimension, the predicted covariance against a numeric linearisation of the motion
-// model, heading wrap through +-pi, and non-finite states reported as RuntimeFailure.
+// model, heading wrap through +-pi, non-finite states reported as RuntimeFailure, and the associated update
+// against the posterior of a reading that may be clutter, integrated numerically.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -11,7 +12,9 @@
 
 #include "core/Error.h"
 #include "core/Random.h"
+#include "estimation/BeamModel.h"
 #include "estimation/Ekf.h"
+#include "estimation/LidarFusion.h"
 
 namespace
 {
@@ -84,6 +87,67 @@ TEST(Ekf, DampedGainUsesTheJosephCovariance)
     EXPECT_NEAR(ekf.covariance()(1, 1), 0.3, 1e-15);
     // The short form (1 - eta k) P would overstate the variance by eta (1 - eta) k P.
     EXPECT_GT((1 - eta * k) * P - ekf.covariance()(0, 0), 0.0);
+}
+
+TEST(Ekf, AssociatedUpdateIsKalmanAtCertaintyAndNothingAtZero)
+{
+    Eigen::Matrix3d P0;
+    P0 << 0.04, 0.01, -0.005, 0.01, 0.09, 0.002, -0.005, 0.002, 0.01;
+    const Eigen::Vector3d mu(2.0, -1.0, 0.3);
+    const Eigen::RowVector3d H(0.6, -1.2, 2.5);
+    const double y = 0.17, r = 0.04;
+    Ekf kalman(mu, P0), certain(mu, P0), none(mu, P0);
+    Eigen::MatrixXd Hm(1, 3);
+    Hm.row(0) = H;
+    const double nis = kalman.update(Eigen::VectorXd::Constant(1, y), Hm, Eigen::MatrixXd::Constant(1, 1, r));
+    EXPECT_NEAR(certain.updateAssociated(y, H, r, 1.0), nis, 1e-12);
+    EXPECT_LT((certain.mean() - kalman.mean()).norm(), 1e-12);
+    EXPECT_LT((certain.covariance() - kalman.covariance()).cwiseAbs().maxCoeff(), 1e-12);
+    none.updateAssociated(y, H, r, 0.0);
+    EXPECT_LT((none.mean() - mu).norm(), 1e-15);
+    EXPECT_LT((none.covariance() - P0).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+TEST(Ekf, AssociatedUpdateMatchesTheExactPosteriorOfABeamThatMayBeAnOutlier)
+{
+    // One coordinate, a range reading z = x + N(0, r) with probability w_hit and a short or random return
+    // otherwise (densities of the beam model at the expected range h, not depending on x near the prior). The
+    // posterior p(x | z) ~ N(x; m, P) (w_hit N(z; x, r) + c) integrated on a fine grid gives the mean and variance
+    // that the update with beta = hitProbability must reproduce.
+    using namespace fleet::estimation;
+    const BeamModel model{BeamModelParams{}};
+    const double r = model.params().sigmaHit * model.params().sigmaHit;
+    for (const double h : {0.5, 1.0, 4.0})
+        for (const double P : {0.0004, 0.004, 0.04})
+            for (const double nu : {0.0, -0.2, -0.5, 0.3, -0.9})
+            {
+                const double z = h + nu;
+                if (z <= 0.0)
+                    continue;
+                const double c =
+                    model.weightShort() * model.shortDensity(z, h) + model.weightRand() * model.randDensity(z);
+                // x is the true range; prior N(h, P).
+                double m0 = 0, m1 = 0, m2 = 0;
+                const int n = 200000;
+                const double half = 12.0 * std::sqrt(P), dx = 2 * half / n;
+                for (int i = 0; i < n; ++i)
+                {
+                    const double x = h - half + (i + 0.5) * dx;
+                    const double prior = std::exp(-0.5 * (x - h) * (x - h) / P);
+                    const double like =
+                        model.weightHit() * std::exp(-0.5 * (z - x) * (z - x) / r) / std::sqrt(2 * M_PI * r) + c;
+                    m0 += prior * like * dx;
+                    m1 += prior * like * x * dx;
+                    m2 += prior * like * x * x * dx;
+                }
+                const double mean = m1 / m0, var = m2 / m0 - mean * mean;
+                Ekf ekf(Eigen::Vector3d(h, 0.0, 0.0), Eigen::Vector3d(P, 1.0, 1.0).asDiagonal());
+                const double beta = hitProbability(model, z, h, nu, P + r);
+                ekf.updateAssociated(nu, Eigen::RowVector3d(1.0, 0.0, 0.0), r, beta);
+                EXPECT_NEAR(ekf.mean().x(), mean, 1e-6 * std::sqrt(P)) << "h " << h << " P " << P << " nu " << nu;
+                EXPECT_NEAR(ekf.covariance()(0, 0), var, 1e-5 * P) << "h " << h << " P " << P << " nu " << nu;
+                EXPECT_NEAR(ekf.covariance()(1, 1), 1.0, 1e-15);
+            }
 }
 
 TEST(Ekf, PredictedCovarianceMatchesANumericLinearisation)

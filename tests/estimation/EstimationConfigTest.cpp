@@ -57,7 +57,7 @@ lidar:
   lambda_short: 0.2
   weights: {hit: 0.5, short: 0.05, max: 0.05, rand: 0.5}
 paper: {interval: 8, beams: 2, r_lidar: 2.0, eta: 0.3}
-gated: {interval: 3, beams: 5, gate: 9.0, corner_margin: 0.1, min_incidence: 0.3}
+gated: {interval: 3, beams: 5, gate: 9.0, corner_margin: 0.1, min_incidence: 0.3, max_second_order: 0.5}
 recovery: {enabled: false, gps_nis: 20, gps_fixes: 3, lidar_scans: 5, heading_variance: 0.02}
 )");
     EXPECT_FALSE(c.recovery);
@@ -85,6 +85,7 @@ recovery: {enabled: false, gps_nis: 20, gps_fixes: 3, lidar_scans: 5, heading_va
     EXPECT_DOUBLE_EQ(c.gatedGate, 9.0);
     EXPECT_DOUBLE_EQ(c.cornerMargin, 0.1);
     EXPECT_DOUBLE_EQ(c.minIncidence, 0.3);
+    EXPECT_DOUBLE_EQ(c.maxSecondOrder, 0.5);
     // A full 3x3 covariance, row-major.
     const EstimationConfig full = parse("initial_covariance: [0.04, 0.01, 0, 0.01, 0.04, 0, 0, 0, 0.01]");
     EXPECT_DOUBLE_EQ(full.initialCovariance(0, 1), 0.01);
@@ -113,6 +114,7 @@ TEST(EstimationConfig, BadInputNamesTheField)
         {"paper: {eta: 0}", "estimation.paper.eta"},
         {"paper: {r_lidar: -1}", "estimation.paper.r_lidar"},
         {"gated: {r_lidar: 0}", "estimation.gated.r_lidar"},
+        {"gated: {max_second_order: 0}", "estimation.gated.max_second_order"},
         {"gated: {beams: 0}", "estimation.gated.beams"},
         {"initial_covariance: [0.1, -0.1, 0.1]", "estimation.initial_covariance"},
         {"initial_covariance: [1, 2, 0, 2, 1, 0, 0, 0, 1]", "estimation.initial_covariance"},    // indefinite

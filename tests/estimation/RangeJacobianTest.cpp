@@ -1,5 +1,5 @@
-// The analytic range Jacobian from the hit face against central differences of the exact cast range, on
-// random poses over real maps; and the gated fusion's geometric checks.
+// The analytic range Jacobian and heading curvature from the hit face against central differences of the exact
+// cast range, on random poses over real maps; and the gated fusion's checks and its weighing of outliers.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -42,7 +42,7 @@ namespace
 
 TEST(RangeJacobian, AnalyticMatchesNumericOnRandomPoses)
 {
-    int compared = 0;
+    int compared = 0, curved = 0;
     for (const std::string name : {"warehouse-20-40-10-2-1.map", "room-32-32-4.map", "random-32-32-10.map"})
     {
         const auto g = fleet::readMovingAiMap(fleet::test::movingAiPath("maps/" + name));
@@ -69,6 +69,14 @@ TEST(RangeJacobian, AnalyticMatchesNumericOnRandomPoses)
                     continue;
                 if (!sameFaceNearby(caster, pose, pattern, k, hit, 1e-4))
                     continue;  // another obstacle's corner within the perturbation: the range jumps there
+                if (sameFaceNearby(caster, pose, pattern, k, hit, 1e-3))
+                {
+                    const double curvature = rangeHeadingCurvature(hit, dx, dy);
+                    const double numericCurvature = numericRangeHeadingCurvature(caster, pose, pattern, k, 1e-3);
+                    ASSERT_NEAR(curvature, numericCurvature, 1e-3 * (1.0 + curvature))
+                        << name << " pose (" << pose.x << ", " << pose.y << ", " << pose.theta << ") beam " << k;
+                    ++curved;
+                }
                 const Eigen::RowVector3d analytic = analyticRangeJacobian(hit, dx, dy);
                 const Eigen::RowVector3d numeric = numericRangeJacobian(caster, pose, pattern, k, 1e-4);
                 ASSERT_LT((analytic - numeric).norm(), 1e-5 * (1.0 + analytic.norm()))
@@ -79,6 +87,7 @@ TEST(RangeJacobian, AnalyticMatchesNumericOnRandomPoses)
         }
     }
     EXPECT_GT(compared, 3000);
+    EXPECT_GT(curved, 3000);
 }
 
 TEST(RangeJacobian, VerticalAndHorizontalFacesHaveTheTextbookForm)
@@ -172,48 +181,72 @@ TEST(LidarFusion, GatedFusionRejectsOutliersAndShrinksTheCovariance)
     EXPECT_EQ(paperReport.gated, 0);
 }
 
-TEST(LidarFusion, GateMomentsMatchNumericIntegrationOfTheBeamModel)
+TEST(LidarFusion, FarGrazingBeamsAreDroppedWhileTheHeadingIsUncertain)
 {
-    // Oracle: the moments of nu = z - h over the gate window by a fine midpoint rule on the model's own
-    // densities (true returns as N(0, S) on the readings' range [-h, z_max - h], renormalised there as the
-    // sensor's truncated draw is; short and random returns from BeamModel::shortDensity/randDensity).
+    // A robot in a long corridor along x, 0.5 from its side walls: the beams ahead at a small angle hit the walls
+    // far away and nearly grazing, where the range bends fastest with the heading.
+    fleet::OccupancyGrid g(60, 3);
+    for (int x = 0; x < 60; ++x)
+    {
+        g.setBlocked(x, 0, true);
+        g.setBlocked(x, 2, true);
+    }
+    const RayCaster caster(g, 12.0);
+    const BeamPattern pattern(36);
+    const fleet::Pose pose{30.5, 1.5, 0.0};
+    std::vector<double> readings(36);
+    for (int k = 0; k < 36; ++k)
+        readings[static_cast<std::size_t>(k)] = caster.castBeam(pose, pattern, k).range;
+    LidarFusionParams params;
+    params.minIncidence = 0.05;
+    params.cornerMargin = 0.0;
+    // The beam at 10 degrees: range 0.5 / sin(10 deg) = 2.88, n.d = 0.17, curvature h (2 - 0.03) / 0.03.
+    const RayHit hit = caster.castBeam(pose, pattern, 1);
+    const double a = pattern.angle(1);
+    const double second = 0.5 * rangeHeadingCurvature(hit, std::cos(a), std::sin(a));
+    ASSERT_GT(second, 50.0);
+    auto usableAt = [&](double headingVariance)
+    {
+        LidarFusion fusion(params, caster, pattern);
+        Ekf ekf(Eigen::Vector3d(pose.x, pose.y, pose.theta), Eigen::Vector3d(1e-6, 1e-6, headingVariance).asDiagonal());
+        return fusion.fuse(ekf, readings).usable;
+    };
+    // Below the limit for this beam (second * P_tt <= 0.25 sigma_hit) it is usable; far above it, it is not, and
+    // neither are the other beams that bend as fast.
+    const double limit = params.maxSecondOrder * std::sqrt(params.rLidar) / second;
+    EXPECT_GT(usableAt(0.5 * limit), usableAt(4.0 * limit));
+    EXPECT_GT(usableAt(4.0 * limit), 0);  // the beams across the corridor stay
+}
+
+TEST(LidarFusion, WithTheBeamModelAShortReturnMovesTheBeliefLessThanATrueOne)
+{
+    // Beside a wall at x = 6, facing it: the beam straight ahead reads the truth, or a return 0.6 short.
+    fleet::OccupancyGrid g(8, 8);
+    for (int y = 0; y < 8; ++y)
+        g.setBlocked(6, y, true);
+    const RayCaster caster(g, 12.0);
+    const BeamPattern pattern(4);
     const BeamModel model{BeamModelParams{}};
-    for (const double h : {0.4, 1.0, 3.0, 7.5, 11.8})
-        for (const double S : {0.04, 0.1, 0.5})
-        {
-            const double gate = 10.828, half = std::sqrt(gate * S);
-            // Piecewise, so no midpoint straddles a jump of the densities (at z = 0, z = h and z = z_max).
-            std::vector<double> cuts{-half, half};
-            for (const double c : {-h, 0.0, model.params().maxRange - h})
-                if (c > -half && c < half)
-                    cuts.push_back(c);
-            std::sort(cuts.begin(), cuts.end());
-            const double zMax = model.params().maxRange;
-            const double hitNorm = 0.5 * (std::erf((zMax - h) / std::sqrt(2 * S)) + std::erf(h / std::sqrt(2 * S)));
-            double m0 = 0, m1 = 0, m2 = 0;
-            for (std::size_t s = 0; s + 1 < cuts.size(); ++s)
-            {
-                const int n = 100000;
-                const double dz = (cuts[s + 1] - cuts[s]) / n;
-                for (int i = 0; i < n; ++i)
-                {
-                    const double nu = cuts[s] + (i + 0.5) * dz;
-                    const bool readable = nu >= -h && nu <= zMax - h;
-                    const double hit =
-                        readable ? std::exp(-0.5 * nu * nu / S) / std::sqrt(2 * M_PI * S) / hitNorm : 0.0;
-                    const double p = model.weightHit() * hit + model.weightShort() * model.shortDensity(h + nu, h) +
-                                     model.weightRand() * model.randDensity(h + nu);
-                    m0 += p * dz;
-                    m1 += p * nu * dz;
-                    m2 += p * nu * nu * dz;
-                }
-            }
-            const GateMoments gm = gatedInnovationMoments(model, h, S, gate);
-            EXPECT_NEAR(gm.bias, m1 / m0, 1e-6 * std::sqrt(S)) << "h " << h << " S " << S;
-            EXPECT_NEAR(gm.variance, m2 / m0 - (m1 / m0) * (m1 / m0), 1e-5 * S) << "h " << h << " S " << S;
-            if (h > half)
-            {
-                EXPECT_LT(gm.bias, 0.0);  // short returns, and true returns cut off at z_max, lie below h
-            }
-        }
+    const fleet::Pose truth{4.5, 4.5, 0.0};
+    std::vector<double> readings(4, 12.0);  // only the beam ahead returns
+    LidarFusionParams params;
+    auto moved = [&](double reading, const BeamModel *m)
+    {
+        readings[0] = reading;
+        LidarFusion fusion(params, caster, pattern, m);
+        Ekf ekf(Eigen::Vector3d(truth.x, truth.y, truth.theta), Eigen::Vector3d(0.01, 0.01, 0.001).asDiagonal());
+        const LidarFusionReport report = fusion.fuse(ekf, readings);
+        EXPECT_EQ(report.fused, 1);
+        return std::abs(ekf.mean().x() - truth.x);
+    };
+    const double h = 1.5;
+    // The Kalman update moves the mean by K nu; weighed by the beam model, by beta K nu with beta below one,
+    // and far below it for a reading the short returns explain better than the true ones.
+    const double kalman = moved(h - 0.6, nullptr);
+    const double weighed = moved(h - 0.6, &model);
+    EXPECT_NEAR(kalman, 0.01 / (0.01 + params.rLidar) * 0.6, 1e-9);
+    const double S = 0.01 + params.rLidar;
+    EXPECT_NEAR(weighed, hitProbability(model, h - 0.6, h, -0.6, S) * kalman, 1e-9);
+    EXPECT_LT(hitProbability(model, h - 0.6, h, -0.6, S), 0.5);
+    EXPECT_GT(hitProbability(model, h, h, 0.0, S), 0.9);
 }
