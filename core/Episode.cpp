@@ -356,7 +356,7 @@ namespace fleet
             /** May the robot translate by its belief? Not while its position's standard deviation exceeds
                 kMaxSteeringStd in some direction, nor, where a shelf (or the map's edge) is beside the segment it
                 drives (at the cell it set off from or the cell it heads for), while the standard deviation across
-                the segment exceeds the clearance to that shelf over kClearanceSigmas. */
+                the segment at its end exceeds the clearance to that shelf over kClearanceSigmas. */
             bool steadyEnough(const RobotState &r, const Pose &belief) const
             {
                 const Eigen::Matrix3d &P = r.view.belief.covariance;
@@ -389,8 +389,11 @@ namespace fleet
                 };
                 if (!besideShelf(r.segmentStart) && !besideShelf(to))
                     return true;
-                const Eigen::Vector2d across(-uy / length, ux / length);
-                const double lateral = std::sqrt(std::max(0.0, across.dot(P.topLeftCorner<2, 2>() * across)));
+                // Across the segment where the robot will be at its waypoint: the belief's offset now plus the
+                // heading's error times the way left (the belief moves along its heading, the robot along its own).
+                const double left = std::hypot(to.x - belief.x, to.y - belief.y);
+                const Eigen::Vector3d across(-uy / length, ux / length, std::min(left, length));
+                const double lateral = std::sqrt(std::max(0.0, across.dot(P * across)));
                 return lateral <= std::max(kMinSteeringStd, (0.5 - sc_.limits.radius) / kClearanceSigmas);
             }
 

@@ -40,12 +40,14 @@ namespace fleet
         past the corner ahead of it. */
     constexpr double kMaxSteeringStd = 0.15;
     /** \brief Beside a shelf the limit is tighter across the robot's way: a robot does not translate while the
-        standard deviation of its belief across the segment it drives exceeds the clearance between its body on the
+        standard deviation of its belief across the segment it drives, where it will be at the segment's end (its
+        offset now plus its heading's error times the way left), exceeds the clearance between its body on the
         centre line and the shelf beside the segment (0.5 - radius) divided by kClearanceSigmas, so that, tracking
         the centre line by its belief, it keeps off the shelf unless the belief is that many standard deviations
-        off (0.1 / 3 = 0.033 with the default radius 0.4). Along the way, and in open floor where GPS alone
-        localizes and standard deviations of 0.1 are common, kMaxSteeringStd still applies. */
-    constexpr double kClearanceSigmas = 3.0;
+        off (0.1 / 4 = 0.025 with the default radius 0.4). Four, like kSeparationSigmas (docs/run.md has what three
+        and three and a half gave). Along the way, and in open floor where GPS alone localizes and standard deviations
+       of 0.1 are common, kMaxSteeringStd still applies. */
+    constexpr double kClearanceSigmas = 4.0;
     /** \brief The tighter limit is never below this (cells): a robot of a radius that leaves almost no clearance
         would otherwise wait for a belief no filter reaches (standing beside a shelf, beliefs settle at 0.01-0.02). */
     constexpr double kMinSteeringStd = 0.02;

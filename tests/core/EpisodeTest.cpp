@@ -134,13 +134,13 @@ namespace
 {
     /** The first step at which robot 0 (driving along +x) has left its start, with its belief narrowing by
         0.001 a step from the standard deviations \e sdX0 (along its way) and \e sdY0 (across it). */
-    int firstMove(const fleet::World &w, double sdX0, double sdY0)
+    int firstMove(const fleet::World &w, double sdX0, double sdY0, double sdTheta0 = 0.001)
     {
         ScriptedCoordinator c;
         fleet::EpisodeOptions options;
         options.record = true;
         options.localizer = [=](int, const fleet::Pose &start)
-        { return std::make_unique<fleet::test::NarrowingLocalizer>(start, sdX0, sdY0, 0.001); };
+        { return std::make_unique<fleet::test::NarrowingLocalizer>(start, sdX0, sdY0, 0.001, sdTheta0); };
         const auto r = fleet::runEpisode(w, c, options);
         const auto &path = r.trajectories[0];
         for (std::size_t k = 0; k < path.size(); ++k)
@@ -153,12 +153,20 @@ namespace
 TEST(Episode, BesideWallsARobotWaitsForABeliefNarrowEnoughForItsClearance)
 {
     // The corridor leaves a disc of radius 0.3 a clearance of 0.5 - 0.3 = 0.2 cells to the walls: the robot may
-    // translate once its standard deviation across the corridor is at most 0.2 / 3 = 0.0667 (after 34 steps), then
-    // 1 s (10 steps) of settling. Without walls the 0.1 it starts with is under 0.15: it sets off at once.
+    // translate once its standard deviation across the corridor at the end of its first move, sqrt(sd_y^2 + 1^2
+    // sd_theta^2), is at most 0.2 / 4 = 0.05 (sd_y = 0.1 - 0.001 k at step k: from k = 50 or 51 on, as the robot's
+    // start lies a little off its cell's centre), then 1 s (10 steps) of settling. Without walls the 0.1 it starts
+    // with is under 0.15: it sets off at once.
     const fleet::World walled = corridor();
     const int walledMove = firstMove(walled, 0.1, 0.1);
-    EXPECT_GE(walledMove, 34 + 10);
-    EXPECT_LE(walledMove, 34 + 10 + 3);
+    EXPECT_GE(walledMove, 50 + 10);
+    EXPECT_LE(walledMove, 51 + 10 + 3);
+    // Sure across the corridor but not of its heading: the heading's error over the cell ahead counts too (sd_y 0.02
+    // and sd_theta 0.06, both narrowing by 0.001 a step: within 0.05 from k = 10 or 11 on; with the position alone
+    // it would set off at once).
+    const int headingMove = firstMove(walled, 0.02, 0.02, 0.06);
+    EXPECT_GE(headingMove, 10 + 10);
+    EXPECT_LE(headingMove, 11 + 10 + 3);
     // Uncertain along the corridor only (0.1 < 0.15): it sets off at once.
     const int alongMove = firstMove(walled, 0.1, 0.02);
     EXPECT_GE(alongMove, 0);
