@@ -46,7 +46,7 @@ namespace fleet
         the centre line by its belief, it keeps off the shelf unless the belief is that many standard deviations
         off (0.1 / 4 = 0.025 with the default radius 0.4). Four, like kSeparationSigmas (docs/run.md has what three
         and three and a half gave). Along the way, and in open floor where GPS alone localizes and standard deviations
-       of 0.1 are common, kMaxSteeringStd still applies. */
+        of 0.1 are common, kMaxSteeringStd still applies. */
     constexpr double kClearanceSigmas = 4.0;
     /** \brief The tighter limit is never below this (cells): a robot of a radius that leaves almost no clearance
         would otherwise wait for a belief no filter reaches (standing beside a shelf, beliefs settle at 0.01-0.02). */

@@ -21,7 +21,7 @@ namespace fleet
             Paper,
             /** \brief Per-beam chi^2(1) gate on the normalised innovation, then the most informative
                 surviving beams (greedy on the covariance reduction), R_lidar = sigma_hit^2, no damping. Beams
-                at grazing incidence, near a corner where the hit face can change, whose true range may lie beyond
+                at grazing incidence, near a corner where the hit face can change, whose reading may lie beyond
                 z_max, or whose range is too far from linear in the heading under the prior are dropped first.
                 With the beam model given, each chosen beam is fused on its own, weighted by the probability that
                 its reading is a true return rather than a short or random one (hitProbability,

@@ -38,6 +38,14 @@ namespace
             }
         return true;
     }
+    // Noise-free readings: every beam reads the range cast from the true pose.
+    std::vector<double> exactReadings(const RayCaster &caster, const BeamPattern &pattern, const fleet::Pose &truth)
+    {
+        std::vector<double> readings(static_cast<std::size_t>(pattern.size()));
+        for (int k = 0; k < pattern.size(); ++k)
+            readings[static_cast<std::size_t>(k)] = caster.castBeam(truth, pattern, k).range;
+        return readings;
+    }
 }  // namespace
 
 TEST(RangeJacobian, AnalyticMatchesNumericOnRandomPoses)
@@ -153,9 +161,7 @@ TEST(LidarFusion, GatedFusionRejectsOutliersAndShrinksTheCovariance)
     const RayCaster caster(g, 15.0);
     const BeamPattern pattern(36);
     const fleet::Pose truth{7.3, 9.6, 0.4};
-    std::vector<double> readings(36);
-    for (int k = 0; k < 36; ++k)
-        readings[static_cast<std::size_t>(k)] = caster.castBeam(truth, pattern, k).range;
+    std::vector<double> readings = exactReadings(caster, pattern, truth);
     readings[3] = 0.9 * readings[3] - 1.0;  // a short return the Gaussian model cannot explain
     LidarFusionParams params;
     params.maxBeams = 36;
@@ -194,9 +200,7 @@ TEST(LidarFusion, FarGrazingBeamsAreDroppedWhileTheHeadingIsUncertain)
     const RayCaster caster(g, 12.0);
     const BeamPattern pattern(36);
     const fleet::Pose pose{30.5, 1.5, 0.0};
-    std::vector<double> readings(36);
-    for (int k = 0; k < 36; ++k)
-        readings[static_cast<std::size_t>(k)] = caster.castBeam(pose, pattern, k).range;
+    const std::vector<double> readings = exactReadings(caster, pattern, pose);
     LidarFusionParams params;
     params.minIncidence = 0.05;
     params.cornerMargin = 0.0;
