@@ -317,19 +317,23 @@ namespace fleet
                 goalCells.push_back(cell);
             }
         allocateOpenTasks(snap, goals);
-        std::vector<Cell> taken;
+        // The cells a parking robot may not take, one flag per cell of the grid: with thousands of open tasks a
+        // list searched at every cell of every parking robot's search made an event of 1000 robots take seconds.
+        const OccupancyGrid &grid = world_->planning;
+        std::vector<char> taken(static_cast<std::size_t>(grid.cellCount()), 0);
+        const auto take = [&](const Cell &c) { taken[static_cast<std::size_t>(grid.index(c))] = 1; };
         for (const Goal &g : goals)
-            taken.push_back(g.goal);
+            take(g.goal);
         for (std::size_t j = 0; j < snap.tasks.size(); ++j)
             if (!resolved(snap.tasks[j]))
-                taken.push_back(world_->tasks[j].cell);
+                take(world_->tasks[j].cell);
         for (std::size_t i = 0; i < goals.size(); ++i)
             if (goals[i].task < 0 && i < parked.size() && parked[i])
             {
                 goals[i].park = true;
                 goals[i].goal = *parked[i];
                 goals[i].holdSteps = kParkSteps;
-                taken.push_back(goals[i].goal);
+                take(goals[i].goal);
             }
         for (std::size_t i = 0; i < goals.size(); ++i)
             if (Goal &g = goals[i]; g.task < 0 && !g.park)
@@ -337,7 +341,7 @@ namespace fleet
                 g.park = true;
                 g.goal = parkingCell(g.start, taken);
                 g.holdSteps = kParkSteps;
-                taken.push_back(g.goal);
+                take(g.goal);
             }
         return goals;
     }
@@ -528,7 +532,7 @@ namespace fleet
         return true;
     }
 
-    Cell CoordinatedPolicy::parkingCell(const Cell &from, const std::vector<Cell> &taken) const
+    Cell CoordinatedPolicy::parkingCell(const Cell &from, const std::vector<char> &taken) const
     {
         // Breadth-first from the robot: the nearest free cell of a region that holds several robots (open
         // areas, junction-free tiles), so that parked robots block no aisle.
@@ -540,7 +544,7 @@ namespace fleet
         for (std::size_t head = 0; head < queue.size(); ++head)
         {
             const Cell c = queue[head];
-            const bool free = head == 0 || std::find(taken.begin(), taken.end(), c) == taken.end();
+            const bool free = head == 0 || !taken[static_cast<std::size_t>(g.index(c))];
             if (free && regions_->region(regions_->regionOf(c)).capacity > 1)
                 return c;
             const int n = g.freeNeighbours(c, nbrs);

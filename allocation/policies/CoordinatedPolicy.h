@@ -226,7 +226,9 @@ namespace fleet
                           std::vector<Task> &open);
         /** \brief Makes task \e j (an index) the goal of \e g, its service held after the arrival. */
         void assignTask(Goal &g, int j, double now) const;
-        Cell parkingCell(const Cell &from, const std::vector<Cell> &taken) const;
+        /** \brief The nearest cell to \e from of a region that holds several robots whose flag in \e taken (one per
+            cell of the planning grid) is clear; \e from itself when there is none. */
+        Cell parkingCell(const Cell &from, const std::vector<char> &taken) const;
         /** \brief Plans all robots with the named joint planner; false (source_.fallback says why) when a fallback
             rule applies. */
         bool planJointly(const std::vector<Goal> &goals, std::vector<std::vector<Cell>> &routes,
