@@ -62,11 +62,21 @@ namespace fleet
                         }
                     }
                 }
-                // Per location, tasks by latest departure (descending) and the prefix sets: the tasks still
-                // possibly on time from (l, t) are the prefix of those with latest departure >= t.
+                // Per location, tasks by latest departure (descending) and the prefix sets, built on the
+                // location's first use: (robots + tasks) x tasks sets up front took seconds and gigabytes at
+                // 1000 robots and tasks, where the search visits few of the locations.
                 sortedLatest_.resize(n + m);
                 prefixSets_.resize(n + m);
-                for (std::size_t l = 0; l < n + m; ++l)
+                buildCapacityBound();
+            }
+
+            const TaskSet &PolicySearch::possiblyOnTimeSet(int loc, double t) const
+            {
+                const std::size_t l = static_cast<std::size_t>(loc + static_cast<int>(problem_.robotCount()));
+                const std::size_t m = problem_.taskCount();
+                std::vector<TaskSet> &prefixes = prefixSets_[l];
+                std::vector<double> &latest = sortedLatest_[l];  // descending
+                if (prefixes.empty())
                 {
                     std::vector<std::size_t> order(m);
                     for (std::size_t j = 0; j < m; ++j)
@@ -75,24 +85,17 @@ namespace fleet
                     std::stable_sort(order.begin(), order.end(),
                                      [row](std::size_t a, std::size_t b) { return row[a] > row[b]; });
                     TaskSet prefix(m);
-                    prefixSets_[l].push_back(prefix);
+                    prefixes.push_back(prefix);
                     for (std::size_t j : order)
                     {
-                        sortedLatest_[l].push_back(row[j]);
+                        latest.push_back(row[j]);
                         prefix.set(j);
-                        prefixSets_[l].push_back(prefix);
+                        prefixes.push_back(prefix);
                     }
                 }
-                buildCapacityBound();
-            }
-
-            const TaskSet &PolicySearch::possiblyOnTimeSet(int loc, double t) const
-            {
-                const std::size_t l = static_cast<std::size_t>(loc + static_cast<int>(problem_.robotCount()));
-                const auto &latest = sortedLatest_[l];  // descending
                 const auto count = std::upper_bound(latest.begin(), latest.end(), t, std::greater<double>()) -
                                    latest.begin();  // entries >= t
-                return prefixSets_[l][static_cast<std::size_t>(count)];
+                return prefixes[static_cast<std::size_t>(count)];
             }
 
             double PolicySearch::travel(int loc, std::size_t robot, std::size_t j) const

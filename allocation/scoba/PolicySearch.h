@@ -171,8 +171,10 @@ namespace fleet
                 bool hasDeadline_{false};
                 bool timedOut_{false};
                 std::vector<double> latestDeparture_;  ///< [(loc + robots) * tasks + j]
-                std::vector<std::vector<double>> sortedLatest_;
-                std::vector<std::vector<TaskSet>> prefixSets_;
+                /** Per location (built on its first use by possiblyOnTimeSet()): latest departures descending, and
+                    the sets of the first k tasks in that order, k = 0..tasks. */
+                mutable std::vector<std::vector<double>> sortedLatest_;
+                mutable std::vector<std::vector<TaskSet>> prefixSets_;
                 /** Time-capacity bound data per success profile: tasks by p u / w descending, and w_j, the least
                     time an on-time attempt of j uses in expectation (fastest leg in from a possible predecessor
                     plus p Delta + (1 - p) Delta^f). */
