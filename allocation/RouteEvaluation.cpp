@@ -1,6 +1,6 @@
 #include "allocation/RouteEvaluation.h"
 
-#include <map>
+#include <unordered_map>
 #include <utility>
 
 namespace fleet
@@ -14,16 +14,15 @@ namespace fleet
             {
             public:
                 RouteValue(const AllocationProblem &p, std::size_t robot, const std::vector<int> &route)
-                    : p_(p), robot_(robot), route_(route)
+                    : p_(p), robot_(robot), route_(route), memo_(route.size())
                 {
                 }
                 double operator()(std::size_t k, double t)
                 {
                     if (k == route_.size())
                         return 0.0;
-                    const auto key = std::make_pair(k, t);
-                    const auto it = memo_.find(key);
-                    if (it != memo_.end())
+                    const auto it = memo_[k].find(t);
+                    if (it != memo_[k].end())
                         return it->second;
                     const std::size_t j = static_cast<std::size_t>(route_[k]);
                     const double tau =
@@ -47,7 +46,7 @@ namespace fleet
                         else if (arrival < AllocationProblem::kUnreachable)
                             value += o.probability * (*this)(k + 1, arrival);
                     }
-                    memo_.emplace(key, value);
+                    memo_[k].emplace(t, value);
                     return value;
                 }
 
@@ -55,7 +54,9 @@ namespace fleet
                 const AllocationProblem &p_;
                 std::size_t robot_;
                 const std::vector<int> &route_;
-                std::map<std::pair<std::size_t, double>, double> memo_;
+                /** Per position, the values by start time: a route of 30 tasks under three travel outcomes has
+                    some 10^5 of them (the first event of 1000 robots evaluates hundreds of such routes). */
+                std::vector<std::unordered_map<double, double>> memo_;
             };
         }  // namespace
 
