@@ -299,7 +299,18 @@ namespace fleet
                 return bid > seenBid[j] ||
                        (bid == seenBid[j] && seenWinner[j] >= 0 && static_cast<int>(i) < seenWinner[j]);
             };
+            bool outOfTime = false;
+            const double limit = callLimit(0.0);
+            const auto deadline =
+                limit > 0.0
+                    ? std::min(deadline_, clockStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                           std::chrono::duration<double>(limit)))
+                    : deadline_;
             // Phase 1 for robot i: grow its bundle greedily against the winning bids seen; true if it added a task.
+            // The deadline is read before every task added: past it, outOfTime is set and the bundle is left as it
+            // is.
+            const std::size_t full =
+                maxBundle_ > 0.0 ? static_cast<std::size_t>(maxBundle_) : std::numeric_limits<std::size_t>::max();
             auto buildBundle =
                 [&](std::size_t i, const std::vector<double> &seenBid, const std::vector<int> &seenWinner)
             {
@@ -313,8 +324,13 @@ namespace fleet
                 std::vector<std::optional<std::pair<double, std::size_t>>> kept(m);
                 for (int b : a.bundle)
                     held[static_cast<std::size_t>(b)] = 1;
-                while (maxBundle_ <= 0.0 || a.bundle.size() < static_cast<std::size_t>(maxBundle_))
+                while (a.bundle.size() < full)
                 {
+                    if (std::chrono::steady_clock::now() > deadline)
+                    {
+                        outOfTime = true;
+                        return added;
+                    }
                     std::fill(ceil.begin(), ceil.end(), 0.0);
                     scorers[i].prepare(a.path, unchanged);
                     int pick = -1;
@@ -362,18 +378,11 @@ namespace fleet
                     held[static_cast<std::size_t>(pick)] = 1;
                     added = true;
                 }
-                if (maxBundle_ > 0.0 && a.bundle.size() >= static_cast<std::size_t>(maxBundle_))
+                if (a.bundle.size() >= full)
                     std::fill(ceil.begin(), ceil.end(), 0.0);  // full: it bids on nothing more
 
                 return added;
             };
-            bool outOfTime = false;
-            const double limit = callLimit(0.0);
-            const auto deadline =
-                limit > 0.0
-                    ? std::min(deadline_, clockStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                           std::chrono::duration<double>(limit)))
-                    : deadline_;
             while (!converged && iterations < static_cast<std::size_t>(maxIterations_))
             {
                 if (iterations > 0 && std::chrono::steady_clock::now() > deadline)
@@ -385,8 +394,11 @@ namespace fleet
                 const std::vector<double> seenBid = winningBid;  // synchronous: all bid on the last consensus
                 const std::vector<int> seenWinner = winner;
                 bool changed = false;
-                // Phase 1: bundle construction.
-                for (std::size_t i = 0; i < n; ++i)
+                // Phase 1: bundle construction. A round the deadline stops part way is undone: the bundles of the
+                // last consensus are disjoint, and the robots built before the cut would otherwise keep every task
+                // they bid for (in the first round, all of them).
+                const std::vector<Agent> lastConsensus = agents;
+                for (std::size_t i = 0; i < n && !outOfTime; ++i)
                 {
                     if (!touched[i])
                     {
@@ -397,6 +409,11 @@ namespace fleet
                             continue;
                     }
                     changed = buildBundle(i, seenBid, seenWinner) || changed;
+                }
+                if (outOfTime)
+                {
+                    agents = lastConsensus;
+                    break;
                 }
                 // Phase 2: consensus over the fully connected network.
                 std::fill(winningBid.begin(), winningBid.end(), 0.0);
@@ -444,19 +461,49 @@ namespace fleet
             }
             if (outOfTime)
             {
-                // Cut short: one sequential greedy pass, each robot in id order adding only tasks nobody holds
-                // (bars at infinity for the held ones), so that the plan is not left with the released tasks.
-                std::vector<double> bar(m);
-                for (std::size_t j = 0; j < m; ++j)
-                    bar[j] = winner[j] >= 0 ? std::numeric_limits<double>::infinity() : 0.0;
-                const std::vector<int> nobody(m, -1);
+                // Cut short: one step of the sequential greedy auction whose allocation CBBA converges to (Choi,
+                // Brunet, How 2009): every robot bids for every task nobody holds, and the highest bids win, one
+                // task more per robot at most (ties: robot, then task), so that a nearer robot keeps winning the
+                // task and the plan is not left with the released tasks. One insertion query per robot and task
+                // nobody holds: this is what the allocation may take past its deadline.
+                struct Offer
+                {
+                    double bid;
+                    std::size_t robot, task, position;
+                };
+                std::vector<Offer> offers;
                 for (std::size_t i = 0; i < n; ++i)
                 {
-                    touched[i] = 1;
-                    buildBundle(i, bar, nobody);
-                    for (int j : agents[i].bundle)
-                        bar[static_cast<std::size_t>(j)] = std::numeric_limits<double>::infinity();
+                    const Agent &a = agents[i];
+                    if (a.bundle.size() >= full)
+                        continue;
+                    scorers[i].prepare(a.path, 0);
+                    const double cap = a.bids.empty() ? std::numeric_limits<double>::infinity() : a.bids.back();
+                    for (std::size_t j = 0; j < m; ++j)
+                        if (winner[j] < 0)
+                        {
+                            const auto ins = scorers[i].bestInsertion(static_cast<int>(j));
+                            const double bid = std::min(ins.first, cap);
+                            if (bid > 0.0)
+                                offers.push_back({bid, i, j, ins.second});
+                        }
                 }
+                std::sort(offers.begin(), offers.end(),
+                          [](const Offer &x, const Offer &y) {
+                              return x.bid != y.bid ? x.bid > y.bid
+                                                    : (x.robot != y.robot ? x.robot < y.robot : x.task < y.task);
+                          });
+                std::vector<char> served(n, 0);
+                for (const Offer &o : offers)
+                    if (!served[o.robot] && winner[o.task] < 0)
+                    {
+                        Agent &a = agents[o.robot];
+                        a.bundle.push_back(static_cast<int>(o.task));
+                        a.bids.push_back(o.bid);
+                        a.path.insert(a.path.begin() + static_cast<long>(o.position), static_cast<int>(o.task));
+                        served[o.robot] = 1;
+                        winner[o.task] = static_cast<int>(o.robot);
+                    }
             }
             // Bundles are disjoint after every consensus phase; drop any task a shortened path no longer reaches
             // in time (possible only without the triangle inequality).

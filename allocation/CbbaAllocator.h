@@ -40,15 +40,17 @@ namespace fleet
                 return "cbba";
             }
             AllocationResult allocate(const AllocationProblem &problem) override;
-            /** \brief No round starts after \e deadline (the bundles of the last consensus are returned, flagged):
-                the budget of a caller that uses CBBA as a warm start. */
+            /** \brief No bundle adds a task after \e deadline: the round in progress is undone, back to the
+                bundles of the last consensus, and one step of the sequential greedy auction then gives every
+                robot one task more at most from those nobody holds (highest bids first), flagged clockStopped. The
+               budget of a caller that uses CBBA as a warm start. */
             void setDeadline(std::chrono::steady_clock::time_point deadline)
             {
                 deadline_ = deadline;
             }
 
         protected:
-            /** \brief No round starts later than the call budget into a call, on top of setDeadline. */
+            /** \brief No bundle adds a task later than the call budget into a call, on top of setDeadline. */
             bool stopsEarly() const override
             {
                 return true;

@@ -1,7 +1,11 @@
 // CBBA with time windows: conflict-free, feasible, convergent, never above the exact optimum.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <random>
+#include <tuple>
 
 #include "allocation/CbbaAllocator.h"
 #include "allocation/ExactAllocator.h"
@@ -81,4 +85,80 @@ TEST(CbbaAllocator, EachRobotWinsTheTaskNearIt)
     EXPECT_EQ(r.assignments[0].plan[0].task, 1);
     EXPECT_EQ(r.assignments[1].plan[0].task, 2);
     EXPECT_NEAR(r.expectedUtility, 2.0, 1e-12);
+}
+
+namespace
+{
+    /** Robots and tasks on a line (robot r at 10 r, task j at 3 j), unit speed, windows no route misses. */
+    AllocationProblem lineInstance(int robots, int tasks)
+    {
+        std::vector<RobotStart> rs;
+        for (int r = 0; r < robots; ++r)
+            rs.push_back({r, {10 * r, 0}, 0.0});
+        std::vector<Task> ts;
+        for (int j = 0; j < tasks; ++j)
+        {
+            Task t;
+            t.id = j;
+            t.deadline = 1e4;
+            t.duration = 1;
+            t.utility = 1 + j % 3;
+            ts.push_back(t);
+        }
+        std::vector<std::vector<double>> rt(static_cast<std::size_t>(robots)), tt(static_cast<std::size_t>(tasks));
+        for (int r = 0; r < robots; ++r)
+            for (int j = 0; j < tasks; ++j)
+                rt[static_cast<std::size_t>(r)].push_back(std::abs(10.0 * r - 3.0 * j));
+        for (int a = 0; a < tasks; ++a)
+            for (int b = 0; b < tasks; ++b)
+                tt[static_cast<std::size_t>(a)].push_back(std::abs(3.0 * a - 3.0 * b));
+        return AllocationProblem(rs, ts, rt, tt);
+    }
+}  // namespace
+
+TEST(CbbaAllocator, ADeadlineBeforeTheFirstBidGivesEveryRobotOneTaskAtMost)
+{
+    // Unbounded, some robot's bundle holds several tasks; with its deadline already past, CBBA's first round
+    // stops before its first task, and the greedy auction step after it gives every robot one task at most that
+    // nobody else holds (every robot one here), the highest bids first.
+    const AllocationProblem p = lineInstance(6, 20);
+    CbbaAllocator unbounded;
+    const auto full = unbounded.allocate(p);
+    EXPECT_FALSE(full.clockStopped);
+    std::size_t longest = 0;
+    for (const auto &a : full.assignments)
+        longest = std::max(longest, a.plan.size());
+    EXPECT_GT(longest, 1u);
+
+    CbbaAllocator late;
+    late.setDeadline(std::chrono::steady_clock::now());
+    const auto cut = late.allocate(p);
+    EXPECT_TRUE(cut.clockStopped);
+    std::vector<int> taken;
+    for (const auto &a : cut.assignments)
+    {
+        ASSERT_EQ(a.plan.size(), 1u) << "robot " << a.robot;
+        EXPECT_TRUE(a.plan[0].onTime);
+        EXPECT_EQ(std::count(taken.begin(), taken.end(), a.plan[0].task), 0);
+        taken.push_back(a.plan[0].task);
+    }
+    EXPECT_LE(cut.expectedUtility, full.expectedUtility + 1e-9);
+
+    // The greedy auction by hand: robot r's bid for task j on an empty path is u_j exp(-f / T), f = |10 r - 3 j| + 1
+    // its finish and T = 10^4 the horizon; the highest bids win, ties by robot, then task.
+    std::vector<std::tuple<double, int, int>> bids;
+    for (int r = 0; r < 6; ++r)
+        for (int j = 0; j < 20; ++j)
+            bids.emplace_back(-(1 + j % 3) * std::exp(-(std::abs(10.0 * r - 3.0 * j) + 1.0) / 1e4), r, j);
+    std::sort(bids.begin(), bids.end());
+    std::vector<int> expected(6, -1);
+    std::vector<char> gone(20, 0);
+    for (const auto &[bid, r, j] : bids)
+        if (expected[static_cast<std::size_t>(r)] < 0 && !gone[static_cast<std::size_t>(j)])
+        {
+            expected[static_cast<std::size_t>(r)] = j;
+            gone[static_cast<std::size_t>(j)] = 1;
+        }
+    for (std::size_t r = 0; r < 6; ++r)
+        EXPECT_EQ(cut.assignments[r].plan[0].task, expected[r]) << "robot " << r;
 }
