@@ -43,7 +43,7 @@ namespace fleet
             /** \brief No bundle adds a task after \e deadline: the round in progress is undone, back to the
                 bundles of the last consensus, and one step of the sequential greedy auction then gives every
                 robot one task more at most from those nobody holds (highest bids first), flagged clockStopped. The
-               budget of a caller that uses CBBA as a warm start. */
+                budget of a caller that uses CBBA as a warm start. */
             void setDeadline(std::chrono::steady_clock::time_point deadline)
             {
                 deadline_ = deadline;

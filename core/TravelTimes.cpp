@@ -11,7 +11,7 @@ namespace fleet
         if (grid.blocked(source))
             return;
         // On cell indices (the grid's row-major data): a field is computed for every task cell an allocation
-        // meets, thousands at a 1000-robot event.
+        // meets, some 900 at the first event of 1000 robots.
         const std::vector<std::uint8_t> &blocked = grid.data();
         const int cells = grid.cellCount();
         std::vector<int> queue;
