@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <queue>
 
 #include "allocation/AllocatorRegistry.h"
 #include "allocation/RouteEvaluation.h"
@@ -462,48 +463,70 @@ namespace fleet
             if (outOfTime)
             {
                 // Cut short: one step of the sequential greedy auction whose allocation CBBA converges to (Choi,
-                // Brunet, How 2009): every robot bids for every task nobody holds, and the highest bids win, one
-                // task more per robot at most (ties: robot, then task), so that a nearer robot keeps winning the
-                // task and the plan is not left with the released tasks. One insertion query per robot and task
-                // nobody holds: this is what the allocation may take past its deadline.
+                // Brunet, How 2009): every robot bids for the tasks nobody holds, and the highest bids win, one task
+                // more per robot at most (ties: robot, then task), so that a nearer robot keeps winning the task
+                // and the plan is not left with the released tasks. Lazily: each robot's best bid is found by the
+                // scan by bid bound of its bundle step, and found again only when another robot has taken its task
+                // (a robot's bids do not change while its path does not). This is what the allocation may take
+                // past its deadline.
                 struct Offer
                 {
                     double bid;
                     std::size_t robot, task, position;
                 };
-                std::vector<Offer> offers;
-                for (std::size_t i = 0; i < n; ++i)
+                const auto before = [](const Offer &x, const Offer &y)
+                { return x.bid != y.bid ? x.bid > y.bid : (x.robot != y.robot ? x.robot < y.robot : x.task < y.task); };
+                const auto bestOffer = [&](std::size_t i, Offer &offer)
                 {
                     const Agent &a = agents[i];
-                    if (a.bundle.size() >= full)
-                        continue;
-                    scorers[i].prepare(a.path, 0);
                     const double cap = a.bids.empty() ? std::numeric_limits<double>::infinity() : a.bids.back();
-                    for (std::size_t j = 0; j < m; ++j)
-                        if (winner[j] < 0)
-                        {
-                            const auto ins = scorers[i].bestInsertion(static_cast<int>(j));
-                            const double bid = std::min(ins.first, cap);
-                            if (bid > 0.0)
-                                offers.push_back({bid, i, j, ins.second});
-                        }
-                }
-                std::sort(offers.begin(), offers.end(),
-                          [](const Offer &x, const Offer &y) {
-                              return x.bid != y.bid ? x.bid > y.bid
-                                                    : (x.robot != y.robot ? x.robot < y.robot : x.task < y.task);
-                          });
-                std::vector<char> served(n, 0);
-                for (const Offer &o : offers)
-                    if (!served[o.robot] && winner[o.task] < 0)
+                    bool found = false;
+                    for (const auto &entry : byBound[i])
                     {
-                        Agent &a = agents[o.robot];
-                        a.bundle.push_back(static_cast<int>(o.task));
-                        a.bids.push_back(o.bid);
-                        a.path.insert(a.path.begin() + static_cast<long>(o.position), static_cast<int>(o.task));
-                        served[o.robot] = 1;
-                        winner[o.task] = static_cast<int>(o.robot);
+                        const double bidBound = std::min(entry.first, cap);
+                        if (!(bidBound > 0.0) || (found && bidBound < offer.bid))
+                            break;
+                        const std::size_t j = entry.second;
+                        if (winner[j] >= 0)
+                            continue;
+                        const auto ins = scorers[i].bestInsertion(static_cast<int>(j));
+                        const Offer o{std::min(ins.first, cap), i, j, ins.second};
+                        if (o.bid > 0.0 && (!found || before(o, offer)))
+                        {
+                            offer = o;
+                            found = true;
+                        }
                     }
+                    return found;
+                };
+                const auto later = [&](const Offer &x, const Offer &y) { return before(y, x); };
+                std::priority_queue<Offer, std::vector<Offer>, decltype(later)> offers(later);
+                for (std::size_t i = 0; i < n; ++i)
+                {
+                    if (agents[i].bundle.size() >= full)
+                        continue;
+                    scorers[i].prepare(agents[i].path, 0);
+                    Offer o{};
+                    if (bestOffer(i, o))
+                        offers.push(o);
+                }
+                while (!offers.empty())
+                {
+                    const Offer o = offers.top();
+                    offers.pop();
+                    if (winner[o.task] >= 0)
+                    {
+                        Offer again{};
+                        if (bestOffer(o.robot, again))
+                            offers.push(again);
+                        continue;
+                    }
+                    Agent &a = agents[o.robot];
+                    a.bundle.push_back(static_cast<int>(o.task));
+                    a.bids.push_back(o.bid);
+                    a.path.insert(a.path.begin() + static_cast<long>(o.position), static_cast<int>(o.task));
+                    winner[o.task] = static_cast<int>(o.robot);
+                }
             }
             // Bundles are disjoint after every consensus phase; drop any task a shortened path no longer reaches
             // in time (possible only without the triangle inequality).

@@ -162,3 +162,53 @@ TEST(CbbaAllocator, ADeadlineBeforeTheFirstBidGivesEveryRobotOneTaskAtMost)
     for (std::size_t r = 0; r < 6; ++r)
         EXPECT_EQ(cut.assignments[r].plan[0].task, expected[r]) << "robot " << r;
 }
+
+TEST(CbbaAllocator, ACutAllocationIsTheGreedyAuctionStepOnRandomInstances)
+{
+    // With the deadline past, every bundle is empty after the cut, so a robot's bid for a task is the reward of
+    // serving it first: p u exp(-(f - now) / T), f = max(release, ready + leg) + duration, T the horizon (latest
+    // deadline - now, at least 1). The highest bids win, one task per robot, ties by robot, then task.
+    std::mt19937_64 rng(77);
+    int served = 0;
+    for (int k = 0; k < 200; ++k)
+    {
+        const int robots = std::uniform_int_distribution<int>(1, 5)(rng);
+        const int tasks = std::uniform_int_distribution<int>(1, 9)(rng);
+        const AllocationProblem p =
+            test::toProblem(test::randomInstance(rng, robots, tasks, test::Model::Deterministic));
+        double horizon = 1.0;
+        for (std::size_t j = 0; j < p.taskCount(); ++j)
+            horizon = std::max(horizon, p.task(j).deadline - p.now());
+        std::vector<std::tuple<double, std::size_t, std::size_t>> bids;
+        for (std::size_t i = 0; i < p.robotCount(); ++i)
+            for (std::size_t j = 0; j < p.taskCount(); ++j)
+            {
+                const Task &t = p.task(j);
+                const double finish = std::max(t.release, p.robotStartTime(i) + p.robotToTask(i, j)) + t.duration;
+                const double bid = p.success(i, j) * t.utility * std::exp(-(finish - p.now()) / horizon);
+                if (finish <= t.deadline && bid > 0.0)
+                    bids.emplace_back(-bid, i, j);
+            }
+        std::sort(bids.begin(), bids.end());
+        std::vector<int> expected(p.robotCount(), -1);
+        std::vector<char> gone(p.taskCount(), 0);
+        for (const auto &[bid, i, j] : bids)
+            if (expected[i] < 0 && !gone[j])
+            {
+                expected[i] = p.task(j).id;
+                gone[j] = 1;
+            }
+        CbbaAllocator cbba;
+        cbba.setDeadline(std::chrono::steady_clock::now());
+        const auto r = cbba.allocate(p);
+        ASSERT_TRUE(r.clockStopped);
+        for (std::size_t i = 0; i < p.robotCount(); ++i)
+        {
+            ASSERT_LE(r.assignments[i].plan.size(), 1u) << "instance " << k << ", robot " << i;
+            EXPECT_EQ(r.assignments[i].plan.empty() ? -1 : r.assignments[i].plan[0].task, expected[i])
+                << "instance " << k << ", robot " << i;
+            served += expected[i] >= 0 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(served, 300);  // the instances give most robots a task
+}
