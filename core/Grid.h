@@ -125,6 +125,27 @@ namespace fleet
                     out[n++] = {c.x + dx[k], c.y + dy[k]};
             return n;
         }
+        /** \brief freeNeighbours() on row-major cell indices (index(c) of a cell inside the grid), in the same
+            order, without converting cells: for searches that visit every cell of a map, many times. */
+        int freeNeighbourIndices(int index, int out[4]) const
+        {
+            const int x = index % width_;
+            int n = 0;
+            const auto add = [&](int j)
+            {
+                if (!cells_[static_cast<std::size_t>(j)])
+                    out[n++] = j;
+            };
+            if (x + 1 < width_)
+                add(index + 1);
+            if (x > 0)
+                add(index - 1);
+            if (index + width_ < width_ * height_)
+                add(index + width_);
+            if (index >= width_)
+                add(index - width_);
+            return n;
+        }
 
         bool operator==(const OccupancyGrid &o) const
         {

@@ -10,37 +10,25 @@ namespace fleet
         dist_.assign(static_cast<std::size_t>(grid.cellCount()), kUnreachable);
         if (grid.blocked(source))
             return;
-        // On cell indices (the grid's row-major data): a field is computed for every task cell an allocation
-        // meets, some 900 at the first event of 1000 robots.
-        const std::vector<std::uint8_t> &blocked = grid.data();
-        const int cells = grid.cellCount();
+        // On cell indices: a field is computed for every task cell an allocation meets, some 900 at the first
+        // event of 1000 robots.
         std::vector<int> queue;
-        queue.reserve(static_cast<std::size_t>(cells));
+        queue.reserve(static_cast<std::size_t>(grid.cellCount()));
         const int start = grid.index(source);
         dist_[static_cast<std::size_t>(start)] = 0;
         queue.push_back(start);
-        const auto visit = [&](int idx, int d)
-        {
-            if (!blocked[static_cast<std::size_t>(idx)] && dist_[static_cast<std::size_t>(idx)] == kUnreachable)
-            {
-                dist_[static_cast<std::size_t>(idx)] = d;
-                queue.push_back(idx);
-            }
-        };
+        int nbrs[4];
         for (std::size_t head = 0; head < queue.size(); ++head)
         {
             const int cur = queue[head];
             const int d = dist_[static_cast<std::size_t>(cur)] + 1;
-            const int x = cur % width_;
-            // the order of Grid::freeNeighbours: +x, -x, +y, -y
-            if (x + 1 < width_)
-                visit(cur + 1, d);
-            if (x > 0)
-                visit(cur - 1, d);
-            if (cur + width_ < cells)
-                visit(cur + width_, d);
-            if (cur >= width_)
-                visit(cur - width_, d);
+            const int n = grid.freeNeighbourIndices(cur, nbrs);
+            for (int k = 0; k < n; ++k)
+                if (dist_[static_cast<std::size_t>(nbrs[k])] == kUnreachable)
+                {
+                    dist_[static_cast<std::size_t>(nbrs[k])] = d;
+                    queue.push_back(nbrs[k]);
+                }
         }
     }
 

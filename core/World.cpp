@@ -332,7 +332,7 @@ namespace fleet
         labels.assign(static_cast<std::size_t>(grid.cellCount()), -1);
         int count = 0;
         std::vector<int> stack;
-        Cell nbrs[4];
+        int nbrs[4];
         for (int i = 0; i < grid.cellCount(); ++i)
         {
             if (grid.blocked(grid.cellAt(i)) || labels[static_cast<std::size_t>(i)] >= 0)
@@ -343,10 +343,10 @@ namespace fleet
             {
                 const int cur = stack.back();
                 stack.pop_back();
-                const int n = grid.freeNeighbours(grid.cellAt(cur), nbrs);
+                const int n = grid.freeNeighbourIndices(cur, nbrs);
                 for (int k = 0; k < n; ++k)
                 {
-                    const auto idx = static_cast<std::size_t>(grid.index(nbrs[k]));
+                    const auto idx = static_cast<std::size_t>(nbrs[k]);
                     if (labels[idx] < 0)
                     {
                         labels[idx] = count;

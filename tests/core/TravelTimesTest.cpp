@@ -97,3 +97,26 @@ TEST(TravelTimes, ReportsUnreachableAndCachesOneFieldPerSource)
     tt.seconds({0, 0}, {0, 2});
     EXPECT_EQ(tt.cachedSources(), 2u);
 }
+
+TEST(TravelTimes, NeighbourIndicesAreTheFreeNeighboursInTheirOrder)
+{
+    // Random grids, narrow ones included, so that every edge and corner of a grid is met.
+    std::mt19937_64 rng(5);
+    for (int k = 0; k < 50; ++k)
+    {
+        const int w = std::uniform_int_distribution<int>(1, 9)(rng), h = std::uniform_int_distribution<int>(1, 9)(rng);
+        fleet::OccupancyGrid g(w, h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                g.setBlocked(x, y, std::bernoulli_distribution(0.3)(rng));
+        for (int i = 0; i < g.cellCount(); ++i)
+        {
+            fleet::Cell cells[4];
+            int indices[4];
+            const int n = g.freeNeighbours(g.cellAt(i), cells);
+            ASSERT_EQ(g.freeNeighbourIndices(i, indices), n) << "grid " << k << ", cell " << i;
+            for (int q = 0; q < n; ++q)
+                EXPECT_EQ(indices[q], g.index(cells[q])) << "grid " << k << ", cell " << i;
+        }
+    }
+}
