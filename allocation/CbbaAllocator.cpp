@@ -24,6 +24,15 @@ namespace fleet
                 std::vector<int> bundle;  ///< in the order added
                 std::vector<int> path;    ///< in the order served
                 std::vector<double> bids;
+
+                /** Drops the tasks added after the first \e keep, from the path too (the others keep their order). */
+                void truncate(std::size_t keep)
+                {
+                    for (std::size_t k = keep; k < bundle.size(); ++k)
+                        path.erase(std::find(path.begin(), path.end(), bundle[k]));
+                    bundle.resize(keep);
+                    bids.resize(keep);
+                }
             };
 
             /** Time-discounted path scores of one robot. score() walks a whole path; the insertion queries use
@@ -398,7 +407,9 @@ namespace fleet
                 // Phase 1: bundle construction. A round the deadline stops part way is undone: the bundles of the
                 // last consensus are disjoint, and the robots built before the cut would otherwise keep every task
                 // they bid for (in the first round, all of them).
-                const std::vector<Agent> lastConsensus = agents;
+                std::vector<std::size_t> consensusSize(n);
+                for (std::size_t i = 0; i < n; ++i)
+                    consensusSize[i] = agents[i].bundle.size();
                 for (std::size_t i = 0; i < n && !outOfTime; ++i)
                 {
                     if (!touched[i])
@@ -413,7 +424,8 @@ namespace fleet
                 }
                 if (outOfTime)
                 {
-                    agents = lastConsensus;
+                    for (std::size_t i = 0; i < n; ++i)
+                        agents[i].truncate(consensusSize[i]);
                     break;
                 }
                 // Phase 2: consensus over the fully connected network.
@@ -448,15 +460,8 @@ namespace fleet
                             winner[j] = -1;  // released: it was added after a lost task
                             winningBid[j] = 0.0;
                         }
-                        for (std::size_t q = 0; q < a.path.size(); ++q)
-                            if (a.path[q] == a.bundle[k])
-                            {
-                                a.path.erase(a.path.begin() + static_cast<long>(q));
-                                break;
-                            }
                     }
-                    a.bundle.resize(keep);
-                    a.bids.resize(keep);
+                    a.truncate(keep);
                 }
                 converged = !changed;
             }
