@@ -77,6 +77,8 @@ namespace fleet
             long reported{-1};            // the last waypoint whose arrival was reported to the coordinator
             int blockedSteps{0};          // consecutive steps whose translation was reverted
             std::optional<Vec2> backOff;  // cell centre the robot retreats to after bumping into an obstacle
+            bool recentring{false};       // returning to the line of its segment before it passes a shelf
+            bool translated{false};       // the last step's command translated
         };
 
         /** Nearest-rank percentile: the index of the ceil(q n)-th smallest of \e n sorted values. */
@@ -292,6 +294,7 @@ namespace fleet
                 r.view.activity =
                     r.plan.waypoints.empty() && r.view.task < 0 ? RobotActivity::Idle : RobotActivity::Moving;
                 r.segmentStart = {r.view.belief.mean.x(), r.view.belief.mean.y()};
+                r.recentring = false;
                 r.deviationReported = false;
                 r.reported = -1;
                 r.gateReported = false;
@@ -337,6 +340,7 @@ namespace fleet
                     if (!gateOpen(i, r.view.waypoint + 1, step, t))
                         return {};
                     r.segmentStart = wps[r.view.waypoint];
+                    r.recentring = false;
                     ++r.view.waypoint;
                 }
                 if (wps.empty() || atEnd(r, belief))
@@ -345,6 +349,8 @@ namespace fleet
                     return holdInStartCell(r, belief);
                 r.view.activity = RobotActivity::Moving;
                 if (const auto c = backOff(i, belief))
+                    return *c;
+                if (const auto c = recentre(r, belief))
                     return *c;
                 checkDeviation(r, belief);
                 const Vec2 speedTarget =
@@ -374,20 +380,8 @@ namespace fleet
                     uy = std::sin(belief.theta);
                     length = 1.0;
                 }
-                // The side cells of a move along the grid axis nearest to the segment's direction.
                 const bool alongX = std::abs(ux) >= std::abs(uy);
-                const auto besideShelf = [&](const Vec2 &p)
-                {
-                    const Cell c = cellOf(p);
-                    for (const int side : {-1, 1})
-                    {
-                        const int x = alongX ? c.x : c.x + side, y = alongX ? c.y + side : c.y;
-                        if (!world_.grid.inBounds(x, y) || world_.grid.blocked(x, y))
-                            return true;
-                    }
-                    return false;
-                };
-                if (!besideShelf(r.segmentStart) && !besideShelf(to))
+                if (!besideShelf(r.segmentStart, alongX) && !besideShelf(to, alongX))
                     return true;
                 // Across the segment where the robot will be at its waypoint: the belief's offset now plus the
                 // heading's error times the way left (the belief moves along its heading, the robot along its own).
@@ -395,6 +389,74 @@ namespace fleet
                 const Eigen::Vector3d across(-uy / length, ux / length, std::min(left, length));
                 const double lateral = std::sqrt(std::max(0.0, across.dot(P * across)));
                 return lateral <= std::max(kMinSteeringStd, (0.5 - sc_.limits.radius) / kClearanceSigmas);
+            }
+
+            /** Is a shelf (or the map's edge) beside the cell of \e p, across a move along the x axis (\e alongX) or
+                the y axis? */
+            bool besideShelf(const Vec2 &p, bool alongX) const
+            {
+                const Cell c = cellOf(p);
+                for (const int side : {-1, 1})
+                {
+                    const int x = alongX ? c.x : c.x + side, y = alongX ? c.y + side : c.y;
+                    if (!world_.grid.inBounds(x, y) || world_.grid.blocked(x, y))
+                        return true;
+                }
+                return false;
+            }
+
+            /** A robot that turned at a waypoint beside a shelf may set out off its new segment's line: the turn
+                counted as reached within waypointTolerance along the old direction, which is across the new one,
+                and the belief moves while the robot keeps still after the turn (the LiDAR corrects the old
+                direction, the one it constrained least). Line tracking closes such an offset only over
+                lineLookahead, and the robot may pass the corner of the aisle it enters before. So a robot that is
+                not yet under way on its segment (it stood still at the last step, or faces more than 45 degrees
+                away from the segment), still within half a cell of the segment's start (the centre of the cell it
+                is in), returns to the start when its believed offset from the line plus kClearanceSigmas standard
+                deviations of its belief across the line exceeds the clearance its body leaves to the shelf on the
+                centre line (0.5 - radius), or when the offset exceeds kRecentreOffset, until the offset is below
+                kRecentredOffset; it turns in place there and sets out on the line. With the keep-still rule of
+                steadyEnough, which bounds the spread, this bounds the offset too. A robot under way, on a straight
+                run, tracks its line and never turns back towards the cell it left. Counted in recentres. */
+            std::optional<Control> recentre(RobotState &r, const Pose &belief)
+            {
+                if (r.view.waypoint == 0)
+                    return std::nullopt;  // the segment starts where the plan found the robot
+                const Vec2 from = r.segmentStart, to = r.plan.waypoints[r.view.waypoint];
+                const double dx = to.x - from.x, dy = to.y - from.y;
+                const double length = std::hypot(dx, dy);
+                if (length < 1e-9)
+                    return std::nullopt;
+                const double ux = dx / length, uy = dy / length;
+                const double px = belief.x - from.x, py = belief.y - from.y;
+                const double offset = std::abs(px * uy - py * ux);
+                const bool alongX = std::abs(ux) >= std::abs(uy);
+                if (!r.recentring)
+                {
+                    const bool underWay = r.translated && std::cos(belief.theta) * ux + std::sin(belief.theta) * uy >
+                                                              std::sqrt(0.5);  // within 45 degrees
+                    const Eigen::Vector3d across(-uy, ux, 0.0);
+                    const double spread = std::sqrt(std::max(0.0, across.dot(r.view.belief.covariance * across)));
+                    const double allowed =
+                        std::max(kRecentreOffset, 0.5 - sc_.limits.radius - kClearanceSigmas * spread);
+                    if (offset <= allowed || underWay || std::hypot(px, py) >= 0.5 ||
+                        (!besideShelf(from, alongX) && !besideShelf(to, alongX)))
+                        return std::nullopt;
+                    r.recentring = true;
+                    ++result_.metrics.recentres;
+                }
+                if (offset < kRecentredOffset)
+                {
+                    r.recentring = false;
+                    return std::nullopt;
+                }
+                // Speed as if the start were kRecentreSpeedMargin further on: v = k_v d would creep over the last
+                // hundredths for seconds.
+                const double d = std::hypot(from.x - belief.x, from.y - belief.y);
+                const double beyond = (d + kRecentreSpeedMargin) / std::max(d, 1e-9);
+                const Vec2 speedTarget{belief.x + beyond * (from.x - belief.x),
+                                       belief.y + beyond * (from.y - belief.y)};
+                return steerTowards(belief, from, speedTarget, sc_.controller, sc_.limits);
             }
 
             /** A robot held at the gate of its first waypoint may be anywhere in its start cell (a new plan
@@ -428,6 +490,7 @@ namespace fleet
                     r.backOff.reset();  // back at the centre, or blocked again: resume the plan
                     r.blockedSteps = 0;
                     r.segmentStart = {belief.x, belief.y};
+                    r.recentring = false;
                     return std::nullopt;
                 }
                 return steerTowards(belief, c, c, sc_.controller, sc_.limits);
@@ -552,6 +615,7 @@ namespace fleet
             {
                 RobotState &r = robots_[static_cast<std::size_t>(i)];
                 const Control command = guardSeparation(i, decide(i, step, t));
+                r.translated = command.v != 0.0;
                 Control executed = command;
                 // Common random numbers: every robot draws its noise at every step, moving or not, so robot i's
                 // noise at step k is the same draw for every policy on the seed (robots advance in id order);

@@ -93,6 +93,7 @@ namespace fleet
                     .formerly("obstacle_hits"),
                 Row(&M::separationHolds, "separation_holds", "robot-steps", "separation holds (robot-steps)")
                     .absent(kNotInOlderLogs),
+                Row(&M::recentres, "recentres", "events", "returns to line (shelves)").absent(kNotInOlderLogs),
                 Row(&M::replans, "replans", "events", "replanning events"),
                 Row(&M::plannerFallbacks, "planner_fallbacks", "events", "planner fallbacks")
                     .table("Planner fallbacks (events)", 2),

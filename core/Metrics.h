@@ -13,6 +13,7 @@ namespace fleet
         int collisionSteps{0};           ///< the paper's count |{(i, j, t) : |p_i - p_j| < delta_min}|
         int obstacleHits{0};             ///< steps a robot's footprint hit an obstacle and was reverted
         int separationHolds{0};          ///< robot-steps whose translation the separation guard held
+        int recentres{0};                ///< returns to a segment's line before passing a shelf (Episode.cpp)
         double utilityPerDistance{0.0};  ///< eta_d = U_tot / D (0 when D = 0)
         double utilityPerStep{0.0};      ///< eta_s = U_tot / steps
         int steps{0};                    ///< steps simulated

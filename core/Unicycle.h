@@ -54,6 +54,15 @@ namespace fleet
     /** \brief Seconds a robot keeps still after its belief was last too uncertain to steer by (the filter settles
         over several GPS fixes and scans before the belief is trusted again). */
     constexpr double kSteeringSettleTime = 1.0;
+    /** \brief A robot about to set out past a shelf returns to its segment's start when its believed offset from
+        the segment's line leaves less than kClearanceSigmas standard deviations of its belief across the line
+        within the clearance, and always beyond this offset (cells). */
+    constexpr double kRecentreOffset = 0.03;
+    /** \brief It sets out again once its believed offset is below this (cells). */
+    constexpr double kRecentredOffset = 0.015;
+    /** \brief Returning, it drives at k_v (d + this), d its distance to the start (cells): 0.03 cells per step of
+        0.1 s from 0.1 away, 0.02 near the start, so that no step carries it more than kRecentredOffset past it. */
+    constexpr double kRecentreSpeedMargin = 0.2;
 
     /** \brief Standard deviation (cells) of the belief's position along its most uncertain direction: the square
         root of the largest eigenvalue of the covariance's position block. */

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "core/Episode.h"
 #include "core/Unicycle.h"
@@ -277,4 +278,127 @@ TEST(Execution, ARobotHeldBesideANeighbourDoesNotCreepTowardsIt)
     for (const fleet::Pose &q : r.trajectories[1])
         closest = std::min(closest, std::hypot(q.x - 4.5, q.y - 3.5));
     EXPECT_GE(closest, 1.1);
+}
+
+namespace
+{
+    /** A belief 0.15 cells ahead of the truth along +x while the robot drives, 0.06 ahead from the first step it
+        stands still on (a scan corrects most of the error in the direction the LiDAR constrained least), 0.01
+        wide. */
+    class AheadUntilStoppedLocalizer : public fleet::Localizer
+    {
+    public:
+        explicit AheadUntilStoppedLocalizer(const fleet::Pose &start) : truth_(start)
+        {
+        }
+        void step(int, const fleet::Pose &truePose, const fleet::Control &commanded, double, std::mt19937_64 &) override
+        {
+            truth_ = truePose;
+            if (commanded.v > 0.0 && ahead_ >= 0.0)
+                ahead_ = 0.15;
+            else if (ahead_ > 0.0)
+                ahead_ = -1.0;  // corrected, for good
+        }
+        fleet::Belief belief() const override
+        {
+            fleet::Belief b;
+            b.mean = {truth_.x + (ahead_ < 0.0 ? 0.06 : ahead_), truth_.y, truth_.theta};
+            b.covariance = Eigen::Vector3d(1e-4, 1e-4, 1e-6).asDiagonal();
+            return b;
+        }
+
+    private:
+        fleet::Pose truth_;
+        double ahead_{0.0};  // -1: corrected
+    };
+}  // namespace
+
+TEST(Execution, ARobotThatTurnedOffTheCellCentreReturnsToItBeforeEnteringAnAisle)
+{
+    // Row 5 is free from x = 1 to 4; from cell (4, 5) a one-cell aisle runs down to (4, 2) between shelves at
+    // x = 3 and x = 5, whose clearance is 0.5 - 0.4 = 0.1. Driving +x with its belief 0.15 ahead, the robot reaches
+    // the turning waypoint (4.5, 5.5) within 0.1 by its belief, 0.1 off the aisle's centre line x = 4.5: it goes on
+    // to the centre by its belief (return 1) and stands still 0.15 short of it in truth. There its belief falls back
+    // to 0.06 ahead, 0.09 off the line, so it returns again (return 2) and enters the aisle 0.06 plus the line
+    // tracking's offset off the line, inside the clearance. Without the returns it turns 0.25 short in truth and,
+    // tracking the line by a belief 0.06 off, hits the shelf at x = 4 (3 reverted steps).
+    fleet::OccupancyGrid g(7, 8);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 7; ++x)
+            g.setBlocked(x, y, !((y == 5 && x >= 1 && x <= 4) || (x == 4 && y >= 2 && y <= 4)));
+    const fleet::World w = world(g, {1.5, 5.5, 0.0}, {4, 2});
+    OneRoute c({{2.5, 5.5}, {3.5, 5.5}, {4.5, 5.5}, {4.5, 4.5}, {4.5, 3.5}, {4.5, 2.5}});
+    fleet::EpisodeOptions options;
+    options.localizer = [](int, const fleet::Pose &start) -> std::unique_ptr<fleet::Localizer>
+    { return std::make_unique<AheadUntilStoppedLocalizer>(start); };
+    std::optional<double> stoppedAt;  // true x where the robot first stood still
+    double worstInAisle = 0.0;
+    options.trace = [&](const fleet::TraceRow &row)
+    {
+        if (!stoppedAt && row.step > 0 && row.command.v == 0.0)
+            stoppedAt = row.truth.x;
+        if (row.truth.y < 5.0)
+            worstInAisle = std::max(worstInAisle, std::abs(row.truth.x - 4.5));
+    };
+    const auto r = fleet::runEpisode(w, c, options);
+    ASSERT_TRUE(stoppedAt.has_value());
+    EXPECT_NEAR(*stoppedAt, 4.35, 0.02);
+    EXPECT_EQ(r.metrics.recentres, 2);
+    EXPECT_LT(worstInAisle, 0.1);
+    EXPECT_EQ(r.metrics.obstacleHits, 0);
+    EXPECT_EQ(r.metrics.tasksCompleted, 1);
+}
+
+namespace
+{
+    /** The truth as the belief, 0.01 wide, until the robot passes x = 3.6; from there on 0.06 off it towards +y (a
+        fix that moved the mean across the way). */
+    class JumpAcrossLocalizer : public fleet::Localizer
+    {
+    public:
+        explicit JumpAcrossLocalizer(const fleet::Pose &start) : truth_(start)
+        {
+        }
+        void step(int, const fleet::Pose &truePose, const fleet::Control &, double, std::mt19937_64 &) override
+        {
+            truth_ = truePose;
+            jumped_ = jumped_ || truth_.x > 3.6;
+        }
+        fleet::Belief belief() const override
+        {
+            fleet::Belief b;
+            b.mean = {truth_.x, truth_.y + (jumped_ ? 0.06 : 0.0), truth_.theta};
+            b.covariance = Eigen::Vector3d(1e-4, 1e-4, 1e-6).asDiagonal();
+            return b;
+        }
+
+    private:
+        fleet::Pose truth_;
+        bool jumped_{false};
+    };
+}  // namespace
+
+TEST(Execution, ARobotUnderWayTracksItsLineInsteadOfReturningToTheCellItIsIn)
+{
+    // In the corridor of row 1 (walls on both sides), the robot passes waypoint (3.5, 1.5) on its line, and at
+    // x = 3.6, 0.1 into the cell of that waypoint, its belief jumps 0.06 across the way. It is under way, facing
+    // along its run: it tracks the line on instead of turning back towards the centre of the cell it is in, which
+    // would take it towards a robot that follows it into the cell it left.
+    const fleet::World w = world(corridor(9), {1.5, 1.5, 0.0}, {7, 1});
+    OneRoute c({{2.5, 1.5}, {3.5, 1.5}, {4.5, 1.5}, {5.5, 1.5}, {6.5, 1.5}, {7.5, 1.5}});
+    fleet::EpisodeOptions options;
+    options.localizer = [](int, const fleet::Pose &start) -> std::unique_ptr<fleet::Localizer>
+    { return std::make_unique<JumpAcrossLocalizer>(start); };
+    double furthest = 1.5, worstHeading = 0.0;
+    options.trace = [&](const fleet::TraceRow &row)
+    {
+        EXPECT_GT(row.truth.x, furthest - 1e-9) << "drove back at step " << row.step;
+        furthest = std::max(furthest, row.truth.x);
+        worstHeading = std::max(worstHeading, std::abs(row.truth.theta));
+    };
+    const auto r = fleet::runEpisode(w, c, options);
+    EXPECT_EQ(r.metrics.recentres, 0);
+    EXPECT_LT(worstHeading, 0.5);  // it never turned across its way
+    EXPECT_EQ(r.metrics.obstacleHits, 0);
+    EXPECT_EQ(r.metrics.tasksCompleted, 1);
 }
