@@ -317,11 +317,12 @@ TEST(Execution, ARobotThatTurnedOffTheCellCentreReturnsToItBeforeEnteringAnAisle
 {
     // Row 5 is free from x = 1 to 4; from cell (4, 5) a one-cell aisle runs down to (4, 2) between shelves at
     // x = 3 and x = 5, whose clearance is 0.5 - 0.4 = 0.1. Driving +x with its belief 0.15 ahead, the robot reaches
-    // the turning waypoint (4.5, 5.5) within 0.1 by its belief, 0.1 off the aisle's centre line x = 4.5: it goes on
-    // to the centre by its belief (return 1) and stands still 0.15 short of it in truth. There its belief falls back
-    // to 0.06 ahead, 0.09 off the line, so it returns again (return 2) and enters the aisle 0.06 plus the line
-    // tracking's offset off the line, inside the clearance. Without the returns it turns 0.25 short in truth and,
-    // tracking the line by a belief 0.06 off, hits the shelf at x = 4 (3 reverted steps).
+    // the turning waypoint (4.5, 5.5) within 0.1 by its belief, 0.1 off the aisle's centre line x = 4.5, more than
+    // the 0.1 - 4 x 0.01 = 0.06 its belief's spread allows: it goes on to the centre by its belief (return 1) and
+    // stands still 0.15 short of it in truth. There its belief falls back to 0.06 ahead, 0.09 off the line, so it
+    // returns again (return 2) and enters the aisle 0.06 plus the line tracking's offset off the line, inside the
+    // clearance. Without the returns it turns 0.25 short in truth and, tracking the line by a belief 0.06 off, hits
+    // the shelf at x = 4 (3 reverted steps).
     fleet::OccupancyGrid g(7, 8);
     for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 7; ++x)
