@@ -414,8 +414,10 @@ namespace fleet
                 away from the segment), still within half a cell of the segment's start (the centre of the cell it
                 is in), returns to the start when its believed offset from the line plus kClearanceSigmas standard
                 deviations of its belief across the line exceeds the clearance its body leaves to the shelf on the
-                centre line (0.5 - radius), or when the offset exceeds kRecentreOffset, until the offset is below
-                kRecentredOffset; it turns in place there and sets out on the line. With the keep-still rule of
+                centre line (0.5 - radius) and the offset itself exceeds kRecentreOffset (smaller offsets line
+                tracking closes before the corner, and a belief as wide as the keep-still rule allows would
+                otherwise send a robot back for any offset), until the offset is below kRecentredOffset; it turns
+                in place there and sets out on the line. With the keep-still rule of
                 steadyEnough, which bounds the spread, this bounds the offset too. A robot under way, on a straight
                 run, tracks its line and never turns back towards the cell it left. Counted in recentres. */
             std::optional<Control> recentre(RobotState &r, const Pose &belief)

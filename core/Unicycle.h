@@ -56,7 +56,7 @@ namespace fleet
     constexpr double kSteeringSettleTime = 1.0;
     /** \brief A robot about to set out past a shelf returns to its segment's start when its believed offset from
         the segment's line leaves less than kClearanceSigmas standard deviations of its belief across the line
-        within the clearance, and always beyond this offset (cells). */
+        within the clearance, and never for an offset below this (cells). */
     constexpr double kRecentreOffset = 0.03;
     /** \brief It sets out again once its believed offset is below this (cells). */
     constexpr double kRecentredOffset = 0.015;
