@@ -293,8 +293,7 @@ namespace fleet
                 r.view.waypoint = 0;
                 r.view.activity =
                     r.plan.waypoints.empty() && r.view.task < 0 ? RobotActivity::Idle : RobotActivity::Moving;
-                r.segmentStart = {r.view.belief.mean.x(), r.view.belief.mean.y()};
-                r.recentring = false;
+                startSegment(r, {r.view.belief.mean.x(), r.view.belief.mean.y()});
                 r.deviationReported = false;
                 r.reported = -1;
                 r.gateReported = false;
@@ -339,8 +338,7 @@ namespace fleet
                         break;
                     if (!gateOpen(i, r.view.waypoint + 1, step, t))
                         return {};
-                    r.segmentStart = wps[r.view.waypoint];
-                    r.recentring = false;
+                    startSegment(r, wps[r.view.waypoint]);
                     ++r.view.waypoint;
                 }
                 if (wps.empty() || atEnd(r, belief))
@@ -380,29 +378,50 @@ namespace fleet
                     uy = std::sin(belief.theta);
                     length = 1.0;
                 }
-                const bool alongX = std::abs(ux) >= std::abs(uy);
-                if (!besideShelf(r.segmentStart, alongX) && !besideShelf(to, alongX))
+                if (!besideShelf(r.segmentStart, to, ux, uy))
                     return true;
                 // Across the segment where the robot will be at its waypoint: the belief's offset now plus the
                 // heading's error times the way left (the belief moves along its heading, the robot along its own).
                 const double left = std::hypot(to.x - belief.x, to.y - belief.y);
-                const Eigen::Vector3d across(-uy / length, ux / length, std::min(left, length));
-                const double lateral = std::sqrt(std::max(0.0, across.dot(P * across)));
-                return lateral <= std::max(kMinSteeringStd, (0.5 - sc_.limits.radius) / kClearanceSigmas);
+                const double lateral = spreadAlong(P, {-uy / length, ux / length, std::min(left, length)});
+                return lateral <= std::max(kMinSteeringStd, shelfClearance() / kClearanceSigmas);
             }
 
-            /** Is a shelf (or the map's edge) beside the cell of \e p, across a move along the x axis (\e alongX) or
-                the y axis? */
-            bool besideShelf(const Vec2 &p, bool alongX) const
+            /** The clearance a body on a one-cell aisle's centre line leaves to the shelves beside it (cells). */
+            double shelfClearance() const
             {
-                const Cell c = cellOf(p);
-                for (const int side : {-1, 1})
+                return 0.5 - sc_.limits.radius;
+            }
+
+            /** Standard deviation of the belief \e P along \e u (position and heading components). */
+            static double spreadAlong(const Eigen::Matrix3d &P, const Eigen::Vector3d &u)
+            {
+                return std::sqrt(std::max(0.0, u.dot(P * u)));
+            }
+
+            /** Does a shelf (or the map's edge) lie beside the segment from \e from to \e to, of direction (ux, uy),
+                at the cell of either end: across the grid axis nearest to that direction? */
+            bool besideShelf(const Vec2 &from, const Vec2 &to, double ux, double uy) const
+            {
+                const bool alongX = std::abs(ux) >= std::abs(uy);
+                for (const Vec2 &p : {from, to})
                 {
-                    const int x = alongX ? c.x : c.x + side, y = alongX ? c.y + side : c.y;
-                    if (!world_.grid.inBounds(x, y) || world_.grid.blocked(x, y))
-                        return true;
+                    const Cell c = cellOf(p);
+                    for (const int side : {-1, 1})
+                    {
+                        const int x = alongX ? c.x : c.x + side, y = alongX ? c.y + side : c.y;
+                        if (!world_.grid.inBounds(x, y) || world_.grid.blocked(x, y))
+                            return true;
+                    }
                 }
                 return false;
+            }
+
+            /** The robot's segment now starts at \e from: a return to the previous segment's line ends with it. */
+            static void startSegment(RobotState &r, const Vec2 &from)
+            {
+                r.segmentStart = from;
+                r.recentring = false;
             }
 
             /** A robot that turned at a waypoint beside a shelf may set out off its new segment's line: the turn
@@ -432,17 +451,14 @@ namespace fleet
                 const double ux = dx / length, uy = dy / length;
                 const double px = belief.x - from.x, py = belief.y - from.y;
                 const double offset = std::abs(px * uy - py * ux);
-                const bool alongX = std::abs(ux) >= std::abs(uy);
                 if (!r.recentring)
                 {
                     const bool underWay = r.translated && std::cos(belief.theta) * ux + std::sin(belief.theta) * uy >
                                                               std::sqrt(0.5);  // within 45 degrees
-                    const Eigen::Vector3d across(-uy, ux, 0.0);
-                    const double spread = std::sqrt(std::max(0.0, across.dot(r.view.belief.covariance * across)));
-                    const double allowed =
-                        std::max(kRecentreOffset, 0.5 - sc_.limits.radius - kClearanceSigmas * spread);
-                    if (offset <= allowed || underWay || std::hypot(px, py) >= 0.5 ||
-                        (!besideShelf(from, alongX) && !besideShelf(to, alongX)))
+                    if (underWay || offset <= kRecentreOffset || std::hypot(px, py) >= 0.5)
+                        return std::nullopt;
+                    const double spread = spreadAlong(r.view.belief.covariance, {-uy, ux, 0.0});
+                    if (offset <= shelfClearance() - kClearanceSigmas * spread || !besideShelf(from, to, ux, uy))
                         return std::nullopt;
                     r.recentring = true;
                     ++result_.metrics.recentres;
@@ -491,8 +507,7 @@ namespace fleet
                 {
                     r.backOff.reset();  // back at the centre, or blocked again: resume the plan
                     r.blockedSteps = 0;
-                    r.segmentStart = {belief.x, belief.y};
-                    r.recentring = false;
+                    startSegment(r, {belief.x, belief.y});
                     return std::nullopt;
                 }
                 return steerTowards(belief, c, c, sc_.controller, sc_.limits);

@@ -282,6 +282,15 @@ TEST(Execution, ARobotHeldBesideANeighbourDoesNotCreepTowardsIt)
 
 namespace
 {
+    /** A belief (dx, dy) off \e truth with the true heading, 0.01 cells wide. */
+    fleet::Belief sharpBelief(const fleet::Pose &truth, double dx, double dy)
+    {
+        fleet::Belief b;
+        b.mean = {truth.x + dx, truth.y + dy, truth.theta};
+        b.covariance = Eigen::Vector3d(1e-4, 1e-4, 1e-6).asDiagonal();
+        return b;
+    }
+
     /** A belief 0.15 cells ahead of the truth along +x while the robot drives, 0.06 ahead from the first step it
         stands still on (a scan corrects most of the error in the direction the LiDAR constrained least), 0.01
         wide. */
@@ -301,10 +310,7 @@ namespace
         }
         fleet::Belief belief() const override
         {
-            fleet::Belief b;
-            b.mean = {truth_.x + (ahead_ < 0.0 ? 0.06 : ahead_), truth_.y, truth_.theta};
-            b.covariance = Eigen::Vector3d(1e-4, 1e-4, 1e-6).asDiagonal();
-            return b;
+            return sharpBelief(truth_, ahead_ < 0.0 ? 0.06 : ahead_, 0.0);
         }
 
     private:
@@ -367,10 +373,7 @@ namespace
         }
         fleet::Belief belief() const override
         {
-            fleet::Belief b;
-            b.mean = {truth_.x, truth_.y + (jumped_ ? 0.06 : 0.0), truth_.theta};
-            b.covariance = Eigen::Vector3d(1e-4, 1e-4, 1e-6).asDiagonal();
-            return b;
+            return sharpBelief(truth_, 0.0, jumped_ ? 0.06 : 0.0);
         }
 
     private:
