@@ -7,8 +7,9 @@
 // position the executor steers by: on that map's open floor GPS alone localizes (standard deviations of 0.14-0.15
 // cells, the steering limit), and a belief about 3.7 standard deviations off the truth across the way puts the true
 // centre past the edge of its planned cell. On seed 2 below a robot drove 8 cells with a heading bias of 0.06-0.09
-// rad and ended 0.54 cells off its line; over seeds 1..10 the true positions left a planned cell in 3 episodes, and
-// in 1 before robots returned to their line at turns beside shelves. That is an error of the estimate, not of the
+// rad and ended 0.54 cells off its line; with this test's seed list extended to 1..10 and the true positions
+// checked, they left a planned cell in 3 episodes, and in 1 before robots returned to their line at turns beside
+// shelves (1201fa9). That is an error of the estimate, not of the
 // execution: robots are kept apart there by the separation guard, and the contacts below are counted on the true
 // poses.
 #include <gtest/gtest.h>
