@@ -9,9 +9,8 @@
 // centre past the edge of its planned cell. On seed 2 below a robot drove 8 cells with a heading bias of 0.06-0.09
 // rad and ended 0.54 cells off its line; with this test's seed list extended to 1..10 and the true positions
 // checked, they left a planned cell in 3 episodes, and in 1 before robots returned to their line at turns beside
-// shelves (1201fa9). That is an error of the estimate, not of the
-// execution: robots are kept apart there by the separation guard, and the contacts below are counted on the true
-// poses.
+// shelves (1201fa9). That is an error of the estimate, not of the execution: robots are kept apart there by the
+// separation guard, and the contacts below are counted on the true poses.
 #include <gtest/gtest.h>
 
 #include <cmath>
