@@ -69,7 +69,8 @@ namespace fleet
             std::unique_ptr<Localizer> localizer;
             RobotView view;
             RobotPlan plan;
-            Vec2 segmentStart;  // where the robot was when it turned towards the current waypoint
+            Vec2 segmentStart;           // where the robot was when it turned towards the current waypoint
+            bool startsAtCentre{false};  // segmentStart is a cell centre of the plan, not the belief at plan time
             double gateWait{0.0};
             bool gateReported{false};
             bool deviationReported{false};
@@ -293,7 +294,7 @@ namespace fleet
                 r.view.waypoint = 0;
                 r.view.activity =
                     r.plan.waypoints.empty() && r.view.task < 0 ? RobotActivity::Idle : RobotActivity::Moving;
-                startSegment(r, {r.view.belief.mean.x(), r.view.belief.mean.y()});
+                startFirstSegment(r);
                 r.deviationReported = false;
                 r.reported = -1;
                 r.gateReported = false;
@@ -338,7 +339,7 @@ namespace fleet
                         break;
                     if (!gateOpen(i, r.view.waypoint + 1, step, t))
                         return {};
-                    startSegment(r, wps[r.view.waypoint]);
+                    startSegment(r, wps[r.view.waypoint], true);
                     ++r.view.waypoint;
                 }
                 if (wps.empty() || atEnd(r, belief))
@@ -417,14 +418,40 @@ namespace fleet
                 return false;
             }
 
-            /** The robot's segment now starts at \e from: a return to the previous segment's line ends with it. */
-            static void startSegment(RobotState &r, const Vec2 &from)
+            /** The robot's segment now starts at \e from (a cell centre of the plan when \e atCentre): a return to
+                the previous segment's line ends with it. */
+            static void startSegment(RobotState &r, const Vec2 &from, bool atCentre)
             {
                 r.segmentStart = from;
+                r.startsAtCentre = atCentre;
                 r.recentring = false;
             }
 
-            /** A robot that turned at a waypoint beside a shelf may set out off its new segment's line: the turn
+            /** A new plan's first segment starts at the belief, or at the centre of the cell the robot is in when
+                the plan's route begins at that cell, its waypoints begin past it, and the robot faces more than 45
+                degrees away from its first move: it turns before it sets out (a robot that stopped where it was,
+                off the cell's centre, when a task expired under it, and got a route planned from its cell), and the
+                line it sets out on is the route's, between cell centres, the one that clears the shelves. A robot
+                that faces its first move (a move under way) goes on from where it is. */
+            static void startFirstSegment(RobotState &r)
+            {
+                const Vec2 belief{r.view.belief.mean.x(), r.view.belief.mean.y()};
+                const auto &p = r.plan;
+                bool fromCentre = !p.cells.empty() && !p.waypoints.empty() &&
+                                  cellOf(p.waypoints.front()) != p.cells.front() && cellOf(belief) == p.cells.front();
+                if (fromCentre)
+                {
+                    const Vec2 c = cellCentre(p.cells.front()), w = p.waypoints.front();
+                    const double theta = r.view.belief.mean.z();
+                    const double along = (std::cos(theta) * (w.x - c.x) + std::sin(theta) * (w.y - c.y)) /
+                                         std::max(1e-9, std::hypot(w.x - c.x, w.y - c.y));
+                    fromCentre = along <= std::sqrt(0.5);  // not within 45 degrees of the first move
+                }
+                startSegment(r, fromCentre ? cellCentre(p.cells.front()) : belief, fromCentre);
+            }
+
+            /** A robot that turned at a waypoint beside a shelf (or that sets out on a new plan from off the centre
+                of its cell, startFirstSegment) may set out off its new segment's line: the turn
                 counted as reached within waypointTolerance along the old direction, which is across the new one,
                 and the belief moves while the robot keeps still after the turn (the LiDAR corrects the old
                 direction, the one it constrained least). Line tracking closes such an offset only over
@@ -441,7 +468,7 @@ namespace fleet
                 run, tracks its line and never turns back towards the cell it left. Counted in recentres. */
             std::optional<Control> recentre(RobotState &r, const Pose &belief)
             {
-                if (r.view.waypoint == 0)
+                if (!r.startsAtCentre)
                     return std::nullopt;  // the segment starts where the plan found the robot
                 const Vec2 from = r.segmentStart, to = r.plan.waypoints[r.view.waypoint];
                 const double dx = to.x - from.x, dy = to.y - from.y;
@@ -507,7 +534,7 @@ namespace fleet
                 {
                     r.backOff.reset();  // back at the centre, or blocked again: resume the plan
                     r.blockedSteps = 0;
-                    startSegment(r, {belief.x, belief.y});
+                    startSegment(r, {belief.x, belief.y}, false);
                     return std::nullopt;
                 }
                 return steerTowards(belief, c, c, sc_.controller, sc_.limits);

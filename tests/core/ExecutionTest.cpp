@@ -21,6 +21,11 @@ namespace
             : waypoints_(std::move(waypoints)), gateOpensAt_(gateOpensAt), robot_(robot), guards_(guards)
         {
         }
+        /** The plan's route cells (empty: a plan of waypoints alone). */
+        void setCells(std::vector<fleet::Cell> cells)
+        {
+            cells_ = std::move(cells);
+        }
         std::string name() const override
         {
             return "one-route";
@@ -36,6 +41,7 @@ namespace
                 fleet::RobotPlan p;
                 p.task = 0;
                 p.waypoints = waypoints_;
+                p.cells = cells_;
                 out[static_cast<std::size_t>(robot_)] = p;
             }
             return out;
@@ -51,6 +57,7 @@ namespace
 
     private:
         std::vector<fleet::Vec2> waypoints_;
+        std::vector<fleet::Cell> cells_;
         double gateOpensAt_;
         int robot_;
         bool guards_;
@@ -352,6 +359,34 @@ TEST(Execution, ARobotThatTurnedOffTheCellCentreReturnsToItBeforeEnteringAnAisle
     EXPECT_NEAR(*stoppedAt, 4.35, 0.02);
     EXPECT_EQ(r.metrics.recentres, 2);
     EXPECT_LT(worstInAisle, 0.1);
+    EXPECT_EQ(r.metrics.obstacleHits, 0);
+    EXPECT_EQ(r.metrics.tasksCompleted, 1);
+}
+
+TEST(Execution, ARobotThatStoppedOffItsCellCentreSetsOutOnANewPlanFromTheCentre)
+{
+    // A robot came up the aisle at x = 2 and stopped in cell (2, 1), 0.24 past its centre, when its task expired.
+    // Its new route runs east along row 1 from that cell, under the shelf row y = 2 that starts at x = 3, and its
+    // waypoints begin at the next cell (3.5, 1.5). Driving from where it stands straight to that waypoint, its body
+    // (radius 0.4) would pass the shelf corner (3, 2) at 0.37. It first returns to the centre of its cell, the start of
+    // the route's line, and then drives along the row without touching the shelf.
+    fleet::OccupancyGrid g(8, 4);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 8; ++x)
+            g.setBlocked(x, y, !((y == 1 && x >= 1 && x <= 6) || (x == 2 && y == 2)));
+    const fleet::World w = world(g, {2.5, 1.74, M_PI / 2}, {5, 1});
+    OneRoute c({{3.5, 1.5}, {4.5, 1.5}, {5.5, 1.5}});
+    c.setCells({{2, 1}, {3, 1}, {4, 1}, {5, 1}});
+    double worstUnderShelf = 0.0;
+    fleet::EpisodeOptions options;
+    options.trace = [&](const fleet::TraceRow &row)
+    {
+        if (row.truth.x > 2.6)
+            worstUnderShelf = std::max(worstUnderShelf, row.truth.y - 1.5);
+    };
+    const auto r = fleet::runEpisode(w, c, options);
+    EXPECT_EQ(r.metrics.recentres, 1);
+    EXPECT_LT(worstUnderShelf, 0.1);
     EXPECT_EQ(r.metrics.obstacleHits, 0);
     EXPECT_EQ(r.metrics.tasksCompleted, 1);
 }
