@@ -16,6 +16,7 @@
 #include "allocation/io/InstanceYaml.h"
 #include "core/Error.h"
 #include "core/io/YamlFields.h"
+#include "planners/mapf/JointPlanner.h"
 #include "planners/mapf/MapfInstance.h"
 #include "planners/mapf/MapfSetup.h"
 #include "planners/mapf/PlanCheck.h"
@@ -327,12 +328,16 @@ namespace fleet
         for (std::size_t j = 0; j < snap.tasks.size(); ++j)
             if (!resolved(snap.tasks[j]))
                 take(world_->tasks[j].cell);
+        // A parked robot holds its cell until the next plan, at the latest to the episode's end: a longer hold
+        // would only lengthen the plans of robots that wait for its region past the end.
+        const double left = std::max(0.0, world_->scenario.maxSteps * world_->scenario.dt - snap.time);
+        const int parkSteps = static_cast<int>(std::min<double>(kParkSteps, std::ceil(left * v) + 1));
         for (std::size_t i = 0; i < goals.size(); ++i)
             if (goals[i].task < 0 && i < parked.size() && parked[i])
             {
                 goals[i].park = true;
                 goals[i].goal = *parked[i];
-                goals[i].holdSteps = kParkSteps;
+                goals[i].holdSteps = parkSteps;
                 take(goals[i].goal);
             }
         for (std::size_t i = 0; i < goals.size(); ++i)
@@ -340,7 +345,7 @@ namespace fleet
             {
                 g.park = true;
                 g.goal = parkingCell(g.start, taken);
-                g.holdSteps = kParkSteps;
+                g.holdSteps = parkSteps;
                 take(g.goal);
             }
         return goals;
@@ -610,6 +615,9 @@ namespace fleet
                 source_.fallback += " (cell refinement: " + pmcbs->getLastRepair().message + ")";
             else if (pmcbs && !pmcbs->getLastResult().message.empty())
                 source_.fallback += " (" + pmcbs->getLastResult().message + ")";
+            else if (const auto joint = std::dynamic_pointer_cast<planners::JointPlanner>(planner);
+                     joint && !joint->failureReason().empty())
+                source_.fallback += " (" + joint->failureReason() + ")";
             return false;
         }
         std::vector<std::vector<Cell>> paths(goals.size());

@@ -108,7 +108,7 @@ namespace fleet
             if (r.paths.size() != instance.agentCount())
                 throw ompl::Exception(getName(), "solveInstance returned " + std::to_string(r.paths.size()) +
                                                      " paths for " + std::to_string(instance.agentCount()) + " agents");
-            std::size_t steps = 1;
+            std::size_t steps = 1, longest = 0;
             long soc = 0;
             std::vector<std::vector<Cell>> cells(r.paths.size());
             for (std::size_t i = 0; i < r.paths.size(); ++i)
@@ -116,14 +116,20 @@ namespace fleet
                 if (r.paths[i].empty() || r.paths[i].front() != instance.starts[i])
                     throw ompl::Exception(getName(), "solveInstance returned a path for agent " + std::to_string(i) +
                                                          " that does not begin on its start");
-                steps = std::max(steps, r.paths[i].size());
+                if (r.paths[i].size() > steps)
+                {
+                    steps = r.paths[i].size();
+                    longest = i;
+                }
                 soc += static_cast<long>(r.paths[i].size()) - 1;
                 for (const int c : r.paths[i])
                     cells[i].push_back(instance.graph->cell(c));
             }
             if (static_cast<int>(steps) - 1 > space.horizon())
             {
-                OMPL_ERROR("%s: plan longer than the space's horizon %d", getName().c_str(), space.horizon());
+                failureReason_ = "agent " + std::to_string(longest) + "'s path of " + std::to_string(steps - 1) +
+                                 " steps is longer than the space's horizon " + std::to_string(space.horizon());
+                OMPL_ERROR("%s: %s", getName().c_str(), failureReason_.c_str());
                 return ob::PlannerStatus::ABORT;
             }
             addJointSolution(si_, pdef_, cells, getName());

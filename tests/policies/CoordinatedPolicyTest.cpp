@@ -5,6 +5,10 @@
 #include <cstdlib>
 
 #include "allocation/policies/CoordinatedPolicy.h"
+#include "core/Episode.h"
+#include "core/Scenario.h"
+#include "estimation/EkfLocalizer.h"
+#include "estimation/EstimationConfig.h"
 #include "planners/mapf/JointSolution.h"
 #include "planners/registry/PlannerRegistry.h"
 #include "planners/spaces/JointGridStateSpace.h"
@@ -257,4 +261,25 @@ TEST(CoordinatedPolicy, RobotBetweenTwoCellsIsPlannedFromTheCellItEnters)
     ASSERT_TRUE(off[0].has_value());
     EXPECT_EQ(off[0]->cells[0], (fleet::Cell{4, 1}));
     EXPECT_EQ(policy.offPlanStarts(), 1);
+}
+
+TEST(CoordinatedPolicy, ParkedRobotsHoldTheirCellsToTheEpisodesEndSoPlansFitTheSpacesHorizon)
+{
+    // In the 16 x 10 room a parked robot's region blocks robots bound through it. A parked robot used to hold its
+    // cell for 100000 steps; PM-CBS then sent the robots that need its region through after that hold, past the
+    // joint space's horizon of 4096 steps, and the event fell back to independent paths (7 times on this seed).
+    // The hold now ends with the episode.
+    const fleet::Scenario sc =
+        fleet::loadScenario(fleet::test::sourcePath("data/scenarios/warehouse-room-metric.yaml"));
+    const fleet::World w = fleet::buildWorld(sc, 4);
+    fleet::CoordinatedPolicy policy("scoba-cbs", {"scoba", {}}, {"PMCBS", {}});
+    fleet::EpisodeOptions options;
+    options.localizer = fleet::estimation::makeLocalizerFactory(
+        fleet::estimation::fromYaml(w.scenario.estimation, w.scenario.source), w.planning, w.scenario.noise);
+    const fleet::EpisodeResult r = fleet::runEpisode(w, policy, options);
+    ASSERT_GT(r.replanEvents.size(), 5u);
+    for (const fleet::ReplanEvent &e : r.replanEvents)
+        EXPECT_EQ(e.fallback.find("horizon"), std::string::npos) << "step " << e.step << ": " << e.fallback;
+    EXPECT_EQ(r.metrics.collisionEvents, 0);
+    EXPECT_GT(r.metrics.tasksCompleted, 0);
 }
