@@ -79,6 +79,17 @@ namespace
         return w;
     }
 
+    /** A width x height grid whose free cells are those (x, y) for which \e free holds. */
+    template <typename Free>
+    fleet::OccupancyGrid gridWhere(int width, int height, Free free)
+    {
+        fleet::OccupancyGrid g(width, height);
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x)
+                g.setBlocked(x, y, !free(x, y));
+        return g;
+    }
+
     /** A straight corridor along row 1 of a width x 3 grid. */
     fleet::OccupancyGrid corridor(int width)
     {
@@ -336,11 +347,9 @@ TEST(Execution, ARobotThatTurnedOffTheCellCentreReturnsToItBeforeEnteringAnAisle
     // returns again (return 2) and enters the aisle 0.06 plus the line tracking's offset off the line, inside the
     // clearance. Without the returns it turns 0.25 short in truth and, tracking the line by a belief 0.06 off, hits
     // the shelf at x = 4 (3 reverted steps).
-    fleet::OccupancyGrid g(7, 8);
-    for (int y = 0; y < 8; ++y)
-        for (int x = 0; x < 7; ++x)
-            g.setBlocked(x, y, !((y == 5 && x >= 1 && x <= 4) || (x == 4 && y >= 2 && y <= 4)));
-    const fleet::World w = world(g, {1.5, 5.5, 0.0}, {4, 2});
+    const fleet::World w = world(
+        gridWhere(7, 8, [](int x, int y) { return (y == 5 && x >= 1 && x <= 4) || (x == 4 && y >= 2 && y <= 4); }),
+        {1.5, 5.5, 0.0}, {4, 2});
     OneRoute c({{2.5, 5.5}, {3.5, 5.5}, {4.5, 5.5}, {4.5, 4.5}, {4.5, 3.5}, {4.5, 2.5}});
     fleet::EpisodeOptions options;
     options.localizer = [](int, const fleet::Pose &start) -> std::unique_ptr<fleet::Localizer>
@@ -370,11 +379,9 @@ TEST(Execution, ARobotThatStoppedOffItsCellCentreSetsOutOnANewPlanFromTheCentre)
     // waypoints begin at the next cell (3.5, 1.5). Driving from where it stands straight to that waypoint, its body
     // (radius 0.4) would pass the shelf corner (3, 2) at 0.37. It first returns to the centre of its cell, the start of
     // the route's line, and then drives along the row without touching the shelf.
-    fleet::OccupancyGrid g(8, 4);
-    for (int y = 0; y < 4; ++y)
-        for (int x = 0; x < 8; ++x)
-            g.setBlocked(x, y, !((y == 1 && x >= 1 && x <= 6) || (x == 2 && y == 2)));
-    const fleet::World w = world(g, {2.5, 1.74, M_PI / 2}, {5, 1});
+    const fleet::World w =
+        world(gridWhere(8, 4, [](int x, int y) { return (y == 1 && x >= 1 && x <= 6) || (x == 2 && y == 2); }),
+              {2.5, 1.74, M_PI / 2}, {5, 1});
     OneRoute c({{3.5, 1.5}, {4.5, 1.5}, {5.5, 1.5}});
     c.setCells({{2, 1}, {3, 1}, {4, 1}, {5, 1}});
     double worstUnderShelf = 0.0;
