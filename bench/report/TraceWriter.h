@@ -10,7 +10,8 @@ namespace fleet
 {
     /** \brief Writes the per-step trace CSV of `fleet run --trace`, one row per robot per step, flushed as it
         goes so that a run that fails half-way keeps what it wrote. Columns (docs/run.md):
-        step,time,robot,x,y,theta,v,omega,activity,task,mu_x,mu_y,mu_theta,P_xx,P_xy,P_xtheta,P_yy,P_ytheta,P_thetatheta
+        step,time,robot,x,y,theta,v,omega,activity,task,mu_x,mu_y,mu_theta,P_xx,P_xy,P_xtheta,P_yy,P_ytheta,P_thetatheta,
+        reverted
      */
     class TraceWriter
     {

@@ -169,10 +169,25 @@ TEST(Execution, RobotPressedIntoAnObstacleCornerBacksOffAndArrives)
     const double heading = std::atan2(6.5 - 6.71, 7.5 - 8.29);
     const fleet::World w = world(g, {8.29, 6.71, heading}, {6, 6});
     OneRoute c({{7.5, 6.5}, {6.5, 6.5}});
-    const auto r = fleet::runEpisode(w, c);
+    fleet::EpisodeOptions options;
+    int revertedRows = 0;  // the trace marks each reverted step, where the robot kept its position
+    fleet::Pose last = w.starts[0];
+    options.trace = [&](const fleet::TraceRow &row)
+    {
+        if (row.reverted)
+        {
+            ++revertedRows;
+            EXPECT_NE(row.command.v, 0.0);
+            EXPECT_EQ(row.truth.x, last.x);
+            EXPECT_EQ(row.truth.y, last.y);
+        }
+        last = row.truth;
+    };
+    const auto r = fleet::runEpisode(w, c, options);
     EXPECT_EQ(r.metrics.tasksCompleted, 1);
     EXPECT_GT(r.metrics.obstacleHits, 0);  // it did bump into the corner ...
     EXPECT_LE(r.metrics.obstacleHits, 6);  // ... and backed off after 3 reverted steps
+    EXPECT_EQ(revertedRows, r.metrics.obstacleHits);
 }
 
 namespace
