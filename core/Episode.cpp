@@ -437,17 +437,18 @@ namespace fleet
             {
                 const Vec2 belief{r.view.belief.mean.x(), r.view.belief.mean.y()};
                 const auto &p = r.plan;
-                bool fromCentre = !p.cells.empty() && !p.waypoints.empty() &&
-                                  cellOf(p.waypoints.front()) != p.cells.front() && cellOf(belief) == p.cells.front();
-                if (fromCentre)
-                {
-                    const Vec2 c = cellCentre(p.cells.front()), w = p.waypoints.front();
-                    const double theta = r.view.belief.mean.z();
-                    const double along = (std::cos(theta) * (w.x - c.x) + std::sin(theta) * (w.y - c.y)) /
-                                         std::max(1e-9, std::hypot(w.x - c.x, w.y - c.y));
-                    fromCentre = along <= std::sqrt(0.5);  // not within 45 degrees of the first move
-                }
+                const bool fromCentre =
+                    !p.cells.empty() && !p.waypoints.empty() && cellOf(p.waypoints.front()) != p.cells.front() &&
+                    cellOf(belief) == p.cells.front() &&
+                    !facesWithin45(r.view.belief.mean.z(), cellCentre(p.cells.front()), p.waypoints.front());
                 startSegment(r, fromCentre ? cellCentre(p.cells.front()) : belief, fromCentre);
+            }
+
+            /** Does heading \e theta point within 45 degrees of the direction from \e from to \e to? */
+            static bool facesWithin45(double theta, const Vec2 &from, const Vec2 &to)
+            {
+                const double dx = to.x - from.x, dy = to.y - from.y;
+                return std::cos(theta) * dx + std::sin(theta) * dy > std::sqrt(0.5) * std::hypot(dx, dy);
             }
 
             /** A robot that turned at a waypoint beside a shelf (or that sets out on a new plan from off the centre
@@ -480,8 +481,7 @@ namespace fleet
                 const double offset = std::abs(px * uy - py * ux);
                 if (!r.recentring)
                 {
-                    const bool underWay = r.translated && std::cos(belief.theta) * ux + std::sin(belief.theta) * uy >
-                                                              std::sqrt(0.5);  // within 45 degrees
+                    const bool underWay = r.translated && facesWithin45(belief.theta, from, to);
                     if (underWay || offset <= kRecentreOffset || std::hypot(px, py) >= 0.5)
                         return std::nullopt;
                     const double spread = spreadAlong(r.view.belief.covariance, {-uy, ux, 0.0});
