@@ -144,5 +144,14 @@ namespace fleet
             return [config, sensors, noise](int, const Pose &start) -> std::unique_ptr<Localizer>
             { return std::make_unique<EkfLocalizer>(start, config, sensors, noise); };
         }
+
+        LocalizerFactory scenarioLocalizerFactory(const World &world, std::optional<EstimationMode> mode)
+        {
+            const Scenario &sc = world.scenario;
+            EstimationConfig config = fromYaml(sc.estimation, sc.source);
+            if (mode)
+                config.mode = *mode;
+            return makeLocalizerFactory(config, world.planning, sc.noise);
+        }
     }  // namespace estimation
 }  // namespace fleet

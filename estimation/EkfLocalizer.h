@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/Localizer.h"
+#include "core/World.h"
 #include "estimation/BeamModel.h"
 #include "estimation/Ekf.h"
 #include "estimation/EstimationConfig.h"
@@ -105,6 +106,11 @@ namespace fleet
             once here and shared. \e noise must be the simulator's actuation noise. */
         LocalizerFactory makeLocalizerFactory(const EstimationConfig &config, const OccupancyGrid &planningGrid,
                                               const ActuationNoise &noise);
+
+        /** \brief The factory for \e world as its scenario describes it (what `fleet run` uses): the scenario's
+            `estimation:` section (the default configuration when it has none), with \e mode replacing the section's
+            mode when given, on the world's planning grid and actuation noise. */
+        LocalizerFactory scenarioLocalizerFactory(const World &world, std::optional<EstimationMode> mode = {});
     }  // namespace estimation
 }  // namespace fleet
 

@@ -32,12 +32,10 @@ namespace fleet
 
         LocalizerFactory ScenarioOptions::localizer(const World &world) const
         {
-            const Scenario &sc = world.scenario;
-            estimation::EstimationConfig config =
-                sc.estimation ? estimation::fromYaml(sc.estimation, sc.source) : estimation::EstimationConfig{};
+            std::optional<estimation::EstimationMode> mode;
             if (!estimation.empty())
-                config.mode = estimation::parseMode(estimation, "--estimation");
-            return estimation::makeLocalizerFactory(config, world.planning, sc.noise);
+                mode = estimation::parseMode(estimation, "--estimation");
+            return estimation::scenarioLocalizerFactory(world, mode);
         }
 
         Scenario ScenarioOptions::load() const

@@ -8,7 +8,6 @@
 #include "core/Episode.h"
 #include "core/Scenario.h"
 #include "estimation/EkfLocalizer.h"
-#include "estimation/EstimationConfig.h"
 #include "planners/mapf/JointSolution.h"
 #include "planners/registry/PlannerRegistry.h"
 #include "planners/spaces/JointGridStateSpace.h"
@@ -274,8 +273,7 @@ TEST(CoordinatedPolicy, ParkedRobotsHoldTheirCellsToTheEpisodesEndSoPlansFitTheS
     const fleet::World w = fleet::buildWorld(sc, 4);
     fleet::CoordinatedPolicy policy("scoba-cbs", {"scoba", {}}, {"PMCBS", {}});
     fleet::EpisodeOptions options;
-    options.localizer = fleet::estimation::makeLocalizerFactory(
-        fleet::estimation::fromYaml(w.scenario.estimation, w.scenario.source), w.planning, w.scenario.noise);
+    options.localizer = fleet::estimation::scenarioLocalizerFactory(w);
     const fleet::EpisodeResult r = fleet::runEpisode(w, policy, options);
     ASSERT_GT(r.replanEvents.size(), 5u);
     for (const fleet::ReplanEvent &e : r.replanEvents)

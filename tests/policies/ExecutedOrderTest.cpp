@@ -19,7 +19,6 @@
 #include "allocation/policies/CoordinatedPolicy.h"
 #include "core/Episode.h"
 #include "estimation/EkfLocalizer.h"
-#include "estimation/EstimationConfig.h"
 #include "tests/policies/support/ExecutedOrderChecker.h"
 #include "tests/support/TestData.h"
 
@@ -39,11 +38,8 @@ namespace
     int checkEpisode(const fleet::World &world, fleet::EpisodeResult &result, bool byBelief = false)
     {
         fleet::CoordinatedPolicy policy("scoba-cbs", {"scoba", {}}, {"PMCBS", {}});
-        const auto config = world.scenario.estimation
-                                ? fleet::estimation::fromYaml(world.scenario.estimation, world.scenario.source)
-                                : fleet::estimation::EstimationConfig{};
         fleet::EpisodeOptions options;
-        options.localizer = fleet::estimation::makeLocalizerFactory(config, world.planning, world.scenario.noise);
+        options.localizer = fleet::estimation::scenarioLocalizerFactory(world);
         const std::size_t n = static_cast<std::size_t>(world.robotCount());
         std::vector<std::vector<Cell>> cells(n);  // true cell per robot per step (after the step)
         // A robot leaves its cell when its centre is more than kEdge past the cell's edge: a robot held with its

@@ -15,7 +15,6 @@
 #include "core/Episode.h"
 #include "core/Scenario.h"
 #include "estimation/EkfLocalizer.h"
-#include "estimation/EstimationConfig.h"
 #include "tests/policies/support/ExecutedOrderChecker.h"
 #include "tests/support/TestData.h"
 
@@ -308,8 +307,7 @@ TEST(PartialReplan, LifelongEpisodesWithNoiseAndTheGatedEkfHaveNoContacts)
         fleet::CoordinatedPolicy policy("scoba-cbs", {"scoba", {}}, {"PMCBS", {}});
         fleet::EpisodeOptions options;
         options.record = false;
-        options.localizer = fleet::estimation::makeLocalizerFactory(
-            fleet::estimation::fromYaml(w.scenario.estimation, w.scenario.source), w.planning, w.scenario.noise);
+        options.localizer = fleet::estimation::scenarioLocalizerFactory(w);
         const fleet::EpisodeResult r = fleet::runEpisode(w, policy, options);
         EXPECT_EQ(policy.replanScope(), fleet::CoordinatedPolicy::ReplanScope::Changed);
         EXPECT_EQ(r.metrics.collisionEvents, 0) << "seed " << seed;
